@@ -1,0 +1,108 @@
+//! Static `NODES` metadata (DESIGN section 4): the tree's own nodes, then
+//! each subtree's, renumbered at compile time by const evaluation.
+
+use super::Emitter;
+use crate::lower::Kind;
+use proc_macro2::{Literal, TokenStream};
+use quote::{format_ident, quote};
+
+impl Emitter<'_> {
+    /// One `NodeInfo` literal per own node.
+    fn own_infos(&self) -> Vec<TokenStream> {
+        let tree_name = self.tree.name.to_string();
+        self.tree
+            .nodes
+            .iter()
+            .map(|n| {
+                let kind = format_ident!("{}", kind_variant(&n.kind));
+                let id = Literal::usize_unsuffixed(n.id);
+                let parent = match n.parent {
+                    Some(p) => {
+                        let p = Literal::usize_unsuffixed(p);
+                        quote!(::core::option::Option::Some(#p))
+                    }
+                    None => quote!(::core::option::Option::None),
+                };
+                let label = &n.label;
+                let line = Literal::u32_unsuffixed(n.line);
+                quote! {
+                    ::bt::NodeInfo {
+                        id: #id,
+                        kind: ::bt::NodeKind::#kind,
+                        label: #label,
+                        parent: #parent,
+                        line: #line,
+                        tree: #tree_name,
+                    }
+                }
+            })
+            .collect()
+    }
+
+    /// `const NODES` in the `bt::Tree` impl.
+    pub(super) fn nodes_const(&self) -> TokenStream {
+        let name = &self.tree.name;
+        if self.tree.subtrees().next().is_none() {
+            let infos = self.own_infos();
+            quote!(const NODES: &'static [::bt::NodeInfo] = &[#(#infos),*];)
+        } else {
+            quote!(const NODES: &'static [::bt::NodeInfo] = &#name::__BT_NODES;)
+        }
+    }
+
+    /// With subtrees, the table is assembled from the trees' own tables.
+    pub(super) fn nodes_tables(&self) -> TokenStream {
+        if self.tree.subtrees().next().is_none() {
+            return TokenStream::new();
+        }
+        let name = &self.tree.name;
+        let infos = self.own_infos();
+        let own = Literal::usize_unsuffixed(infos.len());
+        let lens = self.tree.subtrees().map(|s| {
+            let Kind::Subtree { tree, .. } = &s.kind else { unreachable!() };
+            quote!(<#tree as ::bt::Tree>::NODES.len())
+        });
+        let splices = self.tree.subtrees().map(|s| {
+            let Kind::Subtree { tree, .. } = &s.kind else { unreachable!() };
+            let at = Literal::usize_unsuffixed(s.id);
+            quote!(.splice(<#tree as ::bt::Tree>::NODES, #at))
+        });
+        quote! {
+            const __BT_OWN: [::bt::NodeInfo; #own] = [#(#infos),*];
+            const __BT_LEN: usize = #own #(+ #lens)*;
+            const __BT_NODES: [::bt::NodeInfo; #name::__BT_LEN] =
+                ::bt::__private::Nodes::<{ #name::__BT_LEN }>::new().own(&#name::__BT_OWN) #(#splices)* .finish();
+        }
+    }
+
+    /// `__BT_BASE_{id}`: where each subtree's nodes start in `NODES`.
+    pub(super) fn subtree_bases(&self) -> TokenStream {
+        let own = Literal::usize_unsuffixed(self.tree.nodes.len());
+        let mut before: Vec<TokenStream> = Vec::new();
+        let mut out = TokenStream::new();
+        for s in self.tree.subtrees() {
+            let Kind::Subtree { tree, .. } = &s.kind else { continue };
+            let base = format_ident!("__BT_BASE_{}", s.id);
+            out.extend(quote!(const #base: usize = #own #(+ #before)*;));
+            before.push(quote!(<#tree as ::bt::Tree>::NODES.len()));
+        }
+        out
+    }
+}
+
+fn kind_variant(kind: &Kind) -> &'static str {
+    use bt_grammar::{Control, Decorator};
+    match kind {
+        Kind::Control(Control::Sequence) => "Sequence",
+        Kind::Control(Control::SequenceWithMemory) => "SequenceWithMemory",
+        Kind::Control(Control::ReactiveSequence) => "ReactiveSequence",
+        Kind::Control(Control::Fallback) => "Fallback",
+        Kind::Control(Control::ReactiveFallback) => "ReactiveFallback",
+        Kind::Decorator(Decorator::Inverter) => "Inverter",
+        Kind::Decorator(Decorator::ForceSuccess) => "ForceSuccess",
+        Kind::Decorator(Decorator::ForceFailure) => "ForceFailure",
+        Kind::Condition(_) => "Condition",
+        Kind::Action(_) => "Action",
+        Kind::Subtree { .. } => "Subtree",
+    }
+}

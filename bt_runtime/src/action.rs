@@ -1,0 +1,62 @@
+use crate::Status;
+
+/// Converts the value of an `action(...)` into a [`Status`] (SEMANTICS LEAF-2).
+///
+/// `Status` passes through, `bool` is Success or Failure, and `()` is Success,
+/// so a plain method that returns nothing is an action that always succeeds.
+///
+/// [`CAN_RUN`](IntoStatus::CAN_RUN) says whether a value of the type can ever
+/// be `Running`. The generated code asks it at compile time, so a tree whose
+/// actions can never run stores no cursor and reads none.
+#[diagnostic::on_unimplemented(
+    message = "`{Self}` is not a valid action result",
+    label = "this action returns `{Self}`",
+    note = "an `action(...)` must evaluate to `bt::Status`, `bool` or `()`"
+)]
+pub trait IntoStatus {
+    /// Whether a value of this type can convert to [`Status::Running`].
+    const CAN_RUN: bool;
+
+    /// The status this value stands for.
+    fn into_status(self) -> Status;
+}
+
+impl IntoStatus for Status {
+    const CAN_RUN: bool = true;
+    #[inline(always)]
+    fn into_status(self) -> Status {
+        self
+    }
+}
+
+impl IntoStatus for bool {
+    const CAN_RUN: bool = false;
+    #[inline(always)]
+    fn into_status(self) -> Status {
+        if self { Status::Success } else { Status::Failure }
+    }
+}
+
+impl IntoStatus for () {
+    const CAN_RUN: bool = false;
+    #[inline(always)]
+    fn into_status(self) -> Status {
+        Status::Success
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    // LEAF-2: Status as is, bool as S/F, () as S.
+    #[test]
+    fn action_values_convert() {
+        assert_eq!(false.into_status(), Status::Failure);
+        assert_eq!(true.into_status(), Status::Success);
+        assert_eq!(().into_status(), Status::Success);
+        assert_eq!(Status::Running.into_status(), Status::Running);
+        const FLAGS: [bool; 3] = [<() as IntoStatus>::CAN_RUN, bool::CAN_RUN, Status::CAN_RUN];
+        assert_eq!(FLAGS, [false, false, true]);
+    }
+}

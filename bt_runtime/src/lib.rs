@@ -1,0 +1,28 @@
+//! Runtime types for behavior trees compiled by the `bt!` macro.
+//!
+//! This crate is `no_std` and allocation-free. Users normally depend on the
+//! facade crate `bt`, which re-exports everything here together with the macro.
+//!
+//! ```
+//! use bt_runtime::{Status, IntoStatus};
+//!
+//! assert_eq!(true.into_status(), Status::Success);
+//! assert_eq!(().into_status(), Status::Success);
+//! assert_eq!(Status::Running.wire_code(), 1);
+//! ```
+#![no_std]
+
+mod action;
+mod node;
+mod observer;
+mod status;
+mod tree;
+
+#[doc(hidden)]
+pub mod __private;
+
+pub use action::IntoStatus;
+pub use node::{NodeId, NodeInfo, NodeKind};
+pub use observer::{NoObserver, Observer, Offset};
+pub use status::{IDLE_WIRE_CODE, Status};
+pub use tree::Tree;

@@ -1,0 +1,401 @@
+//! Parses DSL text with the pest grammar into a raw syntax tree, and turns
+//! pest's errors into messages that name what was expected.
+
+use crate::{Error, Fragment, Ident, Label, Span};
+use pest::Parser as _;
+use pest::iterators::Pair;
+
+#[derive(pest_derive::Parser)]
+#[grammar = "bt.pest"]
+struct Grammar;
+
+/// A tree as written, before validation gives its nodes their meaning.
+#[derive(Clone, Debug)]
+pub(crate) struct RawTree {
+    pub docs: Vec<crate::Doc>,
+    pub vis: Option<Span>,
+    pub name: Ident,
+    pub binding: Ident,
+    pub context: Span,
+    pub body: Vec<RawNode>,
+    pub body_span: Span,
+    pub span: Span,
+}
+
+/// A node as written: a keyword with whatever shape followed it.
+#[derive(Clone, Debug)]
+pub(crate) struct RawNode {
+    pub docs: Vec<crate::Doc>,
+    pub hooks: Vec<RawHook>,
+    pub label: Option<Label>,
+    pub keyword: Ident,
+    pub form: Form,
+    pub children: Option<(Vec<RawNode>, Span)>,
+    pub span: Span,
+}
+
+#[derive(Clone, Debug)]
+pub(crate) struct RawHook {
+    pub name: Ident,
+    pub expr: Option<Fragment>,
+    pub span: Span,
+}
+
+#[derive(Clone, Debug)]
+pub(crate) enum Form {
+    /// `condition(..)`, `action(..)`, `task(..)`.
+    Leaf(Fragment),
+    /// `subtree(PATH[, PLACE])`.
+    Subtree { tree: Ident, place: Option<Fragment> },
+    /// Any other keyword, with parameters or a Rust group if it had them.
+    Branch(Option<Args>),
+}
+
+// Parameters are parsed for every node so that a mistake in them is a clear
+// error; the nodes that read them arrive with the node library.
+#[derive(Clone, Debug)]
+#[allow(dead_code)]
+pub(crate) enum Args {
+    Params(Vec<Param>, Span),
+    Rust(Fragment),
+}
+
+#[derive(Clone, Debug)]
+#[allow(dead_code)]
+pub(crate) struct Param {
+    pub name: Option<Ident>,
+    pub value: Value,
+    pub span: Span,
+}
+
+#[derive(Clone, Debug)]
+#[allow(dead_code)]
+pub(crate) enum Value {
+    Integer(i64),
+    Duration { millis: u64 },
+    Word(String),
+}
+
+fn span(pair: &Pair<'_, Rule>) -> Span {
+    let s = pair.as_span();
+    Span::new(s.start(), s.end())
+}
+
+fn ident(pair: Pair<'_, Rule>) -> Ident {
+    Ident { text: pair.as_str().trim().to_owned(), span: span(&pair) }
+}
+
+/// Parses `text` into raw trees, or reports the first syntax error.
+pub(crate) fn parse_raw(text: &str) -> Result<Vec<RawTree>, Error> {
+    let mut pairs = Grammar::parse(Rule::file, text).map_err(|e| syntax_error(text, e))?;
+    let file = pairs.next().expect("the file rule always yields one pair");
+    Ok(file.into_inner().filter(|p| p.as_rule() == Rule::tree).map(raw_tree).collect())
+}
+
+fn raw_tree(pair: Pair<'_, Rule>) -> RawTree {
+    let whole = span(&pair);
+    let mut docs = Vec::new();
+    let mut vis = None;
+    let mut name = None;
+    let mut binding = None;
+    let mut context = Span::default();
+    let mut body = Vec::new();
+    let mut body_start = None;
+    for p in pair.into_inner() {
+        match p.as_rule() {
+            Rule::doc_attr | Rule::doc_comment => docs.push(doc(p)),
+            Rule::visibility => vis = Some(span(&p)),
+            Rule::tree_name => name = Some(ident(p)),
+            Rule::binding => binding = Some(ident(p)),
+            Rule::context_type => context = trimmed(text_span(&p)),
+            Rule::node => {
+                body_start.get_or_insert(span(&p).start);
+                body.push(raw_node(p));
+            }
+            _ => {}
+        }
+    }
+    let name = name.expect("grammar: a tree has a name");
+    let body_span = Span::new(body_start.unwrap_or(context.end), whole.end);
+    RawTree {
+        docs,
+        vis,
+        name,
+        binding: binding.expect("grammar: a tree has a binding"),
+        context,
+        body,
+        body_span,
+        span: whole,
+    }
+}
+
+fn text_span(pair: &Pair<'_, Rule>) -> (Span, String) {
+    (span(pair), pair.as_str().to_owned())
+}
+
+/// Drops the whitespace an atomic capture may end with.
+fn trimmed((s, text): (Span, String)) -> Span {
+    let lead = text.len() - text.trim_start().len();
+    let trail = text.len() - text.trim_end().len();
+    if lead + trail >= text.len() {
+        return Span::new(s.start + lead.min(text.len()), s.start + lead.min(text.len()));
+    }
+    Span::new(s.start + lead, s.end - trail)
+}
+
+fn doc(pair: Pair<'_, Rule>) -> crate::Doc {
+    let s = span(&pair);
+    let text = match pair.as_rule() {
+        Rule::doc_attr => {
+            let lit = pair.into_inner().next().expect("grammar: doc attribute has a string");
+            unescape(lit.as_str())
+        }
+        _ => {
+            let t = pair.into_inner().next().map(|p| p.as_str()).unwrap_or("");
+            t.trim_end_matches('\r').to_owned()
+        }
+    };
+    crate::Doc { text, span: s }
+}
+
+fn raw_node(pair: Pair<'_, Rule>) -> RawNode {
+    let mut docs = Vec::new();
+    let mut hooks = Vec::new();
+    let mut label = None;
+    let mut body = None;
+    for p in pair.into_inner() {
+        match p.as_rule() {
+            Rule::doc_attr | Rule::doc_comment => docs.push(doc(p)),
+            Rule::hook => hooks.push(raw_hook(p)),
+            Rule::label => {
+                let lit = p.into_inner().next().expect("grammar: label has a string");
+                label = Some(Label { text: unescape(lit.as_str()), span: span(&lit) });
+            }
+            Rule::leaf | Rule::subtree | Rule::branch => body = Some(p),
+            _ => {}
+        }
+    }
+    let body = body.expect("grammar: a node has a body");
+    let whole = span(&body);
+    let rule = body.as_rule();
+    let mut inner = body.into_inner();
+    let keyword = ident(inner.next().expect("grammar: a node starts with a keyword"));
+    let mut form = match rule {
+        Rule::leaf | Rule::subtree => Form::Leaf(Fragment { inner: whole, outer: whole }),
+        _ => Form::Branch(None),
+    };
+    let mut children = None;
+    let mut tree = None;
+    let mut place = None;
+    for p in inner {
+        match p.as_rule() {
+            Rule::rust_group if rule == Rule::leaf => form = Form::Leaf(fragment(p)),
+            Rule::rust_group => form = Form::Branch(Some(Args::Rust(fragment(p)))),
+            Rule::params => form = Form::Branch(Some(params(p))),
+            Rule::tree_path => tree = Some(ident(p)),
+            Rule::place => {
+                let inner = trimmed(text_span(&p));
+                place = Some(Fragment { inner, outer: inner });
+            }
+            Rule::children => {
+                let s = span(&p);
+                children = Some((p.into_inner().map(raw_node).collect(), s));
+            }
+            _ => {}
+        }
+    }
+    if rule == Rule::subtree {
+        form = Form::Subtree { tree: tree.expect("grammar: subtree has a name"), place };
+    }
+    RawNode { docs, hooks, label, keyword, form, children, span: whole }
+}
+
+fn raw_hook(pair: Pair<'_, Rule>) -> RawHook {
+    let s = span(&pair);
+    let mut inner = pair.into_inner();
+    let name = ident(inner.next().expect("grammar: a hook has a name"));
+    let expr = inner.next().map(fragment);
+    RawHook { name, expr, span: s }
+}
+
+fn fragment(pair: Pair<'_, Rule>) -> Fragment {
+    let outer = span(&pair);
+    let text = pair.into_inner().next().map(|p| text_span(&p));
+    let inner = match text {
+        Some(t) => trimmed(t),
+        None => Span::new(outer.start + 1, outer.start + 1),
+    };
+    Fragment { inner, outer }
+}
+
+fn params(pair: Pair<'_, Rule>) -> Args {
+    let s = span(&pair);
+    let list = pair
+        .into_inner()
+        .map(|p| {
+            let ps = span(&p);
+            let mut name = None;
+            let mut value = Value::Word(String::new());
+            for q in p.into_inner() {
+                match q.as_rule() {
+                    Rule::param_name => name = Some(ident(q)),
+                    Rule::integer => {
+                        let digits: String = q.as_str().chars().filter(|c| !c.is_whitespace()).collect();
+                        value = Value::Integer(digits.parse().unwrap_or(i64::MAX));
+                    }
+                    Rule::duration => value = duration(q.as_str()),
+                    _ => value = Value::Word(q.as_str().to_owned()),
+                }
+            }
+            Param { name, value, span: ps }
+        })
+        .collect();
+    Args::Params(list, s)
+}
+
+fn duration(text: &str) -> Value {
+    let digits: String = text.chars().take_while(char::is_ascii_digit).collect();
+    let n: u64 = digits.parse().unwrap_or(u64::MAX);
+    let millis = match &text[digits.len()..] {
+        "ms" => n,
+        "s" => n.saturating_mul(1_000),
+        _ => n.saturating_mul(60_000),
+    };
+    Value::Duration { millis }
+}
+
+/// The value of a Rust string literal's text, quotes included.
+pub(crate) fn unescape(lit: &str) -> String {
+    let body = lit.strip_prefix('"').and_then(|s| s.strip_suffix('"')).unwrap_or(lit);
+    let mut out = String::with_capacity(body.len());
+    let mut chars = body.chars().peekable();
+    while let Some(c) = chars.next() {
+        if c != '\\' {
+            out.push(c);
+            continue;
+        }
+        match chars.next() {
+            Some('n') => out.push('\n'),
+            Some('t') => out.push('\t'),
+            Some('r') => out.push('\r'),
+            Some('0') => out.push('\0'),
+            Some('u') => {
+                let code: String = chars.by_ref().skip(1).take_while(|&c| c != '}').collect();
+                out.extend(u32::from_str_radix(&code, 16).ok().and_then(char::from_u32));
+            }
+            Some('x') => {
+                let code: String = chars.by_ref().take(2).collect();
+                out.extend(u8::from_str_radix(&code, 16).ok().map(char::from));
+            }
+            Some('\n') => {
+                while chars.peek().is_some_and(|c| c.is_whitespace()) {
+                    chars.next();
+                }
+            }
+            Some(other) => out.push(other),
+            None => {}
+        }
+    }
+    out
+}
+
+/// Words a user knows for what pest expected.
+fn describe(rule: Rule) -> Option<&'static str> {
+    Some(match rule {
+        Rule::tree | Rule::kw_tree => "a tree such as `tree Name(ctx: Context) { ... }`",
+        Rule::tree_name => "the tree's name",
+        Rule::binding => "the context's name, as in `tree Name(ctx: Context)`",
+        Rule::node | Rule::leaf | Rule::branch | Rule::subtree | Rule::keyword | Rule::leaf_kw => {
+            "a node such as `sequence { ... }` or `action(...)`"
+        }
+        Rule::label => "a label such as `\"text\": node`",
+        Rule::children => "`{` and the node's children",
+        Rule::params => "parameters in parentheses",
+        Rule::param | Rule::param_name => "a parameter",
+        Rule::duration | Rule::integer | Rule::word => "a parameter value",
+        Rule::rust_group => "a Rust expression in parentheses",
+        Rule::tree_path => "the name of a tree",
+        Rule::hook | Rule::hook_name | Rule::doc_attr => "an attribute such as `#[on_halted(...)]`",
+        Rule::EOI => "the end of the input",
+        Rule::visibility => "a visibility such as `pub`",
+        _ => return None,
+    })
+}
+
+fn syntax_error(text: &str, e: pest::error::Error<Rule>) -> Error {
+    use pest::error::{ErrorVariant, InputLocation};
+    let at = match e.location {
+        InputLocation::Pos(p) | InputLocation::Span((p, _)) => p,
+    };
+    let token = token_at(text, at);
+    let found = if token.start == token.end {
+        "the end of the input".to_owned()
+    } else {
+        format!("`{}`", token.text(text))
+    };
+    let mut expected: Vec<&str> = match &e.variant {
+        ErrorVariant::ParsingError { positives, .. } => positives.iter().filter_map(|r| describe(*r)).collect(),
+        ErrorVariant::CustomError { .. } => Vec::new(),
+    };
+    expected.dedup();
+    let closing = closing_expected(text, at);
+    if let Some(close) = closing {
+        expected.push(close);
+    }
+    expected.sort_unstable();
+    expected.dedup();
+    let message = match expected.as_slice() {
+        [] => format!("unexpected {found}"),
+        [one] => format!("expected {one}, found {found}"),
+        many => format!("expected {}, found {found}", join_or(many)),
+    };
+    Error::new(token, message)
+}
+
+/// pest does not list literal strings among its positives; name the closing
+/// delimiter the position is inside, since that is the usual fix.
+fn closing_expected(text: &str, at: usize) -> Option<&'static str> {
+    let mut stack = Vec::new();
+    let mut chars = text[..at.min(text.len())].char_indices().peekable();
+    let mut in_str = false;
+    while let Some((_, c)) = chars.next() {
+        match c {
+            '\\' if in_str => {
+                chars.next();
+            }
+            '"' => in_str = !in_str,
+            '{' | '(' | '[' if !in_str => stack.push(c),
+            '}' | ')' | ']' if !in_str => {
+                stack.pop();
+            }
+            _ => {}
+        }
+    }
+    match stack.last()? {
+        '{' => Some("`}`"),
+        '(' => Some("`)`"),
+        _ => Some("`]`"),
+    }
+}
+
+fn join_or(items: &[&str]) -> String {
+    let (last, rest) = items.split_last().expect("two or more items");
+    format!("{} or {last}", rest.join(", "))
+}
+
+/// The span of the token that starts at or after `at`.
+fn token_at(text: &str, at: usize) -> Span {
+    let start = text[at.min(text.len())..]
+        .char_indices()
+        .find(|(_, c)| !c.is_whitespace())
+        .map_or(text.len(), |(i, _)| at + i);
+    let rest = &text[start..];
+    let len = match rest.chars().next() {
+        None => 0,
+        Some(c) if c.is_alphanumeric() || c == '_' => {
+            rest.char_indices().find(|(_, c)| !(c.is_alphanumeric() || *c == '_')).map_or(rest.len(), |(i, _)| i)
+        }
+        Some(c) => c.len_utf8(),
+    };
+    Span::new(start, start + len)
+}
