@@ -148,7 +148,10 @@ fn doc(pair: Pair<'_, Rule>) -> crate::Doc {
     let text = match pair.as_rule() {
         Rule::doc_attr => {
             let lit = pair.into_inner().next().expect("grammar: doc attribute has a string");
-            unescape(lit.as_str())
+            match lit.as_rule() {
+                Rule::raw_str => raw(lit.as_str()),
+                _ => unescape(lit.as_str()),
+            }
         }
         _ => {
             let t = pair.into_inner().next().map(|p| p.as_str()).unwrap_or("");
@@ -262,6 +265,12 @@ fn duration(text: &str) -> Value {
         _ => n.saturating_mul(60_000),
     };
     Value::Duration { millis }
+}
+
+/// The value of a raw string literal: `r#"..."#`.
+fn raw(lit: &str) -> String {
+    let hashes = lit[1..].chars().take_while(|&c| c == '#').count();
+    lit[2 + hashes..lit.len() - 1 - hashes].to_owned()
 }
 
 /// The value of a Rust string literal's text, quotes included.

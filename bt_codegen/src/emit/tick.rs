@@ -74,19 +74,20 @@ impl Emitter<'_> {
                 quote! {
                     ::bt::Status::Running => {
                         #set
-                        break #label ::bt::Status::Running;
+                        break #label __bt_c;
                     }
                 }
             } else {
-                quote!(::bt::Status::Running => break #label ::bt::Status::Running,)
+                quote!(::bt::Status::Running => break #label __bt_c,)
             };
             let reset = cursor.then(|| self.set(node.id, quote!(0)));
             let arm = quote! {
-                match #child {
+                let __bt_c = #child;
+                match __bt_c {
                     #running
                     #halt => {
                         #reset
-                        break #label #halt;
+                        break #label __bt_c;
                     }
                     #go => __bt_skipped = false,
                     ::bt::Status::Skipped => {}
@@ -123,14 +124,11 @@ impl Emitter<'_> {
             let keep = quote!(self.#f = #idx;);
             quote! {
                 if __bt_from <= #idx {
-                    match #child {
-                        ::bt::Status::Running => {
+                    let __bt_c = #child;
+                    match __bt_c {
+                        ::bt::Status::Running | ::bt::Status::Failure => {
                             #keep
-                            break #label ::bt::Status::Running;
-                        }
-                        ::bt::Status::Failure => {
-                            #keep
-                            break #label ::bt::Status::Failure;
+                            break #label __bt_c;
                         }
                         ::bt::Status::Success => __bt_skipped = false,
                         ::bt::Status::Skipped => {}
@@ -168,16 +166,17 @@ impl Emitter<'_> {
             let read_later = node.children.iter().skip(i + 2).any(|&k| self.tree.nodes[k].runs == Runs::Typed);
             let finished = (typed && read_later).then(|| quote!(if __bt_running == #mark { __bt_running = 0; }));
             quote! {
-                match #child {
+                let __bt_c = #child;
+                match __bt_c {
                     ::bt::Status::Running => {
                         #halt_later
                         #set_running
-                        break #label ::bt::Status::Running;
+                        break #label __bt_c;
                     }
                     #halt => {
                         #halt_later
                         #set_idle
-                        break #label #halt;
+                        break #label __bt_c;
                     }
                     #go => {
                         #finished
