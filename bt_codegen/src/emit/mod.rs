@@ -274,7 +274,7 @@ impl Emitter<'_> {
         let meta = self.nodes_tables();
         quote! {
             #[doc(hidden)]
-            #[allow(dead_code, non_upper_case_globals, clippy::all)]
+            #[allow(dead_code, unused_variables, non_upper_case_globals, clippy::all)]
             impl #name {
                 #(#items)*
                 #bases

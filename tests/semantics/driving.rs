@@ -1,0 +1,78 @@
+//! Driving the tree: TICK-1 to TICK-4.
+
+use crate::calls;
+use crate::script::*;
+use bt::bt;
+
+bt! {
+    tree Two(s: Script) {
+        sequence_with_memory {
+            action(s.run("a"))
+            sequence {
+                #[on_halted(s.halted("b"))]
+                action(s.run("b"))
+                action(s.run("c"))
+            }
+        }
+    }
+}
+
+// TICK-1: `tick_exactly_once` is one pass from the root.
+#[test]
+fn tick_1_exactly_once_is_one_pass() {
+    let (mut t, mut s) = (Two::new(), Script::new());
+    s.plan("a", &[S]).plan("b", &[R, R]);
+    assert_eq!(t.tick_exactly_once(&mut s), R);
+    calls!(s, ["a", "b"]);
+    assert_eq!(t.tick_exactly_once(&mut s), R);
+    calls!(s, ["b"]);
+}
+
+// TICK-2: without yielding nodes, `tick` is a single pass too: a running
+// result returns at once instead of passing again.
+#[test]
+fn tick_2_no_yielding_nodes_means_one_pass() {
+    let (mut t, mut s) = (Two::new(), Script::new());
+    s.plan("a", &[S]).plan("b", &[R, S]).plan("c", &[S]);
+    assert_eq!(t.tick(&mut s), R);
+    calls!(s, ["a", "b"]);
+    assert_eq!(t.tick(&mut s), S);
+    calls!(s, ["b", "c"]);
+}
+
+// TICK-3: when the root completes the whole tree is idle: the next tick starts fresh.
+#[test]
+fn tick_3_completed_root_starts_fresh() {
+    let (mut t, mut s) = (Two::new(), Script::new());
+    s.plan("a", &[S, S]).plan("b", &[R, F, S]).plan("c", &[S]);
+    assert_eq!(t.tick(&mut s), R);
+    calls!(s, ["a", "b"]);
+    // The memory sequence keeps its place on failure (SEQM-1), so the
+    // root's next activation resumes at child 1: the failed one.
+    assert_eq!(t.tick(&mut s), F);
+    calls!(s, ["b"]);
+    assert_eq!(t.tick(&mut s), S);
+    calls!(s, ["b", "c"]);
+    // Completed: everything is idle, child 0 runs again.
+    s.plan("b", &[S]).plan("c", &[S]);
+    assert_eq!(t.tick(&mut s), S);
+    calls!(s, ["a", "b", "c"]);
+}
+
+// TICK-4: `halt` halts every running node top-down, each node resetting as
+// its own row says: the memory sequence keeps its place (SEQM-2).
+#[test]
+fn tick_4_halt_resets_each_node_by_its_own_rule() {
+    let (mut t, mut s) = (Two::new(), Script::new());
+    s.plan("a", &[S]).plan("b", &[R, S]).plan("c", &[S]);
+    assert_eq!(t.tick(&mut s), R);
+    calls!(s, ["a", "b"]);
+    t.halt(&mut s);
+    calls!(s, ["halt b"]);
+    // The inner sequence restarted (SEQ-2); the memory sequence did not (SEQM-2).
+    assert_eq!(t.tick(&mut s), S);
+    calls!(s, ["b", "c"]);
+    // Halting an idle tree does nothing.
+    t.halt(&mut s);
+    calls!(s, []);
+}
