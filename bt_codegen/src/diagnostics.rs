@@ -9,7 +9,7 @@ use quote::quote;
 /// A grammar error as a `syn::Error` spanning the tokens it is about.
 pub fn error(map: &SourceMap, e: &bt_grammar::Error) -> syn::Error {
     let message = match &e.help {
-        Some(help) => format!("{}\n  = help: {help}", e.message),
+        Some(help) => format!("{}; {help}", e.message),
         None => e.message.clone(),
     };
     syn::Error::new_spanned(map.error_tokens(e.span), message)
@@ -18,7 +18,10 @@ pub fn error(map: &SourceMap, e: &bt_grammar::Error) -> syn::Error {
 /// The tree's struct and API with bodies that do nothing, for a tree whose
 /// body had errors: code that uses the tree then still type-checks.
 pub fn stub(map: &SourceMap, tree: &bt_grammar::Tree) -> TokenStream {
-    let (Ok(name), Ok(ctx)) = (header_ident(map, tree.name.span), header_ident(map, tree.binding.span)) else {
+    let (Ok(name), Ok(ctx)) = (
+        header_ident(map, tree.name.span),
+        header_ident(map, tree.binding.span),
+    ) else {
         return TokenStream::new();
     };
     let vis = tree.vis.map(|v| map.tokens(v)).unwrap_or_default();

@@ -41,7 +41,10 @@ pub fn expand(input: TokenStream) -> TokenStream {
     }
     let mut out = TokenStream::new();
     for tree in &parsed.file.trees {
-        let lowered = tree.root.as_ref().map(|root| lower::lower(tree, root, &map));
+        let lowered = tree
+            .root
+            .as_ref()
+            .map(|root| lower::lower(tree, root, &map));
         match lowered {
             Some(Ok(t)) => out.extend(emit::tree(&t)),
             Some(Err(e)) => {

@@ -36,7 +36,10 @@ pub enum Kind {
     Decorator(ast::Decorator),
     Condition(TokenStream),
     Action(TokenStream),
-    Subtree { tree: TokenStream, place: Option<TokenStream> },
+    Subtree {
+        tree: TokenStream,
+        place: Option<TokenStream>,
+    },
 }
 
 /// Whether a node can return `Running`.
@@ -51,14 +54,20 @@ pub enum Runs {
 impl Tree {
     /// The indices of the `subtree` nodes, in pre-order.
     pub fn subtrees(&self) -> impl Iterator<Item = &Node> {
-        self.nodes.iter().filter(|n| matches!(n.kind, Kind::Subtree { .. }))
+        self.nodes
+            .iter()
+            .filter(|n| matches!(n.kind, Kind::Subtree { .. }))
     }
 }
 
 /// Lowers one tree whose root was valid; Rust fragments that are not valid
 /// Rust are reported at their own tokens.
 pub fn lower(tree: &ast::Tree, root: &ast::Node, map: &SourceMap) -> syn::Result<Tree> {
-    let mut lowering = Lowering { map, nodes: Vec::new(), errors: None };
+    let mut lowering = Lowering {
+        map,
+        nodes: Vec::new(),
+        errors: None,
+    };
     lowering.node(root, None);
     if let Some(e) = lowering.errors {
         return Err(e);
@@ -119,7 +128,11 @@ impl Lowering<'_> {
                 place: place.map(|p| self.expr(p)),
             },
         };
-        let on_halted = node.hooks.iter().find(|h| h.kind == ast::HookKind::OnHalted).map(|h| self.expr(h.expr));
+        let on_halted = node
+            .hooks
+            .iter()
+            .find(|h| h.kind == ast::HookKind::OnHalted)
+            .map(|h| self.expr(h.expr));
         let label = match (&node.label, &kind) {
             (Some(l), _) => l.text.clone(),
             (None, Kind::Condition(t) | Kind::Action(t)) => tidy(t),
@@ -132,7 +145,16 @@ impl Lowering<'_> {
             Kind::Action(_) | Kind::Subtree { .. } => Runs::Typed,
             Kind::Control(_) | Kind::Decorator(_) => Runs::Never, // decided from the children below
         };
-        Node { id, parent, kind, children: Vec::new(), label, line, on_halted, runs }
+        Node {
+            id,
+            parent,
+            kind,
+            children: Vec::new(),
+            label,
+            line,
+            on_halted,
+            runs,
+        }
     }
 
     /// A control node can run if any child can: children come after parents in
@@ -140,7 +162,12 @@ impl Lowering<'_> {
     fn decide_runs(&mut self) {
         for i in (0..self.nodes.len()).rev() {
             let composite = matches!(self.nodes[i].kind, Kind::Control(_) | Kind::Decorator(_));
-            if composite && self.nodes[i].children.iter().any(|&c| self.nodes[c].runs == Runs::Typed) {
+            if composite
+                && self.nodes[i]
+                    .children
+                    .iter()
+                    .any(|&c| self.nodes[c].runs == Runs::Typed)
+            {
                 self.nodes[i].runs = Runs::Typed;
             }
         }
@@ -199,14 +226,20 @@ fn tidy_into(tokens: TokenStream, out: &mut String) {
                     path_sep = joint;
                     (false, second || joint, Prev::Op)
                 } else if matches!(c, '.' | ',' | ';' | '?' | ':') {
-                    (false, c == '.', if c == '?' { Prev::Word } else { Prev::Op })
+                    (
+                        false,
+                        c == '.',
+                        if c == '?' { Prev::Word } else { Prev::Op },
+                    )
                 } else if matches!(c, '!' | '&' | '-' | '*') && prev != Prev::Word {
                     (!glue, true, Prev::Op)
                 } else {
                     (!glue, joint, Prev::Op)
                 }
             }
-            TokenTree::Group(g) if g.delimiter() != Delimiter::Brace => (!glue && prev != Prev::Word, false, Prev::Word),
+            TokenTree::Group(g) if g.delimiter() != Delimiter::Brace => {
+                (!glue && prev != Prev::Word, false, Prev::Word)
+            }
             _ => (!glue, false, Prev::Word),
         };
         if space {
@@ -226,7 +259,8 @@ fn tidy_into(tokens: TokenStream, out: &mut String) {
             }
             other => out.push_str(&other.to_string()),
         }
-        joined = matches!(&token, TokenTree::Punct(p) if p.spacing() == proc_macro2::Spacing::Joint);
+        joined =
+            matches!(&token, TokenTree::Punct(p) if p.spacing() == proc_macro2::Spacing::Joint);
         glue = next_glue;
         prev = next_prev;
     }
@@ -234,10 +268,14 @@ fn tidy_into(tokens: TokenStream, out: &mut String) {
 
 /// The span for tokens the macro adds around a user's fragment.
 pub fn first_span(tokens: &TokenStream) -> Span {
-    tokens.clone().into_iter().next().map_or_else(Span::call_site, |t| match t {
-        TokenTree::Group(g) => g.stream().into_iter().next().map_or(g.span(), |t| t.span()),
-        t => t.span(),
-    })
+    tokens
+        .clone()
+        .into_iter()
+        .next()
+        .map_or_else(Span::call_site, |t| match t {
+            TokenTree::Group(g) => g.stream().into_iter().next().map_or(g.span(), |t| t.span()),
+            t => t.span(),
+        })
 }
 
 #[cfg(test)]
@@ -247,8 +285,14 @@ mod tests {
 
     #[test]
     fn labels_read_like_source() {
-        assert_eq!(tidy(&quote!(agent.explore(Mode::Solo))), "agent.explore(Mode::Solo)");
-        assert_eq!(tidy(&quote!(agent.model_confidence > 0.7)), "agent.model_confidence > 0.7");
+        assert_eq!(
+            tidy(&quote!(agent.explore(Mode::Solo))),
+            "agent.explore(Mode::Solo)"
+        );
+        assert_eq!(
+            tidy(&quote!(agent.model_confidence > 0.7)),
+            "agent.model_confidence > 0.7"
+        );
         assert_eq!(tidy(&quote!(!a.ready && b[0])), "!a.ready && b[0]");
         assert_eq!(tidy(&quote!(a.go(1, &x))), "a.go(1, &x)");
         assert_eq!(tidy(&quote!(a.b()?.c)), "a.b()?.c");

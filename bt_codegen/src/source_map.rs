@@ -36,7 +36,9 @@ impl SourceMap {
         let mut level = &self.entries;
         loop {
             let enclosing = level.iter().find(|e| {
-                matches!(e.token, TokenTree::Group(_)) && e.range.start < range.start && range.end < e.range.end
+                matches!(e.token, TokenTree::Group(_))
+                    && e.range.start < range.start
+                    && range.end < e.range.end
             });
             match enclosing {
                 Some(group) => level = &group.inner,
@@ -57,7 +59,9 @@ impl SourceMap {
         let mut best = None;
         loop {
             let Some(entry) = level.iter().find(|e| e.range.end > offset) else {
-                return best.or_else(|| self.last_span()).unwrap_or_else(Span::call_site);
+                return best
+                    .or_else(|| self.last_span())
+                    .unwrap_or_else(Span::call_site);
             };
             let TokenTree::Group(g) = &entry.token else {
                 return entry.token.span();
@@ -121,7 +125,11 @@ fn render_stream(tokens: TokenStream, text: &mut String) -> Vec<Entry> {
             }
         };
         joint = matches!(&token, TokenTree::Punct(p) if p.spacing() == proc_macro2::Spacing::Joint);
-        entries.push(Entry { range: Range::new(start, text.len()), token, inner });
+        entries.push(Entry {
+            range: Range::new(start, text.len()),
+            token,
+            inner,
+        });
     }
     entries
 }
@@ -143,7 +151,10 @@ mod tests {
     #[test]
     fn renders_with_single_spaces_and_joint_punctuation() {
         let map = SourceMap::render(quote!(tree A(c: m::Ctx) { action(c.go(1, "x")) }));
-        assert_eq!(map.text(), r#"tree A (c : m :: Ctx) {action (c . go (1 , "x"))}"#);
+        assert_eq!(
+            map.text(),
+            r#"tree A (c : m :: Ctx) {action (c . go (1 , "x"))}"#
+        );
     }
 
     #[test]

@@ -5,7 +5,8 @@ use quote::quote;
 
 fn pretty(tokens: proc_macro2::TokenStream) -> String {
     let out = bt_codegen::expand(tokens);
-    let file: syn::File = syn::parse2(out.clone()).unwrap_or_else(|e| panic!("expansion is not valid Rust: {e}\n{out}"));
+    let file: syn::File = syn::parse2(out.clone())
+        .unwrap_or_else(|e| panic!("expansion is not valid Rust: {e}\n{out}"));
     prettyplease::unparse(&file)
 }
 

@@ -110,7 +110,10 @@ const PLACEHOLDER: crate::NodeInfo = crate::NodeInfo {
 impl<const N: usize> Nodes<N> {
     /// An empty table of capacity `N`.
     pub const fn new() -> Self {
-        Nodes { nodes: [PLACEHOLDER; N], len: 0 }
+        Nodes {
+            nodes: [PLACEHOLDER; N],
+            len: 0,
+        }
     }
 
     /// Appends the tree's own nodes, already numbered.

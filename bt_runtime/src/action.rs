@@ -33,7 +33,11 @@ impl IntoStatus for bool {
     const CAN_RUN: bool = false;
     #[inline(always)]
     fn into_status(self) -> Status {
-        if self { Status::Success } else { Status::Failure }
+        if self {
+            Status::Success
+        } else {
+            Status::Failure
+        }
     }
 }
 

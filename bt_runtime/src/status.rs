@@ -81,7 +81,7 @@ impl Status {
 
 impl fmt::Display for Status {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.as_str())
+        f.pad(self.as_str())
     }
 }
 
@@ -92,7 +92,12 @@ mod tests {
     // STATUS-2: the wire codes BT.CPP tools read.
     #[test]
     fn wire_codes_match_behaviortree_cpp() {
-        let all = [Status::Running, Status::Success, Status::Failure, Status::Skipped];
+        let all = [
+            Status::Running,
+            Status::Success,
+            Status::Failure,
+            Status::Skipped,
+        ];
         let codes: [u8; 4] = all.map(Status::wire_code);
         assert_eq!(codes, [1, 2, 3, 4]);
         for s in all {

@@ -17,7 +17,11 @@ pub struct Error {
 impl Error {
     /// An error at `span`.
     pub fn new(span: Span, message: impl Into<String>) -> Self {
-        Error { span, message: message.into(), help: None }
+        Error {
+            span,
+            message: message.into(),
+            help: None,
+        }
     }
 
     /// The same error with a suggestion.

@@ -46,7 +46,10 @@ pub(crate) enum Form {
     /// `condition(..)`, `action(..)`, `task(..)`.
     Leaf(Fragment),
     /// `subtree(PATH[, PLACE])`.
-    Subtree { tree: Ident, place: Option<Fragment> },
+    Subtree {
+        tree: Ident,
+        place: Option<Fragment>,
+    },
     /// Any other keyword, with parameters or a Rust group if it had them.
     Branch(Option<Args>),
 }
@@ -81,19 +84,33 @@ fn span(pair: &Pair<'_, Rule>) -> Span {
     Span::new(s.start(), s.end())
 }
 
+/// A pair's span without the whitespace pest may have consumed after it.
+fn tight(pair: &Pair<'_, Rule>) -> Span {
+    let s = span(pair);
+    let trail = pair.as_str().len() - pair.as_str().trim_end().len();
+    Span::new(s.start, s.end - trail)
+}
+
 fn ident(pair: Pair<'_, Rule>) -> Ident {
-    Ident { text: pair.as_str().trim().to_owned(), span: span(&pair) }
+    Ident {
+        text: pair.as_str().trim().to_owned(),
+        span: span(&pair),
+    }
 }
 
 /// Parses `text` into raw trees, or reports the first syntax error.
 pub(crate) fn parse_raw(text: &str) -> Result<Vec<RawTree>, Error> {
     let mut pairs = Grammar::parse(Rule::file, text).map_err(|e| syntax_error(text, e))?;
     let file = pairs.next().expect("the file rule always yields one pair");
-    Ok(file.into_inner().filter(|p| p.as_rule() == Rule::tree).map(raw_tree).collect())
+    Ok(file
+        .into_inner()
+        .filter(|p| p.as_rule() == Rule::tree)
+        .map(raw_tree)
+        .collect())
 }
 
 fn raw_tree(pair: Pair<'_, Rule>) -> RawTree {
-    let whole = span(&pair);
+    let whole = tight(&pair);
     let mut docs = Vec::new();
     let mut vis = None;
     let mut name = None;
@@ -138,7 +155,10 @@ fn trimmed((s, text): (Span, String)) -> Span {
     let lead = text.len() - text.trim_start().len();
     let trail = text.len() - text.trim_end().len();
     if lead + trail >= text.len() {
-        return Span::new(s.start + lead.min(text.len()), s.start + lead.min(text.len()));
+        return Span::new(
+            s.start + lead.min(text.len()),
+            s.start + lead.min(text.len()),
+        );
     }
     Span::new(s.start + lead, s.end - trail)
 }
@@ -147,7 +167,10 @@ fn doc(pair: Pair<'_, Rule>) -> crate::Doc {
     let s = span(&pair);
     let text = match pair.as_rule() {
         Rule::doc_attr => {
-            let lit = pair.into_inner().next().expect("grammar: doc attribute has a string");
+            let lit = pair
+                .into_inner()
+                .next()
+                .expect("grammar: doc attribute has a string");
             match lit.as_rule() {
                 Rule::raw_str => raw(lit.as_str()),
                 _ => unescape(lit.as_str()),
@@ -172,19 +195,25 @@ fn raw_node(pair: Pair<'_, Rule>) -> RawNode {
             Rule::hook => hooks.push(raw_hook(p)),
             Rule::label => {
                 let lit = p.into_inner().next().expect("grammar: label has a string");
-                label = Some(Label { text: unescape(lit.as_str()), span: span(&lit) });
+                label = Some(Label {
+                    text: unescape(lit.as_str()),
+                    span: span(&lit),
+                });
             }
             Rule::leaf | Rule::subtree | Rule::branch => body = Some(p),
             _ => {}
         }
     }
     let body = body.expect("grammar: a node has a body");
-    let whole = span(&body);
+    let whole = tight(&body);
     let rule = body.as_rule();
     let mut inner = body.into_inner();
     let keyword = ident(inner.next().expect("grammar: a node starts with a keyword"));
     let mut form = match rule {
-        Rule::leaf | Rule::subtree => Form::Leaf(Fragment { inner: whole, outer: whole }),
+        Rule::leaf | Rule::subtree => Form::Leaf(Fragment {
+            inner: whole,
+            outer: whole,
+        }),
         _ => Form::Branch(None),
     };
     let mut children = None;
@@ -198,7 +227,10 @@ fn raw_node(pair: Pair<'_, Rule>) -> RawNode {
             Rule::tree_path => tree = Some(ident(p)),
             Rule::place => {
                 let inner = trimmed(text_span(&p));
-                place = Some(Fragment { inner, outer: inner });
+                place = Some(Fragment {
+                    inner,
+                    outer: inner,
+                });
             }
             Rule::children => {
                 let s = span(&p);
@@ -208,17 +240,32 @@ fn raw_node(pair: Pair<'_, Rule>) -> RawNode {
         }
     }
     if rule == Rule::subtree {
-        form = Form::Subtree { tree: tree.expect("grammar: subtree has a name"), place };
+        form = Form::Subtree {
+            tree: tree.expect("grammar: subtree has a name"),
+            place,
+        };
     }
-    RawNode { docs, hooks, label, keyword, form, children, span: whole }
+    RawNode {
+        docs,
+        hooks,
+        label,
+        keyword,
+        form,
+        children,
+        span: whole,
+    }
 }
 
 fn raw_hook(pair: Pair<'_, Rule>) -> RawHook {
-    let s = span(&pair);
+    let s = tight(&pair);
     let mut inner = pair.into_inner();
     let name = ident(inner.next().expect("grammar: a hook has a name"));
     let expr = inner.next().map(fragment);
-    RawHook { name, expr, span: s }
+    RawHook {
+        name,
+        expr,
+        span: s,
+    }
 }
 
 fn fragment(pair: Pair<'_, Rule>) -> Fragment {
@@ -243,14 +290,19 @@ fn params(pair: Pair<'_, Rule>) -> Args {
                 match q.as_rule() {
                     Rule::param_name => name = Some(ident(q)),
                     Rule::integer => {
-                        let digits: String = q.as_str().chars().filter(|c| !c.is_whitespace()).collect();
+                        let digits: String =
+                            q.as_str().chars().filter(|c| !c.is_whitespace()).collect();
                         value = Value::Integer(digits.parse().unwrap_or(i64::MAX));
                     }
                     Rule::duration => value = duration(q.as_str()),
                     _ => value = Value::Word(q.as_str().to_owned()),
                 }
             }
-            Param { name, value, span: ps }
+            Param {
+                name,
+                value,
+                span: ps,
+            }
         })
         .collect();
     Args::Params(list, s)
@@ -275,7 +327,10 @@ fn raw(lit: &str) -> String {
 
 /// The value of a Rust string literal's text, quotes included.
 pub(crate) fn unescape(lit: &str) -> String {
-    let body = lit.strip_prefix('"').and_then(|s| s.strip_suffix('"')).unwrap_or(lit);
+    let body = lit
+        .strip_prefix('"')
+        .and_then(|s| s.strip_suffix('"'))
+        .unwrap_or(lit);
     let mut out = String::with_capacity(body.len());
     let mut chars = body.chars().peekable();
     while let Some(c) = chars.next() {
@@ -343,7 +398,9 @@ fn syntax_error(text: &str, e: pest::error::Error<Rule>) -> Error {
         format!("`{}`", token.text(text))
     };
     let mut expected: Vec<&str> = match &e.variant {
-        ErrorVariant::ParsingError { positives, .. } => positives.iter().filter_map(|r| describe(*r)).collect(),
+        ErrorVariant::ParsingError { positives, .. } => {
+            positives.iter().filter_map(|r| describe(*r)).collect()
+        }
         ErrorVariant::CustomError { .. } => Vec::new(),
     };
     expected.dedup();
@@ -358,7 +415,12 @@ fn syntax_error(text: &str, e: pest::error::Error<Rule>) -> Error {
         [one] => format!("expected {one}, found {found}"),
         many => format!("expected {}, found {found}", join_or(many)),
     };
-    Error::new(token, message)
+    let error = Error::new(token, message);
+    // The seed's Python and most BT libraries separate children with commas.
+    if token.text(text) == "," {
+        return error.with_help("children follow each other without commas");
+    }
+    error
 }
 
 /// pest does not list literal strings among its positives; name the closing
@@ -401,9 +463,10 @@ fn token_at(text: &str, at: usize) -> Span {
     let rest = &text[start..];
     let len = match rest.chars().next() {
         None => 0,
-        Some(c) if c.is_alphanumeric() || c == '_' => {
-            rest.char_indices().find(|(_, c)| !(c.is_alphanumeric() || *c == '_')).map_or(rest.len(), |(i, _)| i)
-        }
+        Some(c) if c.is_alphanumeric() || c == '_' => rest
+            .char_indices()
+            .find(|(_, c)| !(c.is_alphanumeric() || *c == '_'))
+            .map_or(rest.len(), |(i, _)| i),
         Some(c) => c.len_utf8(),
     };
     Span::new(start, start + len)

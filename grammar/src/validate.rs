@@ -41,7 +41,15 @@ const PLANNED: &[&str] = &[
 ];
 
 const HOOKS: &[&str] = &["on_halted"];
-const PLANNED_HOOKS: &[&str] = &["skip_if", "success_if", "failure_if", "while_", "on_success", "on_failure", "post"];
+const PLANNED_HOOKS: &[&str] = &[
+    "skip_if",
+    "success_if",
+    "failure_if",
+    "while_",
+    "on_success",
+    "on_failure",
+    "post",
+];
 
 /// Turns raw trees into the checked AST, collecting every error.
 pub(crate) fn validate(raw: Vec<RawTree>, errors: &mut Vec<Error>) -> File {
@@ -55,11 +63,19 @@ fn validate_tree(raw: RawTree, errors: &mut Vec<Error>) -> Tree {
     let before = errors.len();
     check_binding(&raw, errors);
     let root = match raw.body.len() {
-        1 => raw.body.into_iter().next().and_then(|n| validate_node(n, errors)),
+        1 => raw
+            .body
+            .into_iter()
+            .next()
+            .and_then(|n| validate_node(n, errors)),
         0 => {
-            errors.push(Error::new(raw.body_span, format!("tree `{}` has no root node", raw.name.text)).with_help(
-                "write one node, such as `sequence { ... }`, inside the tree's braces",
-            ));
+            errors.push(
+                Error::new(
+                    raw.body_span,
+                    format!("tree `{}` has no root node", raw.name.text),
+                )
+                .with_help("write one node, such as `sequence { ... }`, inside the tree's braces"),
+            );
             None
         }
         _ => {
@@ -84,14 +100,23 @@ fn validate_tree(raw: RawTree, errors: &mut Vec<Error>) -> Tree {
 
 /// The binding becomes a function parameter, so it must be a plain name.
 fn check_binding(raw: &RawTree, errors: &mut Vec<Error>) {
-    if matches!(raw.binding.text.as_str(), "self" | "Self" | "super" | "crate") {
+    if matches!(
+        raw.binding.text.as_str(),
+        "self" | "Self" | "super" | "crate"
+    ) {
         errors.push(Error::new(
             raw.binding.span,
-            format!("expected a name for the context, found the keyword `{}`", raw.binding.text),
+            format!(
+                "expected a name for the context, found the keyword `{}`",
+                raw.binding.text
+            ),
         ));
     }
     if raw.context.start == raw.context.end {
-        errors.push(Error::new(raw.binding.span, "expected the context's type after `:`"));
+        errors.push(Error::new(
+            raw.binding.span,
+            "expected the context's type after `:`",
+        ));
     }
 }
 
@@ -99,11 +124,16 @@ fn validate_node(raw: RawNode, errors: &mut Vec<Error>) -> Option<Node> {
     let before = errors.len();
     if let Some(doc) = raw.docs.first() {
         errors.push(
-            Error::new(doc.span, "doc comments are not allowed on nodes")
-                .with_help("use a label, as in `\"what it does\": sequence { ... }`, or a `//` comment"),
+            Error::new(doc.span, "doc comments are not allowed on nodes").with_help(
+                "use a label, as in `\"what it does\": sequence { ... }`, or a `//` comment",
+            ),
         );
     }
-    let hooks: Vec<Hook> = raw.hooks.iter().filter_map(|h| validate_hook(h, errors)).collect();
+    let hooks: Vec<Hook> = raw
+        .hooks
+        .iter()
+        .filter_map(|h| validate_hook(h, errors))
+        .collect();
     let keyword = raw.keyword.clone();
     let kind = match keyword.text.as_str() {
         "condition" => leaf(&raw, errors).map(NodeKind::Condition),
@@ -121,7 +151,13 @@ fn validate_node(raw: RawNode, errors: &mut Vec<Error>) -> Option<Node> {
         },
     };
     let kind = kind?;
-    (errors.len() == before).then(|| Node { label: raw.label, hooks, kind, keyword: keyword.span, span: raw.span })
+    (errors.len() == before).then_some(Node {
+        label: raw.label,
+        hooks,
+        kind,
+        keyword: keyword.span,
+        span: raw.span,
+    })
 }
 
 fn control(word: &str) -> Option<Control> {
@@ -147,7 +183,10 @@ fn decorator(word: &str) -> Option<Decorator> {
 /// An unknown word where a node was expected: suggest the nearest keyword.
 pub(crate) fn unknown_keyword(word: &str, span: Span) -> Error {
     if PLANNED.contains(&word) {
-        return Error::new(span, format!("`{word}` is not supported by this version of bt yet"));
+        return Error::new(
+            span,
+            format!("`{word}` is not supported by this version of bt yet"),
+        );
     }
     let error = Error::new(span, format!("unknown node `{word}`"));
     match suggest(word, KEYWORDS) {
@@ -170,7 +209,10 @@ fn validate_hook(raw: &RawHook, errors: &mut Vec<Error>) -> Option<Hook> {
     let kind = match raw.name.text.as_str() {
         "on_halted" => HookKind::OnHalted,
         word if PLANNED_HOOKS.contains(&word) => {
-            errors.push(Error::new(raw.name.span, format!("`#[{word}]` is not supported by this version of bt yet")));
+            errors.push(Error::new(
+                raw.name.span,
+                format!("`#[{word}]` is not supported by this version of bt yet"),
+            ));
             return None;
         }
         word => {
@@ -184,11 +226,19 @@ fn validate_hook(raw: &RawHook, errors: &mut Vec<Error>) -> Option<Hook> {
         }
     };
     match raw.expr {
-        Some(expr) if expr.inner.start < expr.inner.end => Some(Hook { kind, expr, span: raw.span }),
+        Some(expr) if expr.inner.start < expr.inner.end => Some(Hook {
+            kind,
+            expr,
+            span: raw.span,
+        }),
         _ => {
             errors.push(Error::new(
                 raw.name.span,
-                format!("`#[{}]` needs a Rust expression, as in `#[{}(ctx.stop())]`", kind.name(), kind.name()),
+                format!(
+                    "`#[{}]` needs a Rust expression, as in `#[{}(ctx.stop())]`",
+                    kind.name(),
+                    kind.name()
+                ),
             ));
             None
         }
@@ -197,7 +247,10 @@ fn validate_hook(raw: &RawHook, errors: &mut Vec<Error>) -> Option<Hook> {
 
 fn no_children(raw: &RawNode, errors: &mut Vec<Error>) {
     if let Some((_, span)) = &raw.children {
-        errors.push(Error::new(*span, format!("`{}` is a leaf and takes no children", raw.keyword.text)));
+        errors.push(Error::new(
+            *span,
+            format!("`{}` is a leaf and takes no children", raw.keyword.text),
+        ));
     }
 }
 
@@ -206,7 +259,10 @@ fn leaf(raw: &RawNode, errors: &mut Vec<Error>) -> Option<crate::Fragment> {
     match &raw.form {
         Form::Leaf(f) if f.inner.start < f.inner.end => Some(*f),
         Form::Leaf(f) => {
-            errors.push(Error::new(f.outer, format!("`{}(...)` needs a Rust expression", raw.keyword.text)));
+            errors.push(Error::new(
+                f.outer,
+                format!("`{}(...)` needs a Rust expression", raw.keyword.text),
+            ));
             None
         }
         _ => None,
@@ -217,13 +273,19 @@ fn subtree(raw: &RawNode, errors: &mut Vec<Error>) -> Option<NodeKind> {
     no_children(raw, errors);
     match &raw.form {
         Form::Subtree { tree, place } => {
-            if let Some(p) = place {
-                if p.inner.start == p.inner.end {
-                    errors.push(Error::new(tree.span, "expected the place to run the subtree on after `,`"));
-                    return None;
-                }
+            if let Some(p) = place
+                && p.inner.start == p.inner.end
+            {
+                errors.push(Error::new(
+                    tree.span,
+                    "expected the place to run the subtree on after `,`",
+                ));
+                return None;
             }
-            Some(NodeKind::Subtree { tree: tree.clone(), place: *place })
+            Some(NodeKind::Subtree {
+                tree: tree.clone(),
+                place: *place,
+            })
         }
         _ => None,
     }
@@ -235,7 +297,10 @@ fn no_params(raw: &RawNode, errors: &mut Vec<Error>) {
         Form::Branch(Some(Args::Rust(f))) => f.outer,
         _ => return,
     };
-    errors.push(Error::new(span, format!("`{}` takes no parameters", raw.keyword.text)));
+    errors.push(Error::new(
+        span,
+        format!("`{}` takes no parameters", raw.keyword.text),
+    ));
 }
 
 fn children_of(raw: RawNode, errors: &mut Vec<Error>) -> Option<(Vec<Node>, Span)> {
@@ -243,12 +308,18 @@ fn children_of(raw: RawNode, errors: &mut Vec<Error>) -> Option<(Vec<Node>, Span
     let Some((children, span)) = raw.children else {
         errors.push(Error::new(
             keyword.span,
-            format!("`{}` needs children in braces, as in `{} {{ ... }}`", keyword.text, keyword.text),
+            format!(
+                "`{}` needs children in braces, as in `{} {{ ... }}`",
+                keyword.text, keyword.text
+            ),
         ));
         return None;
     };
     let before = errors.len();
-    let nodes: Vec<Node> = children.into_iter().filter_map(|c| validate_node(c, errors)).collect();
+    let nodes: Vec<Node> = children
+        .into_iter()
+        .filter_map(|c| validate_node(c, errors))
+        .collect();
     (errors.len() == before).then_some((nodes, span))
 }
 
@@ -257,11 +328,17 @@ fn control_node(c: Control, raw: RawNode, errors: &mut Vec<Error>) -> Option<Nod
     let keyword = raw.keyword.clone();
     let (children, span) = children_of(raw, errors)?;
     if children.is_empty() {
-        errors.push(Error::new(span, format!("`{}` needs at least one child", keyword.text)));
+        errors.push(Error::new(
+            span,
+            format!("`{}` needs at least one child", keyword.text),
+        ));
         return None;
     }
     if children.len() > usize::from(u16::MAX) {
-        errors.push(Error::new(keyword.span, format!("`{}` has more than 65535 children", keyword.text)));
+        errors.push(Error::new(
+            keyword.span,
+            format!("`{}` has more than 65535 children", keyword.text),
+        ));
         return None;
     }
     Some(NodeKind::Control(c, children))
@@ -275,7 +352,11 @@ fn decorator_node(d: Decorator, raw: RawNode, errors: &mut Vec<Error>) -> Option
         let at = children.get(1).map_or(span, |c| c.span);
         errors.push(Error::new(
             at,
-            format!("`{}` is a decorator and takes exactly one child, found {}", keyword.text, children.len()),
+            format!(
+                "`{}` is a decorator and takes exactly one child, found {}",
+                keyword.text,
+                children.len()
+            ),
         ));
         return None;
     }
@@ -287,14 +368,23 @@ fn check_unique_names(trees: &[Tree], errors: &mut Vec<Error>) {
     let mut seen: HashMap<&str, Span> = HashMap::new();
     for t in trees {
         if seen.insert(t.name.text.as_str(), t.name.span).is_some() {
-            errors.push(Error::new(t.name.span, format!("a tree named `{}` is already defined in this block", t.name.text)));
+            errors.push(Error::new(
+                t.name.span,
+                format!(
+                    "a tree named `{}` is already defined in this block",
+                    t.name.text
+                ),
+            ));
         }
     }
 }
 
 /// A tree that contains itself through subtrees would have infinite size.
 fn check_subtree_cycles(trees: &[Tree], errors: &mut Vec<Error>) {
-    let index: HashMap<&str, usize> = trees.iter().enumerate().map(|(i, t)| (t.name.text.as_str(), i)).collect();
+    let mut index: HashMap<&str, usize> = HashMap::new();
+    for (i, t) in trees.iter().enumerate() {
+        index.entry(t.name.text.as_str()).or_insert(i);
+    }
     let edges: Vec<Vec<(usize, Span)>> = trees
         .iter()
         .map(|t| {
@@ -345,10 +435,10 @@ fn check_subtree_cycles(trees: &[Tree], errors: &mut Vec<Error>) {
 fn collect_subtrees(node: &Node, index: &HashMap<&str, usize>, out: &mut Vec<(usize, Span)>) {
     let mut stack = vec![node];
     while let Some(n) = stack.pop() {
-        if let NodeKind::Subtree { tree, .. } = &n.kind {
-            if let Some(&i) = index.get(tree.text.as_str()) {
-                out.push((i, tree.span));
-            }
+        if let NodeKind::Subtree { tree, .. } = &n.kind
+            && let Some(&i) = index.get(tree.text.as_str())
+        {
+            out.push((i, tree.span));
         }
         stack.extend(n.children().iter().rev());
     }

@@ -62,7 +62,9 @@ fn seq_1_children_succeed_in_one_tick() {
 #[test]
 fn seq_1_resumes_at_the_running_child() {
     let (mut t, mut s) = (Seq3::new(), Script::new());
-    s.plan("a", &[S, S]).plan("b", &[R, R, S, S]).plan("c", &[S, F]);
+    s.plan("a", &[S, S])
+        .plan("b", &[R, R, S, S])
+        .plan("c", &[S, F]);
     assert_eq!(t.tick(&mut s), R);
     calls!(s, ["a", "b"]);
     assert_eq!(t.tick(&mut s), R);
@@ -116,7 +118,9 @@ fn seq_2_halt_restarts_from_the_first_child() {
 #[test]
 fn seqm_1_failure_keeps_the_place() {
     let (mut t, mut s) = (SeqMem3::new(), Script::new());
-    s.plan("a", &[S, S]).plan("b", &[F, R, S, S]).plan("c", &[S, S]);
+    s.plan("a", &[S, S])
+        .plan("b", &[F, R, S, S])
+        .plan("c", &[S, S]);
     assert_eq!(t.tick(&mut s), F);
     calls!(s, ["a", "b"]);
     assert_eq!(t.tick(&mut s), R);
@@ -148,7 +152,9 @@ fn seqm_2_halt_keeps_the_place() {
 #[test]
 fn rseq_1_rechecks_earlier_children_every_tick() {
     let (mut t, mut s) = (RSeq3::new(), Script::new());
-    s.plan("a", &[S, S, S]).plan("b", &[R, R, S]).plan("c", &[S]);
+    s.plan("a", &[S, S, S])
+        .plan("b", &[R, R, S])
+        .plan("c", &[S]);
     assert_eq!(t.tick(&mut s), R);
     calls!(s, ["a", "b"]);
     assert_eq!(t.tick(&mut s), R);
@@ -161,7 +167,9 @@ fn rseq_1_rechecks_earlier_children_every_tick() {
 #[test]
 fn rseq_1_failure_halts_the_running_child() {
     let (mut t, mut s) = (RSeq3::new(), Script::new());
-    s.plan("a", &[S, S, F, S]).plan("b", &[S, S, R]).plan("c", &[R, R]);
+    s.plan("a", &[S, S, F, S])
+        .plan("b", &[S, S, R])
+        .plan("c", &[R, R]);
     assert_eq!(t.tick(&mut s), R);
     calls!(s, ["a", "b", "c"]);
     assert_eq!(t.tick(&mut s), R);
@@ -236,7 +244,10 @@ fn fb_1_selector_is_fallback() {
     calls!(s, ["x?"]);
     assert_eq!(t.tick(&mut s), F);
     calls!(s, ["x?", "a"]);
-    assert_eq!(<Selector2 as bt::Tree>::NODES[0].kind, bt::NodeKind::Fallback);
+    assert_eq!(
+        <Selector2 as bt::Tree>::NODES[0].kind,
+        bt::NodeKind::Fallback
+    );
 }
 
 // FB-1: all skipped returns K; skipped children are passed over.
@@ -267,7 +278,9 @@ fn fb_2_halt_restarts() {
 #[test]
 fn rfb_1_success_preempts_the_running_child() {
     let (mut t, mut s) = (RFb3::new(), Script::new());
-    s.plan("a", &[F, F, S, F]).plan("b", &[F, F, R]).plan("c", &[R, R]);
+    s.plan("a", &[F, F, S, F])
+        .plan("b", &[F, F, R])
+        .plan("c", &[R, R]);
     assert_eq!(t.tick(&mut s), R);
     calls!(s, ["a", "b", "c"]);
     assert_eq!(t.tick(&mut s), R);

@@ -22,7 +22,15 @@ bt! {
 fn inv_1_inverts_completed_results() {
     let (mut t, mut s) = (Inv::new(), Script::new());
     s.plan("a", &[S, F, R, K]);
-    assert_eq!([t.tick(&mut s), t.tick(&mut s), t.tick(&mut s), t.tick(&mut s)], [F, S, R, K]);
+    assert_eq!(
+        [
+            t.tick(&mut s),
+            t.tick(&mut s),
+            t.tick(&mut s),
+            t.tick(&mut s)
+        ],
+        [F, S, R, K]
+    );
     calls!(s, ["a", "a", "a", "a"]);
 }
 
@@ -42,9 +50,25 @@ fn inv_1_inverted_condition_gates_a_sequence() {
 fn force_1_forces_completed_results() {
     let (mut t, mut s) = (ForceS::new(), Script::new());
     s.plan("a", &[S, F, R, K]);
-    assert_eq!([t.tick(&mut s), t.tick(&mut s), t.tick(&mut s), t.tick(&mut s)], [S, S, R, K]);
+    assert_eq!(
+        [
+            t.tick(&mut s),
+            t.tick(&mut s),
+            t.tick(&mut s),
+            t.tick(&mut s)
+        ],
+        [S, S, R, K]
+    );
     let (mut t, mut s) = (ForceF::new(), Script::new());
     s.plan("a", &[S, F, R, K]);
-    assert_eq!([t.tick(&mut s), t.tick(&mut s), t.tick(&mut s), t.tick(&mut s)], [F, F, R, K]);
+    assert_eq!(
+        [
+            t.tick(&mut s),
+            t.tick(&mut s),
+            t.tick(&mut s),
+            t.tick(&mut s)
+        ],
+        [F, F, R, K]
+    );
     calls!(s, ["a", "a", "a", "a"]);
 }

@@ -42,7 +42,10 @@ bt! {
 #[test]
 fn halt_1_reactive_preemption_of_a_deep_action() {
     let (mut t, mut s) = (Deep::new(), Script::new());
-    s.plan("danger", &[F, F, S, F]).plan("a", &[S, S]).plan("b", &[S, S]).plan("c", &[R, R, R]);
+    s.plan("danger", &[F, F, S, F])
+        .plan("a", &[S, S])
+        .plan("b", &[S, S])
+        .plan("c", &[R, R, R]);
     assert_eq!(t.tick(&mut s), R);
     calls!(s, ["danger?", "a", "b", "c"]);
     assert_eq!(t.tick(&mut s), R);
@@ -77,7 +80,10 @@ fn halt_1_preempted_memory_sequence_keeps_its_place() {
 #[test]
 fn halt_2_nothing_left_running() {
     let (mut t, mut s) = (Deep::new(), Script::new());
-    s.plan("danger", &[F]).plan("a", &[S]).plan("b", &[S]).plan("c", &[R]);
+    s.plan("danger", &[F])
+        .plan("a", &[S])
+        .plan("b", &[S])
+        .plan("c", &[R]);
     assert_eq!(t.tick(&mut s), R);
     s.take();
     t.halt(&mut s);

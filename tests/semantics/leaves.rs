@@ -2,7 +2,7 @@
 
 use crate::calls;
 use crate::script::*;
-use bt::{Status, bt};
+use bt::bt;
 
 pub struct Counter {
     pub ticks: u32,
@@ -42,13 +42,15 @@ fn leaf_1_condition_is_success_or_failure() {
     calls!(s, ["x?", "x?"]);
     // A tree of conditions can never run, so it stores nothing at all.
     assert_eq!(core::mem::size_of::<Cond>(), 0);
-    assert!(!<Cond as bt::Tree>::__CAN_RUN);
 }
 
 // LEAF-2: an action returning `()` succeeds, `bool` is S/F, evaluated every tick.
 #[test]
 fn leaf_2_unit_and_bool_actions() {
-    let mut c = Counter { ticks: 0, ok: false };
+    let mut c = Counter {
+        ticks: 0,
+        ok: false,
+    };
     let mut unit = Unit::new();
     assert_eq!(unit.tick(&mut c), S);
     assert_eq!(unit.tick(&mut c), S);
@@ -59,7 +61,10 @@ fn leaf_2_unit_and_bool_actions() {
     assert_eq!(flag.tick(&mut c), S);
     assert_eq!(c.ticks, 4);
     // Neither can run: no state is stored for them.
-    assert_eq!(core::mem::size_of::<Unit>() + core::mem::size_of::<Flag>(), 0);
+    assert_eq!(
+        core::mem::size_of::<Unit>() + core::mem::size_of::<Flag>(),
+        0
+    );
 }
 
 // LEAF-2: a Status-returning action may return R; the next tick evaluates it again.
@@ -71,7 +76,6 @@ fn leaf_2_running_action_is_evaluated_again() {
     assert_eq!(t.tick(&mut s), R);
     assert_eq!(t.tick(&mut s), S);
     calls!(s, ["a", "a", "a"]);
-    let _: Status = S;
 }
 
 // HOOK-1: `on_halted` runs when the node is halted while running, and not

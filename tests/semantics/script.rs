@@ -26,7 +26,9 @@ pub struct Arm {
 impl Arm {
     pub fn run(&mut self, leaf: &'static str) -> Status {
         self.log.push(leaf.to_owned());
-        self.plan.pop_front().unwrap_or_else(|| panic!("arm leaf `{leaf}` ticked with no status planned"))
+        self.plan
+            .pop_front()
+            .unwrap_or_else(|| panic!("arm leaf `{leaf}` ticked with no status planned"))
     }
 }
 
@@ -37,7 +39,10 @@ impl Script {
 
     /// Plans the statuses `leaf` returns on its next ticks, in order.
     pub fn plan(&mut self, leaf: &'static str, statuses: &[Status]) -> &mut Self {
-        self.plans.entry(leaf).or_default().extend(statuses.iter().copied());
+        self.plans
+            .entry(leaf)
+            .or_default()
+            .extend(statuses.iter().copied());
         self
     }
 

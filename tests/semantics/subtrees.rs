@@ -31,7 +31,9 @@ bt! {
 #[test]
 fn sub_1_ticks_the_other_tree() {
     let (mut t, mut s) = (Parent::new(), Script::new());
-    s.plan("ok", &[S, S, S]).plan("c1", &[S, S]).plan("c2", &[R, S, S]);
+    s.plan("ok", &[S, S, S])
+        .plan("c1", &[S, S])
+        .plan("c2", &[R, S, S]);
     s.arm.plan.extend([R, S]);
     assert_eq!(t.tick(&mut s), R);
     calls!(s, ["ok?", "c1", "c2"]);
@@ -49,7 +51,9 @@ fn sub_1_ticks_the_other_tree() {
 #[test]
 fn sub_1_halt_reaches_into_the_subtree() {
     let (mut t, mut s) = (Parent::new(), Script::new());
-    s.plan("ok", &[S, F, S]).plan("c1", &[S, S]).plan("c2", &[R, S]);
+    s.plan("ok", &[S, F, S])
+        .plan("c1", &[S, S])
+        .plan("c2", &[R, S]);
     s.arm.plan.extend([S]);
     assert_eq!(t.tick(&mut s), R);
     calls!(s, ["ok?", "c1", "c2"]);
@@ -97,7 +101,11 @@ fn sub_1_nodes_and_events_share_one_numbering() {
     s.plan("ok", &[S, F]).plan("c1", &[S]).plan("c2", &[R]);
     let mut ev = Events::default();
     assert_eq!(t.tick_with(&mut s, &mut ev), R);
-    let entered: Vec<usize> = ev.0.iter().filter(|e| e.0 == "enter").map(|e| e.1).collect();
+    let entered: Vec<usize> =
+        ev.0.iter()
+            .filter(|e| e.0 == "enter")
+            .map(|e| e.1)
+            .collect();
     assert_eq!(entered, [0, 1, 2, own, own + 1, own + 2]);
     ev.0.clear();
     assert_eq!(t.tick_with(&mut s, &mut ev), F);

@@ -20,7 +20,10 @@ impl Emitter<'_> {
             .map(|node| {
                 let name = format_ident!("__bt_halt_{}", node.id);
                 let body = self.halt_body(node);
-                let hook = node.on_halted.as_ref().map(|e| quote_spanned!(crate::lower::first_span(e)=> #e;));
+                let hook = node
+                    .on_halted
+                    .as_ref()
+                    .map(|e| quote_spanned!(crate::lower::first_span(e)=> #e;));
                 let n = Literal::usize_unsuffixed(node.id);
                 quote! {
                     #[inline]
@@ -86,7 +89,9 @@ impl Emitter<'_> {
             .children
             .iter()
             .enumerate()
-            .filter(|(i, c)| self.tree.nodes[**c].runs == Runs::Typed && after.is_none_or(|a| *i > a))
+            .filter(|(i, c)| {
+                self.tree.nodes[**c].runs == Runs::Typed && after.is_none_or(|a| *i > a)
+            })
             .map(|(i, &c)| {
                 let idx = self.index(node, i + offset);
                 let halt = self.halt_child(c);

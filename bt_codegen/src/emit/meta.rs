@@ -59,11 +59,15 @@ impl Emitter<'_> {
         let infos = self.own_infos();
         let own = Literal::usize_unsuffixed(infos.len());
         let lens = self.tree.subtrees().map(|s| {
-            let Kind::Subtree { tree, .. } = &s.kind else { unreachable!() };
+            let Kind::Subtree { tree, .. } = &s.kind else {
+                unreachable!()
+            };
             quote!(<#tree as ::bt::Tree>::NODES.len())
         });
         let splices = self.tree.subtrees().map(|s| {
-            let Kind::Subtree { tree, .. } = &s.kind else { unreachable!() };
+            let Kind::Subtree { tree, .. } = &s.kind else {
+                unreachable!()
+            };
             let at = Literal::usize_unsuffixed(s.id);
             quote!(.splice(<#tree as ::bt::Tree>::NODES, #at))
         });
@@ -81,7 +85,9 @@ impl Emitter<'_> {
         let mut before: Vec<TokenStream> = Vec::new();
         let mut out = TokenStream::new();
         for s in self.tree.subtrees() {
-            let Kind::Subtree { tree, .. } = &s.kind else { continue };
+            let Kind::Subtree { tree, .. } = &s.kind else {
+                continue;
+            };
             let base = format_ident!("__BT_BASE_{}", s.id);
             out.extend(quote!(const #base: usize = #own #(+ #before)*;));
             before.push(quote!(<#tree as ::bt::Tree>::NODES.len()));

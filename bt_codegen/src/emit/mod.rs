@@ -51,7 +51,11 @@ impl Emitter<'_> {
 
     /// The integer type of node `id`'s cursor.
     fn int(&self, id: usize) -> TokenStream {
-        if self.tree.nodes[id].children.len() < usize::from(u8::MAX) { quote!(u8) } else { quote!(u16) }
+        if self.tree.nodes[id].children.len() < usize::from(u8::MAX) {
+            quote!(u8)
+        } else {
+            quote!(u16)
+        }
     }
 
     /// Reads node `id`'s slot (zero when the slot is compiled out).
@@ -85,7 +89,10 @@ impl Emitter<'_> {
 
     fn docs(&self) -> TokenStream {
         if self.tree.docs.is_empty() {
-            let text = format!(" The behavior tree `{}`, compiled by `bt!`.", self.tree.name);
+            let text = format!(
+                " The behavior tree `{}`, compiled by `bt!`.",
+                self.tree.name
+            );
             return quote!(#[doc = #text]);
         }
         let docs = &self.tree.docs;
@@ -109,7 +116,9 @@ impl Emitter<'_> {
             let slot = quote!(::bt::__private::Slot<#int, { #name::#gate }>);
             let field = self.field(node.id);
             match &node.kind {
-                Kind::Control(bt_grammar::Control::SequenceWithMemory) => out.push((field, int, quote!(0))),
+                Kind::Control(bt_grammar::Control::SequenceWithMemory) => {
+                    out.push((field, int, quote!(0)))
+                }
                 Kind::Control(_) if node.runs == Runs::Typed => {
                     out.push((field, slot, quote!(::bt::__private::idle::<#int, _>())));
                 }
@@ -132,8 +141,16 @@ impl Emitter<'_> {
 
     /// The inherent API, so calling it needs no trait in scope.
     fn api(&self) -> TokenStream {
-        let Tree { name, binding: ctx, context: ty, .. } = self.tree;
-        let inits = self.fields().into_iter().map(|(f, _, init)| quote!(#f: #init,));
+        let Tree {
+            name,
+            binding: ctx,
+            context: ty,
+            ..
+        } = self.tree;
+        let inits = self
+            .fields()
+            .into_iter()
+            .map(|(f, _, init)| quote!(#f: #init,));
         let constness = self.const_new().then(|| quote!(const));
         quote! {
             #[allow(dead_code)]
@@ -190,7 +207,12 @@ impl Emitter<'_> {
     }
 
     fn tree_impl(&self) -> TokenStream {
-        let Tree { name, binding: ctx, context: ty, .. } = self.tree;
+        let Tree {
+            name,
+            binding: ctx,
+            context: ty,
+            ..
+        } = self.tree;
         let root = self.tick(0);
         let nodes = self.nodes_const();
         let (record, halt) = if self.root_runs() {
@@ -207,7 +229,11 @@ impl Emitter<'_> {
             (TokenStream::new(), TokenStream::new())
         };
         let unused = (!self.root_runs()).then(|| quote!(let _ = (#ctx, __bt_obs);));
-        let can_run = if self.root_runs() { quote!(#name::__BT_RUNS_0) } else { quote!(false) };
+        let can_run = if self.root_runs() {
+            quote!(#name::__BT_RUNS_0)
+        } else {
+            quote!(false)
+        };
         quote! {
             impl ::bt::Tree for #name {
                 type Context = #ty;
@@ -225,7 +251,7 @@ impl Emitter<'_> {
                 }
 
                 #[inline]
-                #[allow(unused_mut, unused_assignments, unreachable_code, clippy::all)]
+                #[allow(unused_mut, unused_variables, unused_assignments, unreachable_code, clippy::all)]
                 fn __pass<O: ::bt::Observer>(&mut self, #ctx: &mut #ty, __bt_obs: &mut O) -> ::bt::Status {
                     let __bt_s = #root;
                     #record
@@ -238,7 +264,12 @@ impl Emitter<'_> {
     /// Actions as functions (so their return type gives `CAN_RUN` at compile
     /// time), the run gates, subtree bases and the halt methods.
     fn hidden(&self) -> TokenStream {
-        let Tree { name, binding: ctx, context: ty, .. } = self.tree;
+        let Tree {
+            name,
+            binding: ctx,
+            context: ty,
+            ..
+        } = self.tree;
         let mut items = Vec::new();
         for node in &self.tree.nodes {
             let gate = format_ident!("__BT_RUNS_{}", node.id);

@@ -163,8 +163,13 @@ impl Emitter<'_> {
             let (set_running, set_idle) = (set(quote!(#mark)), set(quote!(0)));
             // Forget a running child that just finished, for the halts of later
             // children; pointless when no later child could read it.
-            let read_later = node.children.iter().skip(i + 2).any(|&k| self.tree.nodes[k].runs == Runs::Typed);
-            let finished = (typed && read_later).then(|| quote!(if __bt_running == #mark { __bt_running = 0; }));
+            let read_later = node
+                .children
+                .iter()
+                .skip(i + 2)
+                .any(|&k| self.tree.nodes[k].runs == Runs::Typed);
+            let finished = (typed && read_later)
+                .then(|| quote!(if __bt_running == #mark { __bt_running = 0; }));
             quote! {
                 let __bt_c = #child;
                 match __bt_c {
@@ -190,7 +195,10 @@ impl Emitter<'_> {
         });
         let (read, done) = if typed {
             let get = self.get(node.id);
-            (quote!(let mut __bt_running = #get;), self.set(node.id, quote!(0)))
+            (
+                quote!(let mut __bt_running = #get;),
+                self.set(node.id, quote!(0)),
+            )
         } else {
             (TokenStream::new(), TokenStream::new())
         };
@@ -217,7 +225,11 @@ impl Emitter<'_> {
                 }
             },
             Decorator::ForceSuccess | Decorator::ForceFailure => {
-                let forced = status(if d == Decorator::ForceSuccess { Status::Success } else { Status::Failure });
+                let forced = status(if d == Decorator::ForceSuccess {
+                    Status::Success
+                } else {
+                    Status::Failure
+                });
                 quote! {
                     match #child {
                         ::bt::Status::Success | ::bt::Status::Failure => #forced,
