@@ -31,4 +31,9 @@
 #![no_std]
 
 pub use bt_macros::bt;
+
+/// The README's examples, compiled and run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;
 pub use bt_runtime::*;

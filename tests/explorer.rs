@@ -278,3 +278,11 @@ fn decisions_follow_the_seed() {
         );
     }
 }
+
+/// Every action of the explorer trees returns `()`, so no node can be
+/// running: the compiled trees store no cursor and no flag at all.
+#[test]
+fn explorer_trees_have_no_state() {
+    assert_eq!(core::mem::size_of::<Explorer>(), 0);
+    assert_eq!(core::mem::size_of::<ExplorerWithResources>(), 0);
+}

@@ -32,10 +32,15 @@ impl SourceMap {
     }
 
     /// The original tokens whose text lies within `range`, with their spans.
+    ///
+    /// Entries at each level are sorted by position, so the lookups are
+    /// binary searches: large trees stay linear overall.
     pub fn tokens(&self, range: Range) -> TokenStream {
         let mut level = &self.entries;
         loop {
-            let enclosing = level.iter().find(|e| {
+            // The last entry starting before `range` is the only one that can enclose it.
+            let i = level.partition_point(|e| e.range.start < range.start);
+            let enclosing = i.checked_sub(1).map(|j| &level[j]).filter(|e| {
                 matches!(e.token, TokenTree::Group(_))
                     && e.range.start < range.start
                     && range.end < e.range.end
@@ -45,9 +50,10 @@ impl SourceMap {
                 None => break,
             }
         }
-        level
+        let first = level.partition_point(|e| e.range.start < range.start);
+        level[first..]
             .iter()
-            .filter(|e| range.start <= e.range.start && e.range.end <= range.end)
+            .take_while(|e| e.range.end <= range.end)
             .map(|e| e.token.clone())
             .collect()
     }
@@ -58,7 +64,8 @@ impl SourceMap {
         let mut level = &self.entries;
         let mut best = None;
         loop {
-            let Some(entry) = level.iter().find(|e| e.range.end > offset) else {
+            let i = level.partition_point(|e| e.range.end <= offset);
+            let Some(entry) = level.get(i) else {
                 return best
                     .or_else(|| self.last_span())
                     .unwrap_or_else(Span::call_site);
