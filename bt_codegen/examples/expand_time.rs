@@ -12,7 +12,7 @@ fn generate(nodes: usize) -> String {
     fn node(budget: &mut usize, depth: usize, out: &mut String) {
         *budget = budget.saturating_sub(1);
         if *budget == 0 || depth > 5 {
-            out.push_str(if *budget % 2 == 0 {
+            out.push_str(if budget.is_multiple_of(2) {
                 "condition(c.ok) "
             } else {
                 "action(c.go()) "
