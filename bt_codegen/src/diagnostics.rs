@@ -50,11 +50,12 @@ pub fn stub(map: &SourceMap, tree: &bt_grammar::Tree) -> TokenStream {
             type Context = #ty;
             const NODES: &'static [::bt::NodeInfo] = &[];
             const __CAN_RUN: bool = false;
+            const __YIELDS: bool = false;
             fn tick_with<O: ::bt::Observer>(&mut self, #ctx: &mut #ty, observer: &mut O) -> ::bt::Status {
                 ::bt::Status::Failure
             }
             fn halt_with<O: ::bt::Observer>(&mut self, #ctx: &mut #ty, observer: &mut O) {}
-            fn __pass<O: ::bt::Observer>(&mut self, #ctx: &mut #ty, observer: &mut O) -> ::bt::Status {
+            fn __pass<O: ::bt::Observer>(&mut self, #ctx: &mut #ty, observer: &mut O, wake: &mut bool) -> ::bt::Status {
                 ::bt::Status::Failure
             }
         }

@@ -26,16 +26,60 @@ pub struct Node {
     pub children: Vec<usize>,
     pub label: String,
     pub line: u32,
-    pub on_halted: Option<TokenStream>,
+    /// The node's keyword, where errors about the node as a whole point.
+    pub keyword: Span,
+    pub hooks: Hooks,
     pub runs: Runs,
+}
+
+/// The expressions of a node's attributes (SEMANTICS section 7).
+#[derive(Default)]
+pub struct Hooks {
+    pub failure_if: Option<TokenStream>,
+    pub success_if: Option<TokenStream>,
+    pub skip_if: Option<TokenStream>,
+    pub while_: Option<TokenStream>,
+    pub on_success: Option<TokenStream>,
+    pub on_failure: Option<TokenStream>,
+    pub post: Option<TokenStream>,
+    pub on_halted: Option<TokenStream>,
+}
+
+impl Hooks {
+    /// Whether any guard decides if the node is ticked.
+    pub fn has_guards(&self) -> bool {
+        self.failure_if.is_some()
+            || self.success_if.is_some()
+            || self.skip_if.is_some()
+            || self.while_.is_some()
+    }
+
+    /// Whether any hook runs after the node completes.
+    pub fn has_completion_hooks(&self) -> bool {
+        self.on_success.is_some() || self.on_failure.is_some() || self.post.is_some()
+    }
 }
 
 /// What a node does, with the user's tokens.
 pub enum Kind {
     Control(ast::Control),
     Decorator(ast::Decorator),
+    /// The children are the arms' nodes, in order.
+    Switch {
+        expr: TokenStream,
+        patterns: Vec<TokenStream>,
+    },
     Condition(TokenStream),
-    Action(TokenStream),
+    /// `inline` for actions inside `switch` arms, which may use the arm's bindings.
+    Action {
+        expr: TokenStream,
+        inline: bool,
+    },
+    Task {
+        expr: TokenStream,
+        ty: TokenStream,
+    },
+    Builtin(ast::Builtin),
     Subtree {
         tree: TokenStream,
         place: Option<TokenStream>,
@@ -43,20 +87,48 @@ pub enum Kind {
 }
 
 /// Whether a node can return `Running`.
-#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+#[derive(Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Debug)]
 pub enum Runs {
     /// Never: it needs no state, and its parent needs no cursor for it.
     Never,
     /// Decided by the types of its actions: a constant `__BT_RUNS_{id}` says.
     Typed,
+    /// Always possible.
+    Always,
 }
 
 impl Tree {
-    /// The indices of the `subtree` nodes, in pre-order.
+    /// The `subtree` nodes, in pre-order.
     pub fn subtrees(&self) -> impl Iterator<Item = &Node> {
         self.nodes
             .iter()
             .filter(|n| matches!(n.kind, Kind::Subtree { .. }))
+    }
+
+    /// The `task` nodes, in pre-order.
+    pub fn tasks(&self) -> impl Iterator<Item = &Node> {
+        self.nodes
+            .iter()
+            .filter(|n| matches!(n.kind, Kind::Task { .. }))
+    }
+
+    /// Whether the tree's own nodes can yield (TICK-2).
+    pub fn own_yields(&self) -> bool {
+        self.nodes.iter().any(yields)
+    }
+}
+
+/// SEQM-3, REP-2, RETRY-2: the nodes that return `Running` after a child
+/// completed synchronously, to let the caller interrupt them.
+pub fn yields(node: &Node) -> bool {
+    use ast::{Count, Decorator};
+    match &node.kind {
+        Kind::Control(ast::Control::SequenceWithMemory) => node.children.len() > 1,
+        Kind::Decorator(Decorator::Repeat(c) | Decorator::Retry(c)) => match c {
+            Count::Times(n) => *n > 1,
+            Count::Forever => true,
+        },
+        _ => false,
     }
 }
 
@@ -104,47 +176,91 @@ impl Lowering<'_> {
     /// Lowers `root` and its descendants; an explicit stack keeps deep trees
     /// from overflowing the macro's own stack.
     fn node(&mut self, root: &ast::Node, parent: Option<usize>) {
-        let mut stack = vec![(root, parent)];
-        while let Some((node, parent)) = stack.pop() {
+        let mut stack = vec![(root, parent, false)];
+        while let Some((node, parent, in_switch)) = stack.pop() {
             let id = self.nodes.len();
-            let lowered = self.lower_one(node, id, parent);
+            let lowered = self.lower_one(node, id, parent, in_switch);
             self.nodes.push(lowered);
             if let Some(p) = parent {
                 self.nodes[p].children.push(id);
             }
-            stack.extend(node.children().iter().rev().map(|c| (c, Some(id))));
+            let arms = matches!(node.kind, ast::NodeKind::Switch { .. });
+            stack.extend(
+                node.child_nodes()
+                    .into_iter()
+                    .rev()
+                    .map(|c| (c, Some(id), in_switch || arms)),
+            );
         }
         self.decide_runs();
     }
 
-    fn lower_one(&mut self, node: &ast::Node, id: usize, parent: Option<usize>) -> Node {
+    fn lower_one(
+        &mut self,
+        node: &ast::Node,
+        id: usize,
+        parent: Option<usize>,
+        in_switch: bool,
+    ) -> Node {
         let kind = match &node.kind {
             ast::NodeKind::Control(c, _) => Kind::Control(*c),
             ast::NodeKind::Decorator(d, _) => Kind::Decorator(*d),
+            ast::NodeKind::Switch { expr, arms } => Kind::Switch {
+                expr: self.expr(*expr),
+                patterns: arms.iter().map(|a| self.pattern(a.pattern)).collect(),
+            },
             ast::NodeKind::Condition(f) => Kind::Condition(self.expr(*f)),
-            ast::NodeKind::Action(f) => Kind::Action(self.expr(*f)),
+            ast::NodeKind::Action(f) => Kind::Action {
+                expr: self.expr(*f),
+                inline: in_switch,
+            },
+            ast::NodeKind::Task(f) => {
+                let expr = self.expr(*f);
+                let ty = self.task_type(*f);
+                Kind::Task { expr, ty }
+            }
+            ast::NodeKind::Builtin(b) => Kind::Builtin(*b),
             ast::NodeKind::Subtree { tree, place } => Kind::Subtree {
                 tree: self.path(tree.span),
                 place: place.map(|p| self.expr(p)),
             },
         };
-        let on_halted = node
-            .hooks
-            .iter()
-            .find(|h| h.kind == ast::HookKind::OnHalted)
-            .map(|h| self.expr(h.expr));
+        let mut hooks = Hooks::default();
+        for h in &node.hooks {
+            let e = Some(self.expr(h.expr));
+            match h.kind {
+                ast::HookKind::FailureIf => hooks.failure_if = e,
+                ast::HookKind::SuccessIf => hooks.success_if = e,
+                ast::HookKind::SkipIf => hooks.skip_if = e,
+                ast::HookKind::While => hooks.while_ = e,
+                ast::HookKind::OnSuccess => hooks.on_success = e,
+                ast::HookKind::OnFailure => hooks.on_failure = e,
+                ast::HookKind::Post => hooks.post = e,
+                ast::HookKind::OnHalted => hooks.on_halted = e,
+            }
+        }
+        let text = self.map.text();
         let label = match (&node.label, &kind) {
             (Some(l), _) => l.text.clone(),
-            (None, Kind::Condition(t) | Kind::Action(t)) => tidy(t),
+            (
+                None,
+                Kind::Condition(t) | Kind::Action { expr: t, .. } | Kind::Task { expr: t, .. },
+            ) => tidy(t),
             (None, Kind::Subtree { tree, .. }) => tidy(tree),
-            (None, _) => self.map.text()[node.keyword.start..node.keyword.end].to_owned(),
+            (None, Kind::Switch { expr, .. }) => format!("switch({})", tidy(expr)),
+            (None, _) => {
+                // The keyword with its parameters, as written: `repeat(3)`, `timeout(2s)`.
+                let kw = node.keyword.start;
+                let end = node
+                    .children()
+                    .first()
+                    .map_or(node.span.end, |c| c.span.start);
+                let head = text[kw..end].trim_end().trim_end_matches('{').trim_end();
+                tidy(&self.map.tokens(bt_grammar::Span::new(kw, kw + head.len())))
+            }
         };
-        let line = self.map.span_at(node.keyword.start).start().line as u32;
-        let runs = match kind {
-            Kind::Condition(_) => Runs::Never,
-            Kind::Action(_) | Kind::Subtree { .. } => Runs::Typed,
-            Kind::Control(_) | Kind::Decorator(_) => Runs::Never, // decided from the children below
-        };
+        let keyword = self.map.span_at(node.keyword.start);
+        let line = keyword.start().line as u32;
         Node {
             id,
             parent,
@@ -152,24 +268,39 @@ impl Lowering<'_> {
             children: Vec::new(),
             label,
             line,
-            on_halted,
-            runs,
+            keyword,
+            hooks,
+            runs: Runs::Never,
         }
     }
 
-    /// A control node can run if any child can: children come after parents in
-    /// pre-order, so one backward sweep settles every node.
+    /// Whether each node can return `Running`; children come after parents
+    /// in pre-order, so one backward sweep settles every node.
     fn decide_runs(&mut self) {
+        use ast::{Builtin, Decorator};
         for i in (0..self.nodes.len()).rev() {
-            let composite = matches!(self.nodes[i].kind, Kind::Control(_) | Kind::Decorator(_));
-            if composite
-                && self.nodes[i]
-                    .children
-                    .iter()
-                    .any(|&c| self.nodes[c].runs == Runs::Typed)
-            {
-                self.nodes[i].runs = Runs::Typed;
-            }
+            let child_runs = self.nodes[i]
+                .children
+                .iter()
+                .map(|&c| self.nodes[c].runs)
+                .max()
+                .unwrap_or(Runs::Never);
+            let node = &self.nodes[i];
+            let runs = match &node.kind {
+                Kind::Condition(_) => Runs::Never,
+                Kind::Builtin(
+                    Builtin::AlwaysSuccess | Builtin::AlwaysFailure | Builtin::Sleep(0),
+                ) => Runs::Never,
+                Kind::Builtin(Builtin::Sleep(_)) | Kind::Task { .. } => Runs::Always,
+                Kind::Action { inline: true, .. } => Runs::Always,
+                Kind::Action { inline: false, .. } | Kind::Subtree { .. } => Runs::Typed,
+                Kind::Decorator(Decorator::KeepRunningUntilFailure | Decorator::Delay(_)) => {
+                    Runs::Always
+                }
+                _ if yields(node) => Runs::Always,
+                Kind::Control(_) | Kind::Decorator(_) | Kind::Switch { .. } => child_runs,
+            };
+            self.nodes[i].runs = runs;
         }
     }
 
@@ -181,6 +312,60 @@ impl Lowering<'_> {
             self.error(e);
         }
         TokenTree::Group(Group::new(Delimiter::None, tokens)).into_token_stream()
+    }
+
+    /// A `match` arm's pattern, with its `if` guard, checked by syn.
+    fn pattern(&mut self, range: ast::Span) -> TokenStream {
+        let tokens = self.map.tokens(range);
+        let parsed = syn::parse::Parser::parse2(
+            |input: syn::parse::ParseStream| {
+                syn::Pat::parse_multi_with_leading_vert(input)?;
+                if input.peek(syn::Token![if]) {
+                    input.parse::<syn::Token![if]>()?;
+                    input.parse::<syn::Expr>()?;
+                }
+                Ok(())
+            },
+            tokens.clone(),
+        );
+        if let Err(e) = parsed {
+            self.error(e);
+        }
+        tokens
+    }
+
+    /// The type a `task(EXPR)` stores, read off the expression: `Type`,
+    /// `Type { .. }` or `Type::constructor(..)`. The struct field needs a
+    /// type the macro can write, and rustc checks that EXPR has it.
+    fn task_type(&mut self, f: ast::Fragment) -> TokenStream {
+        let tokens = self.map.tokens(f.inner);
+        let Ok(expr) = syn::parse2::<syn::Expr>(tokens.clone()) else {
+            return quote::quote!(());
+        };
+        let ty = match &expr {
+            syn::Expr::Path(p) => Some(p.path.clone()),
+            syn::Expr::Struct(s) => Some(s.path.clone()),
+            syn::Expr::Call(call) => match &*call.func {
+                syn::Expr::Path(p) if p.path.segments.len() > 1 => {
+                    let mut path = p.path.clone();
+                    path.segments.pop();
+                    path.segments.pop_punct();
+                    Some(path)
+                }
+                _ => None,
+            },
+            _ => None,
+        };
+        match ty {
+            Some(path) => path.into_token_stream(),
+            None => {
+                self.error(syn::Error::new_spanned(
+                    &tokens,
+                    "cannot tell this task's type: write `task(Type::new(..))`, `task(Type { .. })` or `task(Type)`",
+                ));
+                quote::quote!(())
+            }
+        }
     }
 
     fn path(&mut self, range: ast::Span) -> TokenStream {

@@ -1,8 +1,104 @@
 //! Support for generated code. Not a public API: it may change in any release.
 
-use crate::IntoStatus;
+use crate::{Clock, IntoStatus, Status, Task};
+use core::time::Duration;
 
 pub use core;
+
+/// The context's time, for a timed node.
+#[inline(always)]
+pub fn now<C: Clock + ?Sized>(ctx: &C) -> Duration {
+    ctx.now()
+}
+
+/// A task stored in the tree, with whether it is running.
+#[derive(Debug)]
+pub struct TaskSlot<T> {
+    task: T,
+    running: bool,
+}
+
+impl<T> TaskSlot<T> {
+    /// An idle task.
+    pub const fn new(task: T) -> Self {
+        TaskSlot {
+            task,
+            running: false,
+        }
+    }
+
+    /// Ticks the task as LEAF-3 says: `on_start` while idle, `on_running` while running.
+    #[inline(always)]
+    pub fn tick<C: ?Sized>(&mut self, ctx: &mut C) -> Status
+    where
+        T: Task<C>,
+    {
+        let status = if self.running {
+            self.task.on_running(ctx)
+        } else {
+            self.task.on_start(ctx)
+        };
+        self.running = matches!(status, Status::Running);
+        status
+    }
+
+    /// Halts the task if it is running.
+    #[inline(always)]
+    pub fn halt<C: ?Sized>(&mut self, ctx: &mut C)
+    where
+        T: Task<C>,
+    {
+        if self.running {
+            self.running = false;
+            self.task.on_halted(ctx);
+        }
+    }
+}
+
+/// Bit masks of a parallel node's children: done, succeeded, running.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Masks<T> {
+    /// Children that completed in this activation.
+    pub done: T,
+    /// Children that succeeded in this activation.
+    pub ok: T,
+    /// Children that returned `Running` on their last tick.
+    pub running: T,
+}
+
+impl<T: Zero> Zero for Masks<T> {
+    const ZERO: Self = Masks {
+        done: T::ZERO,
+        ok: T::ZERO,
+        running: T::ZERO,
+    };
+}
+
+impl Zero for u64 {
+    const ZERO: Self = 0;
+}
+impl Zero for u128 {
+    const ZERO: Self = 0;
+}
+impl Zero for Option<Duration> {
+    const ZERO: Self = None;
+}
+
+/// A `delay`'s state: when it started, and whether its child is running.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct DelayState {
+    /// When the delay's first tick happened.
+    pub start: Option<Duration>,
+    /// Whether the child returned `Running` on its last tick.
+    pub child_running: bool,
+}
+
+impl Zero for DelayState {
+    const ZERO: Self = DelayState {
+        start: None,
+        child_running: false,
+    };
+}
 
 /// Whether the action behind `f` can ever return `Running`, from its return type.
 #[inline(always)]

@@ -13,16 +13,20 @@
 #![no_std]
 
 mod action;
+mod clock;
 mod node;
 mod observer;
 mod status;
+mod task;
 mod tree;
 
 #[doc(hidden)]
 pub mod __private;
 
 pub use action::IntoStatus;
+pub use clock::{Clock, ManualClock};
 pub use node::{NodeId, NodeInfo, NodeKind};
 pub use observer::{NoObserver, Observer, Offset};
 pub use status::{IDLE_WIRE_CODE, Status};
+pub use task::{Task, Ticks, Wait};
 pub use tree::Tree;

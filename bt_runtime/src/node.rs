@@ -21,10 +21,40 @@ pub enum NodeKind {
     ForceSuccess,
     /// `force_failure { ... }`
     ForceFailure,
+    /// `parallel(success = S, failure = F) { ... }`
+    Parallel,
+    /// `parallel_all(max_failures = M) { ... }`
+    ParallelAll,
+    /// `if_then_else { condition then else }`
+    IfThenElse,
+    /// `while_do_else { condition do else }`
+    WhileDoElse,
+    /// `switch(EXPR) { PATTERN => NODE ... }`: its children are the arms.
+    Switch,
+    /// `repeat(N) { ... }`
+    Repeat,
+    /// `retry(N) { ... }`
+    Retry,
+    /// `keep_running_until_failure { ... }`
+    KeepRunningUntilFailure,
+    /// `run_once { ... }`
+    RunOnce,
+    /// `delay(D) { ... }`
+    Delay,
+    /// `timeout(D) { ... }`
+    Timeout,
     /// `condition(EXPR)`
     Condition,
     /// `action(EXPR)`
     Action,
+    /// `task(EXPR)`: a stateful action.
+    Task,
+    /// `always_success`
+    AlwaysSuccess,
+    /// `always_failure`
+    AlwaysFailure,
+    /// `sleep(D)`
+    Sleep,
     /// `subtree(NAME)`: the root of the other tree is its only child.
     Subtree,
 }
@@ -41,15 +71,38 @@ impl NodeKind {
             NodeKind::Inverter => "inverter",
             NodeKind::ForceSuccess => "force_success",
             NodeKind::ForceFailure => "force_failure",
+            NodeKind::Parallel => "parallel",
+            NodeKind::ParallelAll => "parallel_all",
+            NodeKind::IfThenElse => "if_then_else",
+            NodeKind::WhileDoElse => "while_do_else",
+            NodeKind::Switch => "switch",
+            NodeKind::Repeat => "repeat",
+            NodeKind::Retry => "retry",
+            NodeKind::KeepRunningUntilFailure => "keep_running_until_failure",
+            NodeKind::RunOnce => "run_once",
+            NodeKind::Delay => "delay",
+            NodeKind::Timeout => "timeout",
             NodeKind::Condition => "condition",
             NodeKind::Action => "action",
+            NodeKind::Task => "task",
+            NodeKind::AlwaysSuccess => "always_success",
+            NodeKind::AlwaysFailure => "always_failure",
+            NodeKind::Sleep => "sleep",
             NodeKind::Subtree => "subtree",
         }
     }
 
     /// True for nodes without children of their own.
     pub const fn is_leaf(self) -> bool {
-        matches!(self, NodeKind::Condition | NodeKind::Action)
+        matches!(
+            self,
+            NodeKind::Condition
+                | NodeKind::Action
+                | NodeKind::Task
+                | NodeKind::AlwaysSuccess
+                | NodeKind::AlwaysFailure
+                | NodeKind::Sleep
+        )
     }
 }
 

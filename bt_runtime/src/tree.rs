@@ -24,7 +24,7 @@ pub trait Tree {
     /// Exactly one pass from the root (BT.CPP `tickExactlyOnce`, SEMANTICS TICK-1).
     #[inline]
     fn tick_exactly_once(&mut self, ctx: &mut Self::Context) -> Status {
-        self.__pass(ctx, &mut NoObserver)
+        self.__pass(ctx, &mut NoObserver, &mut false)
     }
 
     /// Halts every running node, top-down (SEMANTICS TICK-4, HALT-1).
@@ -40,8 +40,17 @@ pub trait Tree {
     #[doc(hidden)]
     const __CAN_RUN: bool;
 
-    /// One pass from the root: the body of `tick_exactly_once`, and what a
-    /// parent tree runs for a `subtree` node.
+    /// Whether some node of the tree can yield (SEMANTICS TICK-2).
     #[doc(hidden)]
-    fn __pass<O: Observer>(&mut self, ctx: &mut Self::Context, observer: &mut O) -> Status;
+    const __YIELDS: bool;
+
+    /// One pass from the root: the body of `tick_exactly_once`, and what a
+    /// parent tree runs for a `subtree` node. A yielding node sets `wake`.
+    #[doc(hidden)]
+    fn __pass<O: Observer>(
+        &mut self,
+        ctx: &mut Self::Context,
+        observer: &mut O,
+        wake: &mut bool,
+    ) -> Status;
 }

@@ -111,19 +111,60 @@ pub struct Hook {
     pub span: Span,
 }
 
-/// The hooks the DSL knows.
+/// The hooks the DSL knows (SEMANTICS section 7).
 #[derive(Clone, Copy, PartialEq, Eq, Hash, Debug)]
 pub enum HookKind {
+    /// `#[failure_if(EXPR)]`: while idle, true returns Failure without ticking (GUARD-1).
+    FailureIf,
+    /// `#[success_if(EXPR)]`: while idle, true returns Success without ticking (GUARD-1).
+    SuccessIf,
+    /// `#[skip_if(EXPR)]`: while idle, true returns Skipped without ticking (GUARD-1).
+    SkipIf,
+    /// `#[while_(EXPR)]`: false skips an idle node and halts a running one (GUARD-2).
+    While,
+    /// `#[on_success(EXPR)]`: runs after the node succeeds (HOOK-1).
+    OnSuccess,
+    /// `#[on_failure(EXPR)]`: runs after the node fails (HOOK-1).
+    OnFailure,
+    /// `#[post(EXPR)]`: runs after the node succeeds or fails (HOOK-1).
+    Post,
     /// `#[on_halted(EXPR)]`: runs when the node is halted while running (HOOK-1).
     OnHalted,
 }
 
 impl HookKind {
+    /// Every hook, in the order guards are evaluated, then the others.
+    pub const ALL: [HookKind; 8] = [
+        HookKind::FailureIf,
+        HookKind::SuccessIf,
+        HookKind::SkipIf,
+        HookKind::While,
+        HookKind::OnSuccess,
+        HookKind::OnFailure,
+        HookKind::Post,
+        HookKind::OnHalted,
+    ];
+
     /// The attribute's name.
     pub const fn name(self) -> &'static str {
         match self {
+            HookKind::FailureIf => "failure_if",
+            HookKind::SuccessIf => "success_if",
+            HookKind::SkipIf => "skip_if",
+            HookKind::While => "while_",
+            HookKind::OnSuccess => "on_success",
+            HookKind::OnFailure => "on_failure",
+            HookKind::Post => "post",
             HookKind::OnHalted => "on_halted",
         }
+    }
+
+    /// True for the hooks that decide whether the node is ticked at all.
+    pub const fn is_guard(self) -> bool {
+        matches!(
+            self,
+            HookKind::FailureIf | HookKind::SuccessIf | HookKind::SkipIf | HookKind::While
+        )
     }
 }
 
@@ -134,10 +175,21 @@ pub enum NodeKind {
     Control(Control, Vec<Node>),
     /// A node with exactly one child.
     Decorator(Decorator, Box<Node>),
+    /// `switch(EXPR) { PATTERN => NODE ... }` (SW-1).
+    Switch {
+        /// The expression matched on every tick.
+        expr: Fragment,
+        /// The arms, in order.
+        arms: Vec<Arm>,
+    },
     /// `condition(EXPR)`.
     Condition(Fragment),
     /// `action(EXPR)`.
     Action(Fragment),
+    /// `task(EXPR)`: a stateful action built once (LEAF-3).
+    Task(Fragment),
+    /// `always_success`, `always_failure` and `sleep(D)` (LEAF-4).
+    Builtin(Builtin),
     /// `subtree(NAME)` or `subtree(NAME, PLACE)`.
     Subtree {
         /// The other tree's name or path.
@@ -145,6 +197,15 @@ pub enum NodeKind {
         /// The part of the context it runs on.
         place: Option<Fragment>,
     },
+}
+
+/// One arm of a `switch`.
+#[derive(Clone, PartialEq, Debug)]
+pub struct Arm {
+    /// The Rust pattern, with its `if` guard if any.
+    pub pattern: Span,
+    /// The node the arm runs.
+    pub node: Node,
 }
 
 /// Control nodes with several children.
@@ -160,6 +221,25 @@ pub enum Control {
     Fallback,
     /// `reactive_fallback` (RFB-1).
     ReactiveFallback,
+    /// `parallel(success = S, failure = F)` (PAR-1); thresholds resolved to counts.
+    Parallel {
+        /// Successes that make the node succeed.
+        success: usize,
+        /// Failures that make the node fail.
+        failure: usize,
+        /// Whether the success threshold was written negative: BT.CPP then
+        /// counts skipped children toward it.
+        success_relative: bool,
+    },
+    /// `parallel_all(max_failures = M)` (PALL-1); resolved to a count.
+    ParallelAll {
+        /// Failures that make the node fail once every child is done.
+        max_failures: usize,
+    },
+    /// `if_then_else { c then [else] }` (ITE-1).
+    IfThenElse,
+    /// `while_do_else { c do [else] }` (WDE-1).
+    WhileDoElse,
 }
 
 impl Control {
@@ -171,8 +251,21 @@ impl Control {
             Control::ReactiveSequence => "reactive_sequence",
             Control::Fallback => "fallback",
             Control::ReactiveFallback => "reactive_fallback",
+            Control::Parallel { .. } => "parallel",
+            Control::ParallelAll { .. } => "parallel_all",
+            Control::IfThenElse => "if_then_else",
+            Control::WhileDoElse => "while_do_else",
         }
     }
+}
+
+/// How many times `repeat` or `retry` goes round.
+#[derive(Clone, Copy, PartialEq, Eq, Hash, Debug)]
+pub enum Count {
+    /// `repeat(N)`, `retry(N)`.
+    Times(u64),
+    /// `repeat(forever)`, `retry(forever)`.
+    Forever,
 }
 
 /// Decorators: nodes with exactly one child.
@@ -184,6 +277,21 @@ pub enum Decorator {
     ForceSuccess,
     /// `force_failure` (FORCE-1).
     ForceFailure,
+    /// `repeat(N)` (REP-1).
+    Repeat(Count),
+    /// `retry(N)` (RETRY-1).
+    Retry(Count),
+    /// `keep_running_until_failure` (KRUF-1).
+    KeepRunningUntilFailure,
+    /// `run_once` / `run_once(then_skip = false)` (ONCE-1).
+    RunOnce {
+        /// Whether later ticks return Skipped (true) or the stored result.
+        then_skip: bool,
+    },
+    /// `delay(D)`, in milliseconds (DELAY-1).
+    Delay(u64),
+    /// `timeout(D)`, in milliseconds (TIMEOUT-1).
+    Timeout(u64),
 }
 
 impl Decorator {
@@ -193,6 +301,39 @@ impl Decorator {
             Decorator::Inverter => "inverter",
             Decorator::ForceSuccess => "force_success",
             Decorator::ForceFailure => "force_failure",
+            Decorator::Repeat(_) => "repeat",
+            Decorator::Retry(_) => "retry",
+            Decorator::KeepRunningUntilFailure => "keep_running_until_failure",
+            Decorator::RunOnce { .. } => "run_once",
+            Decorator::Delay(_) => "delay",
+            Decorator::Timeout(_) => "timeout",
+        }
+    }
+
+    /// True for decorators that read the context's clock.
+    pub const fn is_timed(self) -> bool {
+        matches!(self, Decorator::Delay(_) | Decorator::Timeout(_))
+    }
+}
+
+/// Leaves built into the DSL (LEAF-4).
+#[derive(Clone, Copy, PartialEq, Eq, Hash, Debug)]
+pub enum Builtin {
+    /// `always_success`.
+    AlwaysSuccess,
+    /// `always_failure`.
+    AlwaysFailure,
+    /// `sleep(D)`, in milliseconds.
+    Sleep(u64),
+}
+
+impl Builtin {
+    /// The keyword.
+    pub const fn keyword(self) -> &'static str {
+        match self {
+            Builtin::AlwaysSuccess => "always_success",
+            Builtin::AlwaysFailure => "always_failure",
+            Builtin::Sleep(_) => "sleep",
         }
     }
 }
@@ -207,13 +348,24 @@ impl Node {
         }
     }
 
+    /// The node's children, including the nodes of `switch` arms, in order.
+    pub fn child_nodes(&self) -> Vec<&Node> {
+        match &self.kind {
+            NodeKind::Switch { arms, .. } => arms.iter().map(|a| &a.node).collect(),
+            _ => self.children().iter().collect(),
+        }
+    }
+
     /// The DSL keyword of the node's kind.
     pub fn keyword_text(&self) -> &'static str {
         match &self.kind {
             NodeKind::Control(c, _) => c.keyword(),
             NodeKind::Decorator(d, _) => d.keyword(),
+            NodeKind::Switch { .. } => "switch",
             NodeKind::Condition(_) => "condition",
             NodeKind::Action(_) => "action",
+            NodeKind::Task(_) => "task",
+            NodeKind::Builtin(b) => b.keyword(),
             NodeKind::Subtree { .. } => "subtree",
         }
     }

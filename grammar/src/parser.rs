@@ -50,21 +50,22 @@ pub(crate) enum Form {
         tree: Ident,
         place: Option<Fragment>,
     },
+    /// `switch(EXPR) { PATTERN => NODE ... }`.
+    Switch {
+        expr: Fragment,
+        arms: Vec<(Span, RawNode)>,
+    },
     /// Any other keyword, with parameters or a Rust group if it had them.
     Branch(Option<Args>),
 }
 
-// Parameters are parsed for every node so that a mistake in them is a clear
-// error; the nodes that read them arrive with the node library.
 #[derive(Clone, Debug)]
-#[allow(dead_code)]
 pub(crate) enum Args {
     Params(Vec<Param>, Span),
     Rust(Fragment),
 }
 
 #[derive(Clone, Debug)]
-#[allow(dead_code)]
 pub(crate) struct Param {
     pub name: Option<Ident>,
     pub value: Value,
@@ -72,7 +73,6 @@ pub(crate) struct Param {
 }
 
 #[derive(Clone, Debug)]
-#[allow(dead_code)]
 pub(crate) enum Value {
     Integer(i64),
     Duration { millis: u64 },
@@ -200,7 +200,7 @@ fn raw_node(pair: Pair<'_, Rule>) -> RawNode {
                     span: span(&lit),
                 });
             }
-            Rule::leaf | Rule::subtree | Rule::branch => body = Some(p),
+            Rule::leaf | Rule::subtree | Rule::switch | Rule::branch => body = Some(p),
             _ => {}
         }
     }
@@ -219,8 +219,17 @@ fn raw_node(pair: Pair<'_, Rule>) -> RawNode {
     let mut children = None;
     let mut tree = None;
     let mut place = None;
+    let mut arms = Vec::new();
+    let mut switch_expr = None;
     for p in inner {
         match p.as_rule() {
+            Rule::rust_group if rule == Rule::switch => switch_expr = Some(fragment(p)),
+            Rule::arm => {
+                let mut parts = p.into_inner();
+                let pattern = parts.next().expect("grammar: an arm has a pattern");
+                let node = parts.next().expect("grammar: an arm has a node");
+                arms.push((trimmed(text_span(&pattern)), raw_node(node)));
+            }
             Rule::rust_group if rule == Rule::leaf => form = Form::Leaf(fragment(p)),
             Rule::rust_group => form = Form::Branch(Some(Args::Rust(fragment(p)))),
             Rule::params => form = Form::Branch(Some(params(p))),
@@ -244,6 +253,10 @@ fn raw_node(pair: Pair<'_, Rule>) -> RawNode {
             tree: tree.expect("grammar: subtree has a name"),
             place,
         };
+    }
+    if rule == Rule::switch {
+        let expr = switch_expr.expect("grammar: switch has an expression");
+        form = Form::Switch { expr, arms };
     }
     RawNode {
         docs,

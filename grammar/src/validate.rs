@@ -1,8 +1,12 @@
 //! Gives raw nodes their meaning and checks every rule the grammar leaves
 //! open. Each check is a small function; each error names what was expected.
 
+use crate::parser::Value;
 use crate::parser::{Args, Form, RawHook, RawNode, RawTree};
-use crate::{Control, Decorator, Error, File, Hook, HookKind, Node, NodeKind, Span, Tree};
+use crate::{
+    Arm, Builtin, Control, Count, Decorator, Error, File, Fragment, Hook, HookKind, Node, NodeKind,
+    Span, Tree,
+};
 use std::collections::HashMap;
 
 /// Every keyword of the DSL, for "did you mean" suggestions.
@@ -13,42 +17,27 @@ pub const KEYWORDS: &[&str] = &[
     "fallback",
     "selector",
     "reactive_fallback",
-    "inverter",
-    "force_success",
-    "force_failure",
-    "condition",
-    "action",
-    "subtree",
-];
-
-/// Keywords of DESIGN.md that this version does not compile yet.
-const PLANNED: &[&str] = &[
     "parallel",
     "parallel_all",
     "if_then_else",
     "while_do_else",
     "switch",
+    "inverter",
+    "force_success",
+    "force_failure",
     "repeat",
     "retry",
     "keep_running_until_failure",
     "run_once",
     "delay",
     "timeout",
+    "condition",
+    "action",
     "task",
     "always_success",
     "always_failure",
     "sleep",
-];
-
-const HOOKS: &[&str] = &["on_halted"];
-const PLANNED_HOOKS: &[&str] = &[
-    "skip_if",
-    "success_if",
-    "failure_if",
-    "while_",
-    "on_success",
-    "on_failure",
-    "post",
+    "subtree",
 ];
 
 /// Turns raw trees into the checked AST, collecting every error.
@@ -81,8 +70,9 @@ fn validate_tree(raw: RawTree, errors: &mut Vec<Error>) -> Tree {
         _ => {
             let extra = raw.body[1].span;
             errors.push(
-                Error::new(extra, format!("tree `{}` has more than one root node", raw.name.text))
-                    .with_help("a tree has exactly one root: wrap its nodes in `sequence { ... }` or `fallback { ... }`"),
+                Error::new(extra, format!("tree `{}` has more than one root node", raw.name.text)).with_help(
+                    "a tree has exactly one root: wrap its nodes in `sequence { ... }` or `fallback { ... }`",
+                ),
             );
             None
         }
@@ -129,38 +119,61 @@ fn validate_node(raw: RawNode, errors: &mut Vec<Error>) -> Option<Node> {
             ),
         );
     }
-    let hooks: Vec<Hook> = raw
-        .hooks
-        .iter()
-        .filter_map(|h| validate_hook(h, errors))
-        .collect();
+    let hooks = validate_hooks(&raw.hooks, errors);
     let keyword = raw.keyword.clone();
-    let kind = match keyword.text.as_str() {
-        "condition" => leaf(&raw, errors).map(NodeKind::Condition),
-        "action" => leaf(&raw, errors).map(NodeKind::Action),
-        "subtree" => subtree(&raw, errors),
-        word => match control(word) {
-            Some(c) => control_node(c, raw.clone(), errors),
-            None => match decorator(word) {
-                Some(d) => decorator_node(d, raw.clone(), errors),
-                None => {
-                    errors.push(unknown_keyword(&keyword.text, keyword.span));
-                    None
-                }
-            },
-        },
-    };
+    let (label, span) = (raw.label.clone(), raw.span);
+    let kind = node_kind(raw, errors);
     let kind = kind?;
     (errors.len() == before).then_some(Node {
-        label: raw.label,
+        label,
         hooks,
         kind,
         keyword: keyword.span,
-        span: raw.span,
+        span,
     })
 }
 
-fn control(word: &str) -> Option<Control> {
+fn node_kind(raw: RawNode, errors: &mut Vec<Error>) -> Option<NodeKind> {
+    let word = raw.keyword.text.clone();
+    match word.as_str() {
+        "condition" => leaf(&raw, errors).map(NodeKind::Condition),
+        "action" => leaf(&raw, errors).map(NodeKind::Action),
+        "task" => leaf(&raw, errors).map(NodeKind::Task),
+        "subtree" => subtree(&raw, errors),
+        "switch" => switch(raw, errors),
+        "always_success" => builtin(&raw, errors, Builtin::AlwaysSuccess),
+        "always_failure" => builtin(&raw, errors, Builtin::AlwaysFailure),
+        "sleep" => {
+            let params = Params::of(&raw, errors, &["duration"]);
+            let d = params.duration(errors, 0)?;
+            builtin(&raw, errors, Builtin::Sleep(d))
+        }
+        _ => {
+            if let Some(c) = simple_control(&word) {
+                no_params(&raw, errors);
+                return control_node(c, raw, errors);
+            }
+            if let Some(d) = simple_decorator(&word) {
+                no_params(&raw, errors);
+                return decorator_node(d, raw, errors);
+            }
+            match word.as_str() {
+                "parallel" | "parallel_all" | "if_then_else" | "while_do_else" => {
+                    control_with_params(raw, errors)
+                }
+                "repeat" | "retry" | "run_once" | "delay" | "timeout" => {
+                    decorator_with_params(raw, errors)
+                }
+                _ => {
+                    errors.push(unknown_keyword(&word, raw.keyword.span));
+                    None
+                }
+            }
+        }
+    }
+}
+
+fn simple_control(word: &str) -> Option<Control> {
     Some(match word {
         "sequence" => Control::Sequence,
         "sequence_with_memory" => Control::SequenceWithMemory,
@@ -171,27 +184,24 @@ fn control(word: &str) -> Option<Control> {
     })
 }
 
-fn decorator(word: &str) -> Option<Decorator> {
+fn simple_decorator(word: &str) -> Option<Decorator> {
     Some(match word {
         "inverter" => Decorator::Inverter,
         "force_success" => Decorator::ForceSuccess,
         "force_failure" => Decorator::ForceFailure,
+        "keep_running_until_failure" => Decorator::KeepRunningUntilFailure,
         _ => return None,
     })
 }
 
 /// An unknown word where a node was expected: suggest the nearest keyword.
 pub(crate) fn unknown_keyword(word: &str, span: Span) -> Error {
-    if PLANNED.contains(&word) {
-        return Error::new(
-            span,
-            format!("`{word}` is not supported by this version of bt yet"),
-        );
-    }
     let error = Error::new(span, format!("unknown node `{word}`"));
     match suggest(word, KEYWORDS) {
         Some(best) => error.with_help(format!("did you mean `{best}`?")),
-        None => error.with_help(format!("expected one of: {}", KEYWORDS.join(", "))),
+        None => error.with_help(
+            "expected a node such as `sequence`, `fallback`, `condition(...)` or `action(...)`",
+        ),
     }
 }
 
@@ -205,25 +215,41 @@ pub fn suggest<'a>(word: &str, candidates: &[&'a str]) -> Option<&'a str> {
         .map(|(_, c)| c)
 }
 
-fn validate_hook(raw: &RawHook, errors: &mut Vec<Error>) -> Option<Hook> {
-    let kind = match raw.name.text.as_str() {
-        "on_halted" => HookKind::OnHalted,
-        word if PLANNED_HOOKS.contains(&word) => {
+fn validate_hooks(raw: &[RawHook], errors: &mut Vec<Error>) -> Vec<Hook> {
+    let mut hooks: Vec<Hook> = Vec::new();
+    for h in raw {
+        let Some(hook) = validate_hook(h, errors) else {
+            continue;
+        };
+        // One of each: two guards of one kind would need an order we would have to invent.
+        if hooks.iter().any(|other| other.kind == hook.kind) {
             errors.push(Error::new(
-                raw.name.span,
-                format!("`#[{word}]` is not supported by this version of bt yet"),
+                h.name.span,
+                format!(
+                    "`#[{}]` is given twice; combine the conditions in one",
+                    hook.kind.name()
+                ),
             ));
-            return None;
+            continue;
         }
-        word => {
-            let e = Error::new(raw.name.span, format!("unknown attribute `#[{word}]`"));
-            let all: Vec<&str> = HOOKS.iter().chain(PLANNED_HOOKS).copied().collect();
-            errors.push(match suggest(word, &all) {
-                Some(best) => e.with_help(format!("did you mean `#[{best}(...)]`?")),
-                None => e.with_help(format!("expected one of: {}", HOOKS.join(", "))),
-            });
-            return None;
-        }
+        hooks.push(hook);
+    }
+    hooks
+}
+
+fn validate_hook(raw: &RawHook, errors: &mut Vec<Error>) -> Option<Hook> {
+    let Some(kind) = HookKind::ALL
+        .into_iter()
+        .find(|k| k.name() == raw.name.text)
+    else {
+        let names: Vec<&str> = HookKind::ALL.iter().map(|k| k.name()).collect();
+        let word = raw.name.text.as_str();
+        let e = Error::new(raw.name.span, format!("unknown attribute `#[{word}]`"));
+        errors.push(match suggest(word, &names) {
+            Some(best) => e.with_help(format!("did you mean `#[{best}(...)]`?")),
+            None => e.with_help(format!("expected one of: {}", names.join(", "))),
+        });
+        return None;
     };
     match raw.expr {
         Some(expr) if expr.inner.start < expr.inner.end => Some(Hook {
@@ -232,13 +258,10 @@ fn validate_hook(raw: &RawHook, errors: &mut Vec<Error>) -> Option<Hook> {
             span: raw.span,
         }),
         _ => {
+            let name = kind.name();
             errors.push(Error::new(
                 raw.name.span,
-                format!(
-                    "`#[{}]` needs a Rust expression, as in `#[{}(ctx.stop())]`",
-                    kind.name(),
-                    kind.name()
-                ),
+                format!("`#[{name}]` needs a Rust expression, as in `#[{name}(ctx.ready)]`"),
             ));
             None
         }
@@ -254,7 +277,7 @@ fn no_children(raw: &RawNode, errors: &mut Vec<Error>) {
     }
 }
 
-fn leaf(raw: &RawNode, errors: &mut Vec<Error>) -> Option<crate::Fragment> {
+fn leaf(raw: &RawNode, errors: &mut Vec<Error>) -> Option<Fragment> {
     no_children(raw, errors);
     match &raw.form {
         Form::Leaf(f) if f.inner.start < f.inner.end => Some(*f),
@@ -267,6 +290,14 @@ fn leaf(raw: &RawNode, errors: &mut Vec<Error>) -> Option<crate::Fragment> {
         }
         _ => None,
     }
+}
+
+fn builtin(raw: &RawNode, errors: &mut Vec<Error>, b: Builtin) -> Option<NodeKind> {
+    no_children(raw, errors);
+    if !matches!(b, Builtin::Sleep(_)) {
+        no_params(raw, errors);
+    }
+    Some(NodeKind::Builtin(b))
 }
 
 fn subtree(raw: &RawNode, errors: &mut Vec<Error>) -> Option<NodeKind> {
@@ -289,6 +320,33 @@ fn subtree(raw: &RawNode, errors: &mut Vec<Error>) -> Option<NodeKind> {
         }
         _ => None,
     }
+}
+
+fn switch(raw: RawNode, errors: &mut Vec<Error>) -> Option<NodeKind> {
+    let Form::Switch { expr, arms } = raw.form else {
+        return None;
+    };
+    if expr.inner.start == expr.inner.end {
+        errors.push(Error::new(
+            expr.outer,
+            "`switch(...)` needs the Rust expression to match on",
+        ));
+        return None;
+    }
+    if arms.is_empty() {
+        errors.push(
+            Error::new(raw.span, "`switch` needs at least one arm").with_help(
+                "write arms as `PATTERN => NODE`, as in `Mode::Patrol => action(ctx.patrol())`",
+            ),
+        );
+        return None;
+    }
+    let before = errors.len();
+    let arms: Vec<Arm> = arms
+        .into_iter()
+        .filter_map(|(pattern, node)| validate_node(node, errors).map(|node| Arm { pattern, node }))
+        .collect();
+    (errors.len() == before).then_some(NodeKind::Switch { expr, arms })
 }
 
 fn no_params(raw: &RawNode, errors: &mut Vec<Error>) {
@@ -324,7 +382,6 @@ fn children_of(raw: RawNode, errors: &mut Vec<Error>) -> Option<(Vec<Node>, Span
 }
 
 fn control_node(c: Control, raw: RawNode, errors: &mut Vec<Error>) -> Option<NodeKind> {
-    no_params(&raw, errors);
     let keyword = raw.keyword.clone();
     let (children, span) = children_of(raw, errors)?;
     if children.is_empty() {
@@ -344,8 +401,110 @@ fn control_node(c: Control, raw: RawNode, errors: &mut Vec<Error>) -> Option<Nod
     Some(NodeKind::Control(c, children))
 }
 
+/// `parallel`, `parallel_all`, `if_then_else`, `while_do_else`.
+fn control_with_params(raw: RawNode, errors: &mut Vec<Error>) -> Option<NodeKind> {
+    let word = raw.keyword.text.clone();
+    let keyword = raw.keyword.span;
+    let params = match word.as_str() {
+        "parallel" => Params::of(&raw, errors, &["success", "failure"]),
+        "parallel_all" => Params::of(&raw, errors, &["max_failures"]),
+        _ => {
+            no_params(&raw, errors);
+            Params::default()
+        }
+    };
+    let NodeKind::Control(_, children) = control_node(Control::Sequence, raw, errors)? else {
+        return None;
+    };
+    let n = children.len();
+    let control = match word.as_str() {
+        "parallel" => {
+            check_parallel_width(n, keyword, errors)?;
+            let success = params.integer(errors, "success", -1)?;
+            let failure = params.integer(errors, "failure", 1)?;
+            Control::Parallel {
+                success: threshold(
+                    success,
+                    n,
+                    "success",
+                    params.span_of("success").unwrap_or(keyword),
+                    errors,
+                )?,
+                failure: threshold(
+                    failure,
+                    n,
+                    "failure",
+                    params.span_of("failure").unwrap_or(keyword),
+                    errors,
+                )?,
+                success_relative: success < 0,
+            }
+        }
+        "parallel_all" => {
+            check_parallel_width(n, keyword, errors)?;
+            let m = params.integer(errors, "max_failures", 1)?;
+            let at = params.span_of("max_failures").unwrap_or(keyword);
+            Control::ParallelAll {
+                max_failures: threshold(m, n, "max_failures", at, errors)?,
+            }
+        }
+        kw => {
+            if !(2..=3).contains(&n) {
+                let at = children.get(3).map_or(keyword, |c| c.span);
+                let roles = if kw == "if_then_else" {
+                    "condition, then, else"
+                } else {
+                    "condition, do, else"
+                };
+                errors.push(Error::new(
+                    at,
+                    format!("`{kw}` takes 2 or 3 children ({roles}), found {n}"),
+                ));
+                return None;
+            }
+            if kw == "if_then_else" {
+                Control::IfThenElse
+            } else {
+                Control::WhileDoElse
+            }
+        }
+    };
+    Some(NodeKind::Control(control, children))
+}
+
+/// The state keeps one bit per child of a parallel node.
+fn check_parallel_width(n: usize, keyword: Span, errors: &mut Vec<Error>) -> Option<()> {
+    if n > 128 {
+        errors.push(Error::new(
+            keyword,
+            format!("a parallel node takes at most 128 children, found {n}"),
+        ));
+        return None;
+    }
+    Some(())
+}
+
+/// PAR-1: a negative threshold `t` means `N + t + 1`; above `N` is an error.
+fn threshold(t: i64, n: usize, name: &str, at: Span, errors: &mut Vec<Error>) -> Option<usize> {
+    let n_i = n as i64;
+    let resolved = if t < 0 { n_i + t + 1 } else { t };
+    if resolved > n_i || resolved < 0 {
+        errors.push(
+            Error::new(
+                at,
+                format!("`{name} = {t}` needs {resolved} children, but the node has {n}"),
+            )
+            .with_help(format!(
+                "use a value from -{} to {n}; negative values count from the number of children",
+                n + 1
+            )),
+        );
+        return None;
+    }
+    Some(resolved as usize)
+}
+
 fn decorator_node(d: Decorator, raw: RawNode, errors: &mut Vec<Error>) -> Option<NodeKind> {
-    no_params(&raw, errors);
     let keyword = raw.keyword.clone();
     let (mut children, span) = children_of(raw, errors)?;
     if children.len() != 1 {
@@ -361,6 +520,202 @@ fn decorator_node(d: Decorator, raw: RawNode, errors: &mut Vec<Error>) -> Option
         return None;
     }
     Some(NodeKind::Decorator(d, Box::new(children.remove(0))))
+}
+
+/// `repeat(N)`, `retry(N)`, `run_once(..)`, `delay(D)`, `timeout(D)`.
+fn decorator_with_params(raw: RawNode, errors: &mut Vec<Error>) -> Option<NodeKind> {
+    let word = raw.keyword.text.clone();
+    let d = match word.as_str() {
+        "repeat" | "retry" => {
+            let params = Params::of(&raw, errors, &["count"]);
+            let count = params.count(errors, &word)?;
+            if word == "repeat" {
+                Decorator::Repeat(count)
+            } else {
+                Decorator::Retry(count)
+            }
+        }
+        "run_once" => {
+            let params = Params::of(&raw, errors, &["then_skip"]);
+            Decorator::RunOnce {
+                then_skip: params.boolean(errors, "then_skip", true)?,
+            }
+        }
+        "delay" => Decorator::Delay(Params::of(&raw, errors, &["duration"]).duration(errors, 0)?),
+        _ => Decorator::Timeout(Params::of(&raw, errors, &["duration"]).duration(errors, 0)?),
+    };
+    decorator_node(d, raw, errors)
+}
+
+/// A node's parameters, checked against the names it accepts. The first
+/// name may also be given positionally.
+#[derive(Default)]
+struct Params {
+    keyword: String,
+    keyword_span: Span,
+    values: Vec<(String, Value, Span)>,
+    valid: bool,
+}
+
+impl Params {
+    fn of(raw: &RawNode, errors: &mut Vec<Error>, names: &[&str]) -> Params {
+        let mut out = Params {
+            keyword: raw.keyword.text.clone(),
+            keyword_span: raw.keyword.span,
+            values: Vec::new(),
+            valid: true,
+        };
+        let list = match &raw.form {
+            Form::Branch(Some(Args::Params(list, _))) => list.as_slice(),
+            Form::Branch(Some(Args::Rust(f))) => {
+                errors.push(
+                    Error::new(
+                        f.outer,
+                        format!(
+                            "`{}` takes literal parameters, not a Rust expression",
+                            out.keyword
+                        ),
+                    )
+                    .with_help(usage(&out.keyword)),
+                );
+                out.valid = false;
+                return out;
+            }
+            _ => &[],
+        };
+        for (i, p) in list.iter().enumerate() {
+            let name = match &p.name {
+                Some(n) => {
+                    if !names.contains(&n.text.as_str()) {
+                        let e = Error::new(
+                            n.span,
+                            format!("`{}` has no parameter `{}`", out.keyword, n.text),
+                        );
+                        errors.push(match suggest(&n.text, names) {
+                            Some(best) => e.with_help(format!("did you mean `{best}`?")),
+                            None => e.with_help(usage(&out.keyword)),
+                        });
+                        out.valid = false;
+                        continue;
+                    }
+                    n.text.clone()
+                }
+                None if i == 0 && names.len() == 1 => names[0].to_owned(),
+                None => {
+                    errors.push(
+                        Error::new(p.span, format!("`{}` takes named parameters", out.keyword))
+                            .with_help(usage(&out.keyword)),
+                    );
+                    out.valid = false;
+                    continue;
+                }
+            };
+            if out.values.iter().any(|(n, _, _)| *n == name) {
+                errors.push(Error::new(
+                    p.span,
+                    format!("parameter `{name}` is given twice"),
+                ));
+                out.valid = false;
+                continue;
+            }
+            out.values.push((name, p.value.clone(), p.span));
+        }
+        out
+    }
+
+    fn get(&self, name: &str) -> Option<&(String, Value, Span)> {
+        self.values.iter().find(|(n, _, _)| n == name)
+    }
+
+    fn span_of(&self, name: &str) -> Option<Span> {
+        self.get(name).map(|v| v.2)
+    }
+
+    fn wrong(&self, errors: &mut Vec<Error>, at: Span, expected: &str) -> Option<u64> {
+        errors.push(
+            Error::new(at, format!("`{}` expects {expected}", self.keyword))
+                .with_help(usage(&self.keyword)),
+        );
+        None
+    }
+
+    fn integer(&self, errors: &mut Vec<Error>, name: &str, default: i64) -> Option<i64> {
+        if !self.valid {
+            return None;
+        }
+        match self.get(name) {
+            None => Some(default),
+            Some((_, Value::Integer(i), _)) => Some(*i),
+            Some((_, _, at)) => {
+                self.wrong(errors, *at, &format!("an integer for `{name}`"));
+                None
+            }
+        }
+    }
+
+    fn boolean(&self, errors: &mut Vec<Error>, name: &str, default: bool) -> Option<bool> {
+        if !self.valid {
+            return None;
+        }
+        match self.get(name) {
+            None => Some(default),
+            Some((_, Value::Word(w), _)) if w == "true" || w == "false" => Some(w == "true"),
+            Some((_, _, at)) => {
+                self.wrong(errors, *at, &format!("`true` or `false` for `{name}`"));
+                None
+            }
+        }
+    }
+
+    fn duration(&self, errors: &mut Vec<Error>, _: usize) -> Option<u64> {
+        if !self.valid {
+            return None;
+        }
+        match self.get("duration") {
+            Some((_, Value::Duration { millis }, _)) => Some(*millis),
+            Some((_, _, at)) => {
+                self.wrong(errors, *at, "a duration such as `250ms`, `2s` or `1min`")
+            }
+            None => self.wrong(
+                errors,
+                self.keyword_span,
+                "a duration such as `250ms`, `2s` or `1min`",
+            ),
+        }
+    }
+
+    fn count(&self, errors: &mut Vec<Error>, word: &str) -> Option<Count> {
+        if !self.valid {
+            return None;
+        }
+        let expected = "a count such as `3`, or `forever`";
+        match self.get("count") {
+            Some((_, Value::Integer(i), _)) if *i >= 0 => Some(Count::Times(*i as u64)),
+            Some((_, Value::Word(w), _)) if w == "forever" => Some(Count::Forever),
+            Some((_, _, at)) => self.wrong(errors, *at, expected).map(|_| Count::Forever),
+            None => {
+                let _ = word;
+                self.wrong(errors, self.keyword_span, expected)
+                    .map(|_| Count::Forever)
+            }
+        }
+    }
+}
+
+/// How a node with parameters is written.
+fn usage(keyword: &str) -> String {
+    let example = match keyword {
+        "parallel" => "parallel(success = 2, failure = 1) { ... }",
+        "parallel_all" => "parallel_all(max_failures = 1) { ... }",
+        "repeat" => "repeat(3) { ... } or repeat(forever) { ... }",
+        "retry" => "retry(3) { ... }",
+        "run_once" => "run_once { ... } or run_once(then_skip = false) { ... }",
+        "delay" => "delay(250ms) { ... }",
+        "timeout" => "timeout(2s) { ... }",
+        "sleep" => "sleep(500ms)",
+        _ => return format!("`{keyword}` is written without parameters"),
+    };
+    format!("write it as `{example}`")
 }
 
 /// Two trees of one name would define the same struct twice.
@@ -440,6 +795,6 @@ fn collect_subtrees(node: &Node, index: &HashMap<&str, usize>, out: &mut Vec<(us
         {
             out.push((i, tree.span));
         }
-        stack.extend(n.children().iter().rev());
+        stack.extend(n.child_nodes().into_iter().rev());
     }
 }

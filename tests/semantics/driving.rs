@@ -17,27 +17,52 @@ bt! {
     }
 }
 
-// TICK-1: `tick_exactly_once` is one pass from the root.
+// TICK-1: `tick_exactly_once` is one pass from the root: a yield (SEQM-3)
+// ends the pass.
 #[test]
 fn tick_1_exactly_once_is_one_pass() {
     let (mut t, mut s) = (Two::new(), Script::new());
     s.plan("a", &[S]).plan("b", &[R, R]);
     assert_eq!(t.tick_exactly_once(&mut s), R);
-    calls!(s, ["a", "b"]);
+    calls!(s, ["a"]);
+    assert_eq!(t.tick_exactly_once(&mut s), R);
+    calls!(s, ["b"]);
     assert_eq!(t.tick_exactly_once(&mut s), R);
     calls!(s, ["b"]);
 }
 
-// TICK-2: without yielding nodes, `tick` is a single pass too: a running
-// result returns at once instead of passing again.
+// TICK-2: `tick` passes again from the root while a node asked to be woken
+// and the result is R; it stops at a running result with no yield.
 #[test]
-fn tick_2_no_yielding_nodes_means_one_pass() {
+fn tick_2_tick_passes_again_after_a_yield() {
     let (mut t, mut s) = (Two::new(), Script::new());
     s.plan("a", &[S]).plan("b", &[R, S]).plan("c", &[S]);
     assert_eq!(t.tick(&mut s), R);
     calls!(s, ["a", "b"]);
     assert_eq!(t.tick(&mut s), S);
     calls!(s, ["b", "c"]);
+}
+
+bt! {
+    tree Plain(s: Script) {
+        sequence {
+            action(s.run("a"))
+            action(s.run("b"))
+        }
+    }
+}
+
+// TICK-2: a tree without yielding nodes makes one pass per `tick`.
+#[test]
+fn tick_2_no_yielding_nodes_means_one_pass() {
+    let (mut t, mut s) = (Plain::new(), Script::new());
+    s.plan("a", &[S, S]).plan("b", &[R, S, R]);
+    assert_eq!(t.tick(&mut s), R);
+    calls!(s, ["a", "b"]);
+    assert_eq!(t.tick(&mut s), S);
+    calls!(s, ["b"]);
+    assert_eq!(t.tick(&mut s), R);
+    calls!(s, ["a", "b"]);
 }
 
 // TICK-3: when the root completes the whole tree is idle: the next tick starts fresh.

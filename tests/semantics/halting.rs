@@ -66,9 +66,13 @@ fn halt_1_reactive_preemption_of_a_deep_action() {
 #[test]
 fn halt_1_preempted_memory_sequence_keeps_its_place() {
     let (mut t, mut s) = (Reactive::new(), Script::new());
-    s.plan("ok", &[S, F, S]).plan("a", &[S]).plan("b", &[R, S]);
+    s.plan("ok", &[S, S, F, S])
+        .plan("a", &[S])
+        .plan("b", &[R, S]);
+    // `a` succeeds synchronously: the memory sequence yields (SEQM-3) and
+    // `tick` passes again from the root (TICK-2).
     assert_eq!(t.tick(&mut s), R);
-    calls!(s, ["ok?", "a", "b"]);
+    calls!(s, ["ok?", "a", "ok?", "b"]);
     assert_eq!(t.tick(&mut s), F);
     calls!(s, ["ok?", "halt b", "halt mem"]);
     assert_eq!(t.tick(&mut s), S);

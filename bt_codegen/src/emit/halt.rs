@@ -1,26 +1,35 @@
 //! Halting (SEMANTICS HALT-1): a method per node that can run, which halts
-//! the node's running children top-down, resets its own state, then runs its
-//! `#[on_halted]` hook and reports the halt. Only running nodes are halted.
+//! the node's running children top-down, resets its own state as its row
+//! says, then runs its `#[on_halted]` hook and reports the halt. Only
+//! running nodes are halted: callers know which child is running.
 
 use super::Emitter;
-use crate::lower::{Kind, Node, Runs};
-use bt_grammar::Control;
+use crate::lower::{Kind, Runs};
+use bt_grammar::{Builtin, Control, Decorator};
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote, quote_spanned};
 
 impl Emitter<'_> {
     /// The halt methods of every node that can run.
     pub(super) fn halt_methods(&self) -> TokenStream {
-        let ctx = &self.tree.binding;
+        let ctx = self.ctx();
         let ty = &self.tree.context;
         self.tree
             .nodes
             .iter()
-            .filter(|n| n.runs == Runs::Typed)
+            .filter(|n| n.runs != Runs::Never)
             .map(|node| {
                 let name = format_ident!("__bt_halt_{}", node.id);
-                let body = self.halt_body(node);
+                let body = self.halt_body(node.id);
+                let guard = (node.hooks.has_guards()).then(|| {
+                    Self::set_slot(
+                        &self.field_of(node.id, "guarded_running"),
+                        &quote!(bool),
+                        quote!(false),
+                    )
+                });
                 let hook = node
+                    .hooks
                     .on_halted
                     .as_ref()
                     .map(|e| quote_spanned!(crate::lower::first_span(e)=> #e;));
@@ -29,6 +38,7 @@ impl Emitter<'_> {
                     #[inline]
                     fn #name<O: ::bt::Observer>(&mut self, #ctx: &mut #ty, __bt_obs: &mut O) {
                         #body
+                        #guard
                         #hook
                         ::bt::Observer::on_halt(__bt_obs, #n);
                     }
@@ -37,40 +47,135 @@ impl Emitter<'_> {
             .collect()
     }
 
-    fn halt_body(&self, node: &Node) -> TokenStream {
+    fn halt_body(&self, id: usize) -> TokenStream {
+        let node = self.node(id);
+        let f = self.field(id);
+        let ctx = self.ctx();
+        let first = || self.halt_child(node.children[0]);
+        // Halts the first child only if the flag says it is running, then
+        // clears the flag.
+        let flagged = || {
+            let flag = self.field_of(id, "child_running");
+            let get = Self::get_slot(&flag, &quote!(bool));
+            let clear = Self::set_slot(&flag, &quote!(bool), quote!(false));
+            let halt = first();
+            quote!(if #get { #halt } #clear)
+        };
         match &node.kind {
-            Kind::Condition(_) | Kind::Action(_) => TokenStream::new(),
-            Kind::Decorator(_) => self.halt_child(node.children[0]),
+            // LEAF-4: halting forgets the start.
+            Kind::Builtin(Builtin::Sleep(1..)) => quote!(self.#f = ::core::option::Option::None;),
+            Kind::Condition(_) | Kind::Action { .. } | Kind::Builtin(_) => TokenStream::new(),
+            Kind::Task { .. } => quote!(::bt::__private::TaskSlot::halt(&mut self.#f, #ctx);),
             Kind::Subtree { tree, place } => {
-                let field = self.field(node.id);
-                let ctx = match place {
-                    Some(p) => quote!(&mut #p),
-                    None => {
-                        let b = &self.tree.binding;
-                        quote!(#b)
-                    }
-                };
-                let base = format_ident!("__BT_BASE_{}", node.id);
+                let on = self.subtree_context(place);
+                let base = format_ident!("__BT_BASE_{}", id);
                 let name = &self.tree.name;
                 quote! {
-                    <#tree as ::bt::Tree>::halt_with(&mut self.#field, #ctx, &mut ::bt::Offset::new(__bt_obs, #name::#base));
+                    <#tree as ::bt::Tree>::halt_with(&mut self.#f, #on, &mut ::bt::Offset::new(__bt_obs, #name::#base));
                 }
             }
             Kind::Control(Control::Sequence | Control::Fallback) => {
-                let running = self.halt_running_child(node, 0, self.get(node.id), None);
-                let reset = self.set(node.id, quote!(0));
+                let running = self.halt_running_child(id, 0, self.get(id), None);
+                let reset = self.set(id, quote!(0));
                 quote!(#running #reset)
             }
             // SEQM-2: keeps its place.
             Kind::Control(Control::SequenceWithMemory) => {
-                let f = self.field(node.id);
-                self.halt_running_child(node, 0, quote!(self.#f), None)
+                let halt = self.halt_running_child(id, 0, quote!(self.#f), None);
+                if crate::lower::yields(node) {
+                    let flag = self.field_of(id, "child_running");
+                    let get = Self::get_slot(&flag, &quote!(bool));
+                    let clear = Self::set_slot(&flag, &quote!(bool), quote!(false));
+                    quote!(if #get { #halt } #clear)
+                } else {
+                    halt
+                }
             }
-            Kind::Control(Control::ReactiveSequence | Control::ReactiveFallback) => {
-                let running = self.halt_running_child(node, 1, self.get(node.id), None);
-                let reset = self.set(node.id, quote!(0));
+            Kind::Control(Control::ReactiveSequence | Control::ReactiveFallback)
+            | Kind::Switch { .. } => {
+                let running = self.halt_running_child(id, 1, self.get(id), None);
+                let reset = self.set(id, quote!(0));
                 quote!(#running #reset)
             }
+            Kind::Control(Control::Parallel { .. } | Control::ParallelAll { .. }) => {
+                let bits = super::state::mask_type(node.children.len());
+                let ty = quote!(::bt::__private::Masks<#bits>);
+                let get = Self::get_slot(&f, &ty);
+                let halt = self.halt_masked(id);
+                let clear = Self::set_slot(&f, &ty, quote!(::bt::__private::Zero::ZERO));
+                quote! {
+                    let __bt_m = #get;
+                    #halt
+                    #clear
+                }
+            }
+            Kind::Control(Control::IfThenElse) => {
+                let arms = node.children.iter().enumerate().map(|(i, &c)| {
+                    let i = Literal::u8_unsuffixed(i as u8);
+                    let halt = self.halt_child(c);
+                    quote!(#i => { #halt })
+                });
+                let get = Self::get_slot(&f, &quote!(u8));
+                let reset = Self::set_slot(&f, &quote!(u8), quote!(0));
+                quote! {
+                    match #get {
+                        #(#arms)*
+                        _ => {}
+                    }
+                    #reset
+                }
+            }
+            Kind::Control(Control::WhileDoElse) => {
+                let cond = self.halt_child(node.children[0]);
+                let body = self.halt_child(node.children[1]);
+                let otherwise = node.children.get(2).map(|&c| self.halt_child(c));
+                let get = Self::get_slot(&f, &quote!(u8));
+                let reset = Self::set_slot(&f, &quote!(u8), quote!(0));
+                quote! {
+                    let __bt_st: u8 = #get;
+                    if __bt_st & 4 != 0 { #cond }
+                    match __bt_st & 3 {
+                        1 => { #body }
+                        2 => { #otherwise }
+                        _ => {}
+                    }
+                    #reset
+                }
+            }
+            Kind::Decorator(d) => match d {
+                Decorator::Inverter
+                | Decorator::ForceSuccess
+                | Decorator::ForceFailure
+                | Decorator::RunOnce { .. } => first(),
+                Decorator::Repeat(_) | Decorator::Retry(_) => {
+                    let clear = matches!(
+                        d,
+                        Decorator::Repeat(bt_grammar::Count::Times(2..))
+                            | Decorator::Retry(bt_grammar::Count::Times(2..))
+                    )
+                    .then(|| quote!(self.#f = 0;));
+                    let halt = if crate::lower::yields(node) {
+                        flagged()
+                    } else {
+                        first()
+                    };
+                    quote!(#halt #clear)
+                }
+                Decorator::KeepRunningUntilFailure => flagged(),
+                Decorator::Delay(_) => {
+                    let halt = first();
+                    quote! {
+                        if self.#f.child_running { #halt }
+                        self.#f = ::bt::__private::DelayState { start: ::core::option::Option::None, child_running: false };
+                    }
+                }
+                Decorator::Timeout(_) => {
+                    let halt = first();
+                    let ty = quote!(::core::option::Option<::core::time::Duration>);
+                    let reset = Self::set_slot(&f, &ty, quote!(::core::option::Option::None));
+                    quote!(#halt #reset)
+                }
+            },
         }
     }
 
@@ -80,20 +185,19 @@ impl Emitter<'_> {
     /// only children after `i` do, since no other can be running there.
     pub(super) fn halt_running_child(
         &self,
-        node: &Node,
+        id: usize,
         offset: usize,
         slot: TokenStream,
         after: Option<usize>,
     ) -> TokenStream {
+        let node = self.node(id);
         let arms: Vec<TokenStream> = node
             .children
             .iter()
             .enumerate()
-            .filter(|(i, c)| {
-                self.tree.nodes[**c].runs == Runs::Typed && after.is_none_or(|a| *i > a)
-            })
+            .filter(|(i, c)| self.node(**c).runs != Runs::Never && after.is_none_or(|a| *i > a))
             .map(|(i, &c)| {
-                let idx = self.index(node, i + offset);
+                let idx = self.index(id, i + offset);
                 let halt = self.halt_child(c);
                 quote!(#idx => { #halt })
             })
@@ -110,17 +214,15 @@ impl Emitter<'_> {
     }
 
     /// Halts child `c`, which the caller knows is running.
-    fn halt_child(&self, c: usize) -> TokenStream {
-        let node = &self.tree.nodes[c];
-        if node.runs != Runs::Typed {
+    pub(super) fn halt_child(&self, c: usize) -> TokenStream {
+        if self.node(c).runs == Runs::Never {
             return TokenStream::new();
         }
-        let ctx = &self.tree.binding;
+        let ctx = self.ctx();
         let f = format_ident!("__bt_halt_{}", c);
-        let gate = format_ident!("__BT_RUNS_{}", c);
-        let name = &self.tree.name;
+        let gate = self.gate(c);
         quote! {
-            if #name::#gate {
+            if #gate {
                 self.#f(#ctx, __bt_obs);
             }
         }

@@ -97,18 +97,33 @@ impl Emitter<'_> {
 }
 
 fn kind_variant(kind: &Kind) -> &'static str {
-    use bt_grammar::{Control, Decorator};
+    use bt_grammar::{Builtin, Control, Decorator};
     match kind {
         Kind::Control(Control::Sequence) => "Sequence",
         Kind::Control(Control::SequenceWithMemory) => "SequenceWithMemory",
         Kind::Control(Control::ReactiveSequence) => "ReactiveSequence",
         Kind::Control(Control::Fallback) => "Fallback",
         Kind::Control(Control::ReactiveFallback) => "ReactiveFallback",
+        Kind::Control(Control::Parallel { .. }) => "Parallel",
+        Kind::Control(Control::ParallelAll { .. }) => "ParallelAll",
+        Kind::Control(Control::IfThenElse) => "IfThenElse",
+        Kind::Control(Control::WhileDoElse) => "WhileDoElse",
+        Kind::Switch { .. } => "Switch",
         Kind::Decorator(Decorator::Inverter) => "Inverter",
         Kind::Decorator(Decorator::ForceSuccess) => "ForceSuccess",
         Kind::Decorator(Decorator::ForceFailure) => "ForceFailure",
+        Kind::Decorator(Decorator::Repeat(_)) => "Repeat",
+        Kind::Decorator(Decorator::Retry(_)) => "Retry",
+        Kind::Decorator(Decorator::KeepRunningUntilFailure) => "KeepRunningUntilFailure",
+        Kind::Decorator(Decorator::RunOnce { .. }) => "RunOnce",
+        Kind::Decorator(Decorator::Delay(_)) => "Delay",
+        Kind::Decorator(Decorator::Timeout(_)) => "Timeout",
         Kind::Condition(_) => "Condition",
-        Kind::Action(_) => "Action",
+        Kind::Action { .. } => "Action",
+        Kind::Task { .. } => "Task",
+        Kind::Builtin(Builtin::AlwaysSuccess) => "AlwaysSuccess",
+        Kind::Builtin(Builtin::AlwaysFailure) => "AlwaysFailure",
+        Kind::Builtin(Builtin::Sleep(_)) => "Sleep",
         Kind::Subtree { .. } => "Subtree",
     }
 }

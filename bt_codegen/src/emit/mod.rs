@@ -1,11 +1,16 @@
 //! Emission: the tree's struct, its public API, its `bt::Tree` impl and the
 //! hidden items its pass uses. Output order is deterministic.
 
+mod branching;
+mod decorators;
 mod halt;
 mod meta;
+mod parallel;
+mod sequences;
+mod state;
 mod tick;
 
-use crate::lower::{Kind, Runs, Tree};
+use crate::lower::{Kind, Node, Runs, Tree};
 use proc_macro2::{Ident, TokenStream};
 use quote::{format_ident, quote, quote_spanned};
 
@@ -28,57 +33,130 @@ pub(crate) struct Emitter<'a> {
     tree: &'a Tree,
 }
 
-/// `::bt::Status::Success` or `::bt::Status::Failure`.
-fn status(s: tick::Status) -> TokenStream {
-    match s {
-        tick::Status::Success => quote!(::bt::Status::Success),
-        tick::Status::Failure => quote!(::bt::Status::Failure),
+/// A completed status as tokens.
+fn status(success: bool) -> TokenStream {
+    if success {
+        quote!(::bt::Status::Success)
+    } else {
+        quote!(::bt::Status::Failure)
     }
 }
 
+/// A completed status as a `break` value: syn (so prettyplease and
+/// cargo-expand) misreads `break 'label ::path` as a labelled expression.
+fn value(success: bool) -> TokenStream {
+    if success {
+        quote!(<::bt::Status>::Success)
+    } else {
+        quote!(<::bt::Status>::Failure)
+    }
+}
+
+/// A labelled block's lifetime, so a node's code can `break` out with its status.
+fn label(prefix: &str, id: usize) -> syn::Lifetime {
+    syn::Lifetime::new(
+        &format!("'__bt_{prefix}{id}"),
+        proc_macro2::Span::call_site(),
+    )
+}
+
 impl Emitter<'_> {
-    /// The state field of node `id`, named after its kind.
-    fn field(&self, id: usize) -> Ident {
-        let kind = match &self.tree.nodes[id].kind {
-            Kind::Control(c) => c.keyword(),
-            Kind::Subtree { .. } => "subtree",
-            Kind::Decorator(d) => d.keyword(),
-            Kind::Condition(_) => "condition",
-            Kind::Action(_) => "action",
-        };
-        format_ident!("{}_{}", kind, id)
+    fn node(&self, id: usize) -> &Node {
+        &self.tree.nodes[id]
+    }
+
+    /// The constant that says whether node `id` can run: `false` when it
+    /// never can, else its `__BT_RUNS_{id}` gate.
+    fn gate(&self, id: usize) -> TokenStream {
+        if self.node(id).runs == Runs::Never {
+            return quote!(false);
+        }
+        let (name, gate) = (&self.tree.name, format_ident!("__BT_RUNS_{}", id));
+        quote!(#name::#gate)
+    }
+
+    /// Whether any child of `id` can run, as a constant expression.
+    fn children_gate(&self, id: usize) -> TokenStream {
+        let gates: Vec<TokenStream> = self
+            .node(id)
+            .children
+            .iter()
+            .filter(|&&c| self.node(c).runs != Runs::Never)
+            .map(|&c| self.gate(c))
+            .collect();
+        if gates.is_empty() {
+            quote!(false)
+        } else {
+            quote!(#(#gates)||*)
+        }
+    }
+
+    fn ctx(&self) -> &Ident {
+        &self.tree.binding
     }
 
     /// The integer type of node `id`'s cursor.
     fn int(&self, id: usize) -> TokenStream {
-        if self.tree.nodes[id].children.len() < usize::from(u8::MAX) {
+        if self.node(id).children.len() < usize::from(u8::MAX) {
             quote!(u8)
         } else {
             quote!(u16)
         }
     }
 
-    /// Reads node `id`'s slot (zero when the slot is compiled out).
-    fn get(&self, id: usize) -> TokenStream {
-        let (f, int) = (self.field(id), self.int(id));
-        quote!(::bt::__private::Cell::<#int>::get(&self.#f))
+    /// A child index as a literal of the cursor's type.
+    fn index(&self, id: usize, i: usize) -> TokenStream {
+        let lit = if self.node(id).children.len() < usize::from(u8::MAX) {
+            proc_macro2::Literal::u8_suffixed(i as u8)
+        } else {
+            proc_macro2::Literal::u16_suffixed(i as u16)
+        };
+        quote!(#lit)
     }
 
-    /// Writes node `id`'s slot.
+    /// Reads a slot of type `ty` in field `field` (zero when compiled out).
+    fn get_slot(field: &Ident, ty: &TokenStream) -> TokenStream {
+        quote!(::bt::__private::Cell::<#ty>::get(&self.#field))
+    }
+
+    /// Writes a slot.
+    fn set_slot(field: &Ident, ty: &TokenStream, value: TokenStream) -> TokenStream {
+        quote!(::bt::__private::Cell::<#ty>::set(&mut self.#field, #value);)
+    }
+
+    /// Reads node `id`'s cursor slot.
+    fn get(&self, id: usize) -> TokenStream {
+        Self::get_slot(&self.field(id), &self.int(id))
+    }
+
+    /// Writes node `id`'s cursor slot.
     fn set(&self, id: usize, value: TokenStream) -> TokenStream {
-        let (f, int) = (self.field(id), self.int(id));
-        quote!(::bt::__private::Cell::<#int>::set(&mut self.#f, #value);)
+        Self::set_slot(&self.field(id), &self.int(id), value)
     }
 
     fn root_runs(&self) -> bool {
-        self.tree.nodes[0].runs == Runs::Typed
+        self.node(0).runs != Runs::Never
+    }
+
+    fn yields(&self) -> TokenStream {
+        let own = self.tree.own_yields();
+        let subs = self.tree.subtrees().map(|s| {
+            let Kind::Subtree { tree, .. } = &s.kind else {
+                unreachable!()
+            };
+            quote!(<#tree as ::bt::Tree>::__YIELDS)
+        });
+        quote!(#own #(|| #subs)*)
     }
 
     /// The struct: only the state the tree needs (DESIGN section 4).
     fn state_struct(&self) -> TokenStream {
         let Tree { vis, name, .. } = self.tree;
         let docs = self.docs();
-        let fields = self.fields().into_iter().map(|(f, ty, _)| quote!(#f: #ty,));
+        let fields = self.fields().into_iter().map(|f| {
+            let (name, ty) = (f.name, f.ty);
+            quote!(#name: #ty,)
+        });
         quote! {
             #docs
             #vis struct #name {
@@ -99,44 +177,11 @@ impl Emitter<'_> {
         quote!(#(#[doc = #docs])*)
     }
 
-    /// Each state field with its type and idle value.
-    fn fields(&self) -> Vec<(Ident, TokenStream, TokenStream)> {
-        let name = &self.tree.name;
-        let mut out = Vec::new();
-        if self.root_runs() {
-            out.push((
-                format_ident!("running"),
-                quote!(::bt::__private::Slot<bool, { #name::__BT_RUNS_0 }>),
-                quote!(::bt::__private::idle::<bool, _>()),
-            ));
-        }
-        for node in &self.tree.nodes {
-            let gate = format_ident!("__BT_RUNS_{}", node.id);
-            let int = self.int(node.id);
-            let slot = quote!(::bt::__private::Slot<#int, { #name::#gate }>);
-            let field = self.field(node.id);
-            match &node.kind {
-                Kind::Control(bt_grammar::Control::SequenceWithMemory) => {
-                    out.push((field, int, quote!(0)))
-                }
-                Kind::Control(_) if node.runs == Runs::Typed => {
-                    out.push((field, slot, quote!(::bt::__private::idle::<#int, _>())));
-                }
-                Kind::Subtree { tree, .. } => out.push((
-                    field,
-                    tree.clone(),
-                    quote_spanned!(crate::lower::first_span(tree)=> #tree::new()),
-                )),
-                _ => {}
-            }
-        }
-        out
-    }
-
-    /// `const fn new` needs every field's idle value to be constant: true
-    /// unless a subtree's `new` (defined elsewhere) might not be `const`.
+    /// `const fn new` needs every field's idle value to be constant: not so
+    /// for tasks (built by the user's expression) or for subtrees defined
+    /// elsewhere, whose `new` might not be `const`.
     fn const_new(&self) -> bool {
-        self.tree.subtrees().next().is_none()
+        self.tree.subtrees().next().is_none() && self.tree.tasks().next().is_none()
     }
 
     /// The inherent API, so calling it needs no trait in scope.
@@ -147,10 +192,10 @@ impl Emitter<'_> {
             context: ty,
             ..
         } = self.tree;
-        let inits = self
-            .fields()
-            .into_iter()
-            .map(|(f, _, init)| quote!(#f: #init,));
+        let inits = self.fields().into_iter().map(|f| {
+            let (name, init) = (f.name, f.init);
+            quote!(#name: #init,)
+        });
         let constness = self.const_new().then(|| quote!(const));
         quote! {
             #[allow(dead_code)]
@@ -161,7 +206,8 @@ impl Emitter<'_> {
                     Self { #(#inits)* }
                 }
 
-                /// Ticks the tree once from the root and returns the root's status.
+                /// Ticks the tree from the root and returns the root's status
+                /// (SEMANTICS TICK-2: passes again while a yielding node asks to be woken).
                 #[inline]
                 pub fn tick(&mut self, #ctx: &mut #ty) -> ::bt::Status {
                     <Self as ::bt::Tree>::tick(self, #ctx)
@@ -217,7 +263,11 @@ impl Emitter<'_> {
         let nodes = self.nodes_const();
         let (record, halt) = if self.root_runs() {
             (
-                quote!(::bt::__private::Cell::<bool>::set(&mut self.running, ::core::matches!(__bt_s, ::bt::Status::Running));),
+                Self::set_slot(
+                    &format_ident!("running"),
+                    &quote!(bool),
+                    quote!(::core::matches!(__bt_s, ::bt::Status::Running)),
+                ),
                 quote! {
                     if ::bt::__private::Cell::<bool>::get(&self.running) {
                         self.__bt_halt_0(#ctx, __bt_obs);
@@ -226,33 +276,49 @@ impl Emitter<'_> {
                 },
             )
         } else {
-            (TokenStream::new(), TokenStream::new())
+            (TokenStream::new(), quote!(let _ = (#ctx, __bt_obs);))
         };
-        let unused = (!self.root_runs()).then(|| quote!(let _ = (#ctx, __bt_obs);));
-        let can_run = if self.root_runs() {
-            quote!(#name::__BT_RUNS_0)
+        let can_run = self.gate(0);
+        let yields = self.yields();
+        // A private context type in a `pub tree` is reported at the type.
+        let context = quote_spanned!(crate::lower::first_span(ty)=> type Context = #ty;);
+        let tick = if self.tree.own_yields() || self.tree.subtrees().next().is_some() {
+            quote! {
+                loop {
+                    let mut __bt_wake = false;
+                    let __bt_s = ::bt::Tree::__pass(self, #ctx, observer, &mut __bt_wake);
+                    if !(<Self as ::bt::Tree>::__YIELDS && __bt_wake && ::core::matches!(__bt_s, ::bt::Status::Running)) {
+                        break __bt_s;
+                    }
+                }
+            }
         } else {
-            quote!(false)
+            quote!(::bt::Tree::__pass(self, #ctx, observer, &mut false))
         };
         quote! {
             impl ::bt::Tree for #name {
-                type Context = #ty;
+                #context
                 #nodes
                 const __CAN_RUN: bool = #can_run;
+                const __YIELDS: bool = #yields;
 
                 #[inline]
                 fn tick_with<O: ::bt::Observer>(&mut self, #ctx: &mut #ty, observer: &mut O) -> ::bt::Status {
-                    ::bt::Tree::__pass(self, #ctx, observer)
+                    #tick
                 }
 
                 fn halt_with<O: ::bt::Observer>(&mut self, #ctx: &mut #ty, __bt_obs: &mut O) {
-                    #unused
                     #halt
                 }
 
                 #[inline]
                 #[allow(unused_mut, unused_variables, unused_assignments, unreachable_code, clippy::all)]
-                fn __pass<O: ::bt::Observer>(&mut self, #ctx: &mut #ty, __bt_obs: &mut O) -> ::bt::Status {
+                fn __pass<O: ::bt::Observer>(
+                    &mut self,
+                    #ctx: &mut #ty,
+                    __bt_obs: &mut O,
+                    __bt_wake: &mut bool,
+                ) -> ::bt::Status {
                     let __bt_s = #root;
                     #record
                     __bt_s
@@ -273,8 +339,15 @@ impl Emitter<'_> {
         let mut items = Vec::new();
         for node in &self.tree.nodes {
             let gate = format_ident!("__BT_RUNS_{}", node.id);
-            match &node.kind {
-                Kind::Action(expr) => {
+            match (&node.kind, node.runs) {
+                (_, Runs::Never) => {}
+                (
+                    Kind::Action {
+                        expr,
+                        inline: false,
+                    },
+                    _,
+                ) => {
                     let f = format_ident!("__bt_action_{}", node.id);
                     let span = crate::lower::first_span(expr);
                     let ret = quote_spanned!(span=> impl ::bt::IntoStatus);
@@ -286,18 +359,14 @@ impl Emitter<'_> {
                         const #gate: bool = ::bt::__private::can_run(&#name::#f);
                     });
                 }
-                Kind::Subtree { tree, .. } => {
+                (Kind::Subtree { tree, .. }, _) => {
                     items.push(quote!(const #gate: bool = <#tree as ::bt::Tree>::__CAN_RUN;));
                 }
-                _ if node.runs == Runs::Typed => {
-                    let any = node
-                        .children
-                        .iter()
-                        .filter(|&&c| self.tree.nodes[c].runs == Runs::Typed)
-                        .map(|c| format_ident!("__BT_RUNS_{}", c));
-                    items.push(quote!(const #gate: bool = #(#name::#any)||*;));
+                (_, Runs::Always) => items.push(quote!(const #gate: bool = true;)),
+                (_, _) => {
+                    let any = self.children_gate(node.id);
+                    items.push(quote!(const #gate: bool = #any;));
                 }
-                _ => {}
             }
         }
         let bases = self.subtree_bases();

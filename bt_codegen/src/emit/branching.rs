@@ -1,0 +1,164 @@
+//! Conditional controls: `if_then_else` (ITE-1, ITE-2), `while_do_else`
+//! (WDE-1) and `switch` (SW-1), with DIV-1 for a skipped condition.
+
+use super::{Emitter, label};
+use proc_macro2::TokenStream;
+use quote::quote;
+
+impl Emitter<'_> {
+    /// The slot holds 0 while the condition is being ticked, else the
+    /// branch: 1 for `then`, 2 for `else`.
+    pub(super) fn if_then_else(&self, id: usize) -> TokenStream {
+        let l = label("", id);
+        let children = &self.node(id).children;
+        let f = self.field(id);
+        let ty = quote!(u8);
+        let cond = self.tick(children[0]);
+        let then = self.tick(children[1]);
+        let on_failure = if children.len() == 3 {
+            quote!(__bt_phase = 2)
+        } else {
+            quote!(break #l <::bt::Status>::Failure)
+        };
+        let branch = match children.get(2) {
+            Some(&e) => {
+                let otherwise = self.tick(e);
+                quote!(if __bt_phase == 1 { #then } else { #otherwise })
+            }
+            None => then,
+        };
+        let get = Self::get_slot(&f, &ty);
+        let keep = Self::set_slot(&f, &ty, quote!(__bt_phase));
+        let reset = Self::set_slot(&f, &ty, quote!(0));
+        quote! {
+            #l: {
+                let mut __bt_phase: u8 = #get;
+                if __bt_phase == 0 {
+                    match #cond {
+                        ::bt::Status::Running => break #l <::bt::Status>::Running,
+                        ::bt::Status::Success => __bt_phase = 1,
+                        ::bt::Status::Failure => #on_failure,
+                        ::bt::Status::Skipped => break #l <::bt::Status>::Skipped,
+                    }
+                }
+                let __bt_b: ::bt::Status = #branch;
+                if ::core::matches!(__bt_b, ::bt::Status::Running) {
+                    #keep
+                } else {
+                    #reset
+                }
+                __bt_b
+            }
+        }
+    }
+
+    /// The slot's low two bits name the running branch (1 `do`, 2 `else`);
+    /// bit 2 says the condition is running.
+    pub(super) fn while_do_else(&self, id: usize) -> TokenStream {
+        let l = label("", id);
+        let children = &self.node(id).children;
+        let f = self.field(id);
+        let ty = quote!(u8);
+        let cond = self.tick(children[0]);
+        let body = self.tick(children[1]);
+        let halt_do = self.halt_child(children[1]);
+        let halt_else = children
+            .get(2)
+            .map(|&e| self.halt_child(e))
+            .unwrap_or_default();
+        let reset = Self::set_slot(&f, &ty, quote!(0));
+        let on_failure = match children.get(2) {
+            Some(&e) => {
+                let otherwise = self.tick(e);
+                quote! {{
+                    if __bt_branch == 1 { #halt_do }
+                    (2u8, #otherwise)
+                }}
+            }
+            None => quote! {{
+                if __bt_branch == 1 { #halt_do }
+                #reset
+                break #l <::bt::Status>::Failure;
+            }},
+        };
+        let get = Self::get_slot(&f, &ty);
+        let mark_cond = Self::set_slot(&f, &ty, quote!(__bt_branch | 4));
+        let keep = Self::set_slot(&f, &ty, quote!(__bt_which));
+        quote! {
+            #l: {
+                let __bt_branch: u8 = #get & 3;
+                let (__bt_which, __bt_b): (u8, ::bt::Status) = match #cond {
+                    ::bt::Status::Running => {
+                        #mark_cond
+                        break #l <::bt::Status>::Running;
+                    }
+                    ::bt::Status::Skipped => {
+                        match __bt_branch {
+                            1 => { #halt_do }
+                            2 => { #halt_else }
+                            _ => {}
+                        }
+                        #reset
+                        break #l <::bt::Status>::Skipped;
+                    }
+                    ::bt::Status::Success => {
+                        if __bt_branch == 2 { #halt_else }
+                        (1u8, #body)
+                    }
+                    ::bt::Status::Failure => #on_failure,
+                };
+                if ::core::matches!(__bt_b, ::bt::Status::Running) {
+                    #keep
+                } else {
+                    #reset
+                }
+                __bt_b
+            }
+        }
+    }
+
+    /// SW-1: the running arm (plus one) is remembered, so that choosing a
+    /// different arm halts it first.
+    pub(super) fn switch(
+        &self,
+        id: usize,
+        expr: &TokenStream,
+        patterns: &[TokenStream],
+    ) -> TokenStream {
+        let arms =
+            self.node(id)
+                .children
+                .iter()
+                .zip(patterns)
+                .enumerate()
+                .map(|(i, (&c, pattern))| {
+                    let mark = self.index(id, i + 1);
+                    let halt_other = self.halt_running_child(id, 1, quote!(__bt_running), None);
+                    let child = self.tick(c);
+                    let halt_other = (!halt_other.is_empty()).then(
+                        || quote!(if __bt_running != 0 && __bt_running != #mark { #halt_other }),
+                    );
+                    quote! {
+                        #pattern => {
+                            #halt_other
+                            (#mark, #child)
+                        }
+                    }
+                });
+        let get = self.get(id);
+        let keep = self.set(id, quote!(__bt_arm));
+        let reset = self.set(id, quote!(0));
+        quote! {{
+            let __bt_running = #get;
+            let (__bt_arm, __bt_b) = match #expr {
+                #(#arms)*
+            };
+            if ::core::matches!(__bt_b, ::bt::Status::Running) {
+                #keep
+            } else {
+                #reset
+            }
+            __bt_b
+        }}
+    }
+}

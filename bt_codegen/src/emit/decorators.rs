@@ -1,0 +1,251 @@
+//! Decorators: INV, FORCE, REP, RETRY, KRUF, ONCE, DELAY, TIMEOUT.
+
+use super::{Emitter, label, status, value};
+use bt_grammar::{Count, Decorator};
+use proc_macro2::TokenStream;
+use quote::quote;
+
+impl Emitter<'_> {
+    pub(super) fn decorator(&self, id: usize, d: Decorator) -> TokenStream {
+        let child = self.node(id).children[0];
+        match d {
+            Decorator::Inverter => {
+                let c = self.tick(child);
+                quote! {
+                    match #c {
+                        ::bt::Status::Success => ::bt::Status::Failure,
+                        ::bt::Status::Failure => ::bt::Status::Success,
+                        __bt_other => __bt_other,
+                    }
+                }
+            }
+            Decorator::ForceSuccess | Decorator::ForceFailure => {
+                let c = self.tick(child);
+                let forced = status(d == Decorator::ForceSuccess);
+                quote! {
+                    match #c {
+                        ::bt::Status::Success | ::bt::Status::Failure => #forced,
+                        __bt_other => __bt_other,
+                    }
+                }
+            }
+            Decorator::Repeat(Count::Times(0)) => quote!(::bt::Status::Success),
+            Decorator::Retry(Count::Times(0)) => quote!(::bt::Status::Failure),
+            Decorator::Repeat(count) => self.repeat(id, count, true),
+            Decorator::Retry(count) => self.repeat(id, count, false),
+            Decorator::KeepRunningUntilFailure => self.keep_running_until_failure(id),
+            Decorator::RunOnce { then_skip } => self.run_once(id, then_skip),
+            Decorator::Delay(ms) => self.delay(id, ms),
+            Decorator::Timeout(ms) => self.timeout(id, ms),
+        }
+    }
+
+    /// `repeat` (REP-1, REP-2) and, mirrored, `retry` (RETRY-1, RETRY-2): the
+    /// counted result resets the child and goes round again in the same
+    /// tick, except after a synchronous one, where the node yields.
+    fn repeat(&self, id: usize, count: Count, repeat: bool) -> TokenStream {
+        let l = label("", id);
+        let node = self.node(id);
+        let c = self.tick(node.children[0]);
+        let yields = crate::lower::yields(node);
+        let (counted, other) = (status(repeat), status(!repeat));
+        let (counted_value, other_value) = (value(repeat), value(!repeat));
+        let flag = self.field_of(id, "child_running");
+        let set_flag = |v: bool| yields.then(|| Self::set_slot(&flag, &quote!(bool), quote!(#v)));
+        let f = self.field(id);
+        let stored = matches!(count, Count::Times(n) if n > 1);
+        let (read, write, clear) = if stored {
+            (
+                quote!(let mut __bt_count = self.#f;),
+                quote!(self.#f = __bt_count;),
+                quote!(self.#f = 0;),
+            )
+        } else {
+            (TokenStream::new(), TokenStream::new(), TokenStream::new())
+        };
+        let finish = match count {
+            Count::Times(n) => {
+                let count_up = if stored {
+                    quote!(__bt_count += 1;)
+                } else {
+                    TokenStream::new()
+                };
+                let n = proc_macro2::Literal::u64_unsuffixed(n);
+                let done = if stored {
+                    quote!(__bt_count >= #n)
+                } else {
+                    quote!(true)
+                };
+                let clear_flag = set_flag(false);
+                quote! {
+                    #count_up
+                    if #done {
+                        #clear
+                        #clear_flag
+                        break #l #counted_value;
+                    }
+                }
+            }
+            Count::Forever => TokenStream::new(),
+        };
+        let yield_now = yields.then(|| {
+            let clear_flag = set_flag(false);
+            quote! {
+                if !__bt_resumed {
+                    #write
+                    #clear_flag
+                    *__bt_wake = true;
+                    break #l <::bt::Status>::Running;
+                }
+                __bt_resumed = false;
+            }
+        });
+        let resumed = yields.then(|| {
+            let get = Self::get_slot(&flag, &quote!(bool));
+            quote!(let mut __bt_resumed = #get;)
+        });
+        let (on_running, on_stop) = (set_flag(true), set_flag(false));
+        quote! {
+            #l: {
+                #read
+                #resumed
+                loop {
+                    match #c {
+                        #counted => {
+                            #finish
+                            #yield_now
+                        }
+                        #other => {
+                            #clear
+                            #on_stop
+                            break #l #other_value;
+                        }
+                        ::bt::Status::Running => {
+                            #write
+                            #on_running
+                            break #l <::bt::Status>::Running;
+                        }
+                        ::bt::Status::Skipped => {
+                            #write
+                            #on_stop
+                            break #l <::bt::Status>::Skipped;
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    /// KRUF-1: only a failure ends it; the flag says whether the child runs.
+    fn keep_running_until_failure(&self, id: usize) -> TokenStream {
+        let c = self.tick(self.node(id).children[0]);
+        let flag = self.field_of(id, "child_running");
+        let set = Self::set_slot(
+            &flag,
+            &quote!(bool),
+            quote!(::core::matches!(__bt_c, ::bt::Status::Running)),
+        );
+        quote! {{
+            let __bt_c = #c;
+            #set
+            match __bt_c {
+                ::bt::Status::Failure => ::bt::Status::Failure,
+                _ => ::bt::Status::Running,
+            }
+        }}
+    }
+
+    /// ONCE-1: 0 until the child completes, then 1 for success, 2 for
+    /// failure; the flag survives halts.
+    fn run_once(&self, id: usize, then_skip: bool) -> TokenStream {
+        let c = self.tick(self.node(id).children[0]);
+        let f = self.field(id);
+        let (after_success, after_failure) = if then_skip {
+            (quote!(::bt::Status::Skipped), quote!(::bt::Status::Skipped))
+        } else {
+            (quote!(::bt::Status::Success), quote!(::bt::Status::Failure))
+        };
+        quote! {
+            match self.#f {
+                0 => {
+                    let __bt_c = #c;
+                    match __bt_c {
+                        ::bt::Status::Success => self.#f = 1,
+                        ::bt::Status::Failure => self.#f = 2,
+                        _ => {}
+                    }
+                    __bt_c
+                }
+                1 => #after_success,
+                _ => #after_failure,
+            }
+        }
+    }
+
+    /// DELAY-1: the first tick records the time; the child is ticked once
+    /// the delay has passed, until it completes.
+    fn delay(&self, id: usize, ms: u64) -> TokenStream {
+        let l = label("", id);
+        let c = self.tick(self.node(id).children[0]);
+        let f = self.field(id);
+        let now = self.now(id);
+        quote! {
+            #l: {
+                let __bt_now = #now;
+                match self.#f.start {
+                    ::core::option::Option::None => {
+                        self.#f.start = ::core::option::Option::Some(__bt_now);
+                        break #l <::bt::Status>::Running;
+                    }
+                    ::core::option::Option::Some(__bt_start)
+                        if __bt_now.saturating_sub(__bt_start) < ::core::time::Duration::from_millis(#ms) =>
+                    {
+                        break #l <::bt::Status>::Running;
+                    }
+                    ::core::option::Option::Some(_) => {}
+                }
+                let __bt_c = #c;
+                self.#f.child_running = ::core::matches!(__bt_c, ::bt::Status::Running);
+                if !self.#f.child_running {
+                    self.#f.start = ::core::option::Option::None;
+                }
+                __bt_c
+            }
+        }
+    }
+
+    /// TIMEOUT-1: on the first tick at or after the deadline the running
+    /// child is halted and the node fails, without ticking the child.
+    fn timeout(&self, id: usize, ms: u64) -> TokenStream {
+        let l = label("", id);
+        let child = self.node(id).children[0];
+        let c = self.tick(child);
+        let halt = self.halt_child(child);
+        let f = self.field(id);
+        let ty = quote!(::core::option::Option<::core::time::Duration>);
+        let now = self.now(id);
+        let get = Self::get_slot(&f, &ty);
+        let start = Self::set_slot(&f, &ty, quote!(::core::option::Option::Some(__bt_now)));
+        let reset = Self::set_slot(&f, &ty, quote!(::core::option::Option::None));
+        quote! {
+            #l: {
+                let __bt_now = #now;
+                match #get {
+                    ::core::option::Option::None => { #start }
+                    ::core::option::Option::Some(__bt_start) => {
+                        if __bt_now.saturating_sub(__bt_start) >= ::core::time::Duration::from_millis(#ms) {
+                            #halt
+                            #reset
+                            break #l <::bt::Status>::Failure;
+                        }
+                    }
+                }
+                let __bt_c = #c;
+                if !::core::matches!(__bt_c, ::bt::Status::Running) {
+                    #reset
+                }
+                __bt_c
+            }
+        }
+    }
+}

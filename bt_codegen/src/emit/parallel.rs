@@ -1,0 +1,154 @@
+//! `parallel` (PAR-1 to PAR-3, DIV-2, DIV-3) and `parallel_all` (PALL-1):
+//! three bit masks of the children remember, within one activation, which
+//! completed, which succeeded and which are running.
+
+use super::state::mask_type;
+use super::{Emitter, label};
+use crate::lower::Runs;
+use proc_macro2::{Literal, TokenStream};
+use quote::quote;
+
+impl Emitter<'_> {
+    fn masks_field(&self, id: usize) -> (proc_macro2::Ident, TokenStream) {
+        let bits = mask_type(self.node(id).children.len());
+        (self.field(id), quote!(::bt::__private::Masks<#bits>))
+    }
+
+    /// Halts every child whose bit is set in `__bt_m.running`.
+    pub(super) fn halt_masked(&self, id: usize) -> TokenStream {
+        let bits = mask_type(self.node(id).children.len());
+        self.node(id)
+            .children
+            .iter()
+            .enumerate()
+            .filter(|(_, c)| self.node(**c).runs != Runs::Never)
+            .map(|(i, &c)| {
+                let bit = Literal::usize_unsuffixed(i);
+                let halt = self.halt_child(c);
+                quote!(if __bt_m.running & ((1 as #bits) << #bit) != 0 { #halt })
+            })
+            .collect()
+    }
+
+    /// Ticks each child not yet completed, updating `__bt_m` and `__bt_skipped`;
+    /// `check` follows each child.
+    fn parallel_children(&self, id: usize, check: &TokenStream) -> TokenStream {
+        let bits = mask_type(self.node(id).children.len());
+        self.node(id)
+            .children
+            .iter()
+            .enumerate()
+            .map(|(i, &c)| {
+                let child = self.tick(c);
+                let bit = Literal::usize_unsuffixed(i);
+                quote! {
+                    let __bt_bit: #bits = (1 as #bits) << #bit;
+                    if __bt_m.done & __bt_bit == 0 {
+                        match #child {
+                            ::bt::Status::Success => {
+                                __bt_m.done |= __bt_bit;
+                                __bt_m.ok |= __bt_bit;
+                                __bt_m.running &= !__bt_bit;
+                            }
+                            ::bt::Status::Failure => {
+                                __bt_m.done |= __bt_bit;
+                                __bt_m.running &= !__bt_bit;
+                            }
+                            ::bt::Status::Running => __bt_m.running |= __bt_bit,
+                            ::bt::Status::Skipped => {
+                                __bt_m.running &= !__bt_bit;
+                                __bt_skipped += 1;
+                            }
+                        }
+                    }
+                    #check
+                }
+            })
+            .collect()
+    }
+
+    /// PAR-2: the thresholds are checked after each child; either result
+    /// halts the running children and clears the masks.
+    pub(super) fn parallel(
+        &self,
+        id: usize,
+        success: usize,
+        failure: usize,
+        relative: bool,
+    ) -> TokenStream {
+        let l = label("", id);
+        let n = self.node(id).children.len();
+        let (f, ty) = self.masks_field(id);
+        let halt = self.halt_masked(id);
+        let finish = |result: TokenStream| {
+            let clear = Self::set_slot(&f, &ty, quote!(::bt::__private::Zero::ZERO));
+            quote!({ #halt #clear break #l #result; })
+        };
+        let (succeed, fail) = (
+            finish(quote!(::bt::Status::Success)),
+            finish(quote!(::bt::Status::Failure)),
+        );
+        // BT.CPP counts skipped children toward a threshold written negative;
+        // not when every child was skipped (DIV-2).
+        let skipped_succeed = relative
+            .then(|| quote!(|| (__bt_skipped + __bt_successes >= #success && __bt_skipped < #n)));
+        let check = quote! {
+            let __bt_successes = __bt_m.ok.count_ones() as usize;
+            let __bt_failures = (__bt_m.done & !__bt_m.ok).count_ones() as usize;
+            if __bt_successes >= #success #skipped_succeed #succeed
+            if __bt_failures >= #failure || #n - __bt_failures < #success #fail
+        };
+        let children = self.parallel_children(id, &check);
+        let get = Self::get_slot(&f, &ty);
+        let store = Self::set_slot(&f, &ty, quote!(__bt_m));
+        // DIV-3: with a positive threshold, skipped children count as
+        // neither; fail once even every running child succeeding is not enough.
+        let unreachable = (!relative).then(|| {
+            quote! {
+                if (__bt_m.ok.count_ones() + __bt_m.running.count_ones()) < #success as u32 #fail
+            }
+        });
+        quote! {
+            #l: {
+                let mut __bt_m = #get;
+                let mut __bt_skipped: usize = 0;
+                #children
+                if __bt_skipped == #n {
+                    break #l <::bt::Status>::Skipped;
+                }
+                #unreachable
+                #store
+                ::bt::Status::Running
+            }
+        }
+    }
+
+    /// PALL-1: every child not yet completed is ticked each tick; the node
+    /// finishes once every child has completed or been skipped.
+    pub(super) fn parallel_all(&self, id: usize, max_failures: usize) -> TokenStream {
+        let l = label("", id);
+        let n = self.node(id).children.len();
+        let (f, ty) = self.masks_field(id);
+        let children = self.parallel_children(id, &TokenStream::new());
+        let get = Self::get_slot(&f, &ty);
+        let store = Self::set_slot(&f, &ty, quote!(__bt_m));
+        let clear = Self::set_slot(&f, &ty, quote!(::bt::__private::Zero::ZERO));
+        quote! {
+            #l: {
+                let mut __bt_m = #get;
+                let mut __bt_skipped: usize = 0;
+                #children
+                if __bt_skipped == #n {
+                    break #l <::bt::Status>::Skipped;
+                }
+                if __bt_skipped + __bt_m.done.count_ones() as usize >= #n {
+                    let __bt_failures = (__bt_m.done & !__bt_m.ok).count_ones() as usize;
+                    #clear
+                    break #l if __bt_failures >= #max_failures { ::bt::Status::Failure } else { ::bt::Status::Success };
+                }
+                #store
+                ::bt::Status::Running
+            }
+        }
+    }
+}

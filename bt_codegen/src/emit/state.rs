@@ -1,0 +1,184 @@
+//! The tree's state fields: only what each node must remember between
+//! ticks, each slot compiled out (zero-sized) when its node cannot run.
+
+use super::Emitter;
+use crate::lower::{Kind, Runs};
+use bt_grammar::{Builtin, Control, Count, Decorator};
+use proc_macro2::{Ident, TokenStream};
+use quote::{format_ident, quote, quote_spanned};
+
+/// One field of the state struct.
+pub(super) struct Field {
+    pub name: Ident,
+    pub ty: TokenStream,
+    pub init: TokenStream,
+}
+
+impl Field {
+    /// A slot that exists only when `gate` holds.
+    fn slot(name: Ident, int: TokenStream, gate: TokenStream) -> Field {
+        Field {
+            name,
+            ty: quote!(::bt::__private::Slot<#int, { #gate }>),
+            init: quote!(::bt::__private::idle::<#int, _>()),
+        }
+    }
+
+    fn plain(name: Ident, ty: TokenStream, init: TokenStream) -> Field {
+        Field { name, ty, init }
+    }
+}
+
+/// The smallest unsigned integer with at least `bits` bits.
+pub(super) fn mask_type(bits: usize) -> TokenStream {
+    match bits {
+        0..=8 => quote!(u8),
+        9..=16 => quote!(u16),
+        17..=32 => quote!(u32),
+        33..=64 => quote!(u64),
+        _ => quote!(u128),
+    }
+}
+
+/// The smallest unsigned integer that holds `n`.
+pub(super) fn count_type(n: u64) -> TokenStream {
+    if n <= u64::from(u8::MAX) {
+        quote!(u8)
+    } else if n <= u64::from(u16::MAX) {
+        quote!(u16)
+    } else if n <= u64::from(u32::MAX) {
+        quote!(u32)
+    } else {
+        quote!(u64)
+    }
+}
+
+impl Emitter<'_> {
+    /// The main state field of node `id`, named after its kind.
+    pub(super) fn field(&self, id: usize) -> Ident {
+        let kind = match &self.node(id).kind {
+            Kind::Control(c) => c.keyword(),
+            Kind::Decorator(d) => d.keyword(),
+            Kind::Switch { .. } => "switch",
+            Kind::Condition(_) => "condition",
+            Kind::Action { .. } => "action",
+            Kind::Task { .. } => "task",
+            Kind::Builtin(b) => b.keyword(),
+            Kind::Subtree { .. } => "subtree",
+        };
+        format_ident!("{}_{}", kind, id)
+    }
+
+    /// A second field of node `id`: `{field}_{what}`.
+    pub(super) fn field_of(&self, id: usize, what: &str) -> Ident {
+        format_ident!("{}_{}", self.field(id), what)
+    }
+
+    /// Each state field with its type and idle value.
+    pub(super) fn fields(&self) -> Vec<Field> {
+        let mut out = Vec::new();
+        if self.root_runs() {
+            out.push(Field::slot(
+                format_ident!("running"),
+                quote!(bool),
+                self.gate(0),
+            ));
+        }
+        for node in &self.tree.nodes {
+            let id = node.id;
+            let (field, gate, child_gate) = (self.field(id), self.gate(id), self.children_gate(id));
+            let runs = node.runs != Runs::Never;
+            match &node.kind {
+                Kind::Control(Control::SequenceWithMemory) => {
+                    out.push(Field::plain(field, self.int(id), quote!(0)));
+                    if crate::lower::yields(node) {
+                        out.push(Field::slot(
+                            self.field_of(id, "child_running"),
+                            quote!(bool),
+                            child_gate,
+                        ));
+                    }
+                }
+                Kind::Control(Control::Parallel { .. } | Control::ParallelAll { .. }) => {
+                    let masks = mask_type(node.children.len());
+                    out.push(Field::slot(
+                        field,
+                        quote!(::bt::__private::Masks<#masks>),
+                        gate,
+                    ));
+                }
+                Kind::Control(Control::IfThenElse | Control::WhileDoElse) => {
+                    out.push(Field::slot(field, quote!(u8), gate));
+                }
+                Kind::Control(_) if runs => out.push(Field::slot(field, self.int(id), gate)),
+                Kind::Switch { .. } => out.push(Field::slot(field, self.int(id), gate)),
+                Kind::Decorator(Decorator::Repeat(c) | Decorator::Retry(c)) => {
+                    if let Count::Times(n) = c
+                        && *n > 1
+                    {
+                        out.push(Field::plain(field, count_type(*n), quote!(0)));
+                    }
+                    if crate::lower::yields(node) {
+                        out.push(Field::slot(
+                            self.field_of(id, "child_running"),
+                            quote!(bool),
+                            child_gate,
+                        ));
+                    }
+                }
+                Kind::Decorator(Decorator::KeepRunningUntilFailure) => {
+                    out.push(Field::slot(
+                        self.field_of(id, "child_running"),
+                        quote!(bool),
+                        child_gate,
+                    ));
+                }
+                Kind::Decorator(Decorator::RunOnce { .. }) => {
+                    out.push(Field::plain(field, quote!(u8), quote!(0)))
+                }
+                Kind::Decorator(Decorator::Delay(_)) => out.push(Field::plain(
+                    field,
+                    quote!(::bt::__private::DelayState),
+                    quote!(::bt::__private::DelayState {
+                        start: ::core::option::Option::None,
+                        child_running: false
+                    }),
+                )),
+                Kind::Decorator(Decorator::Timeout(_)) => {
+                    out.push(Field::slot(
+                        field,
+                        quote!(::core::option::Option<::core::time::Duration>),
+                        gate,
+                    ));
+                }
+                Kind::Builtin(Builtin::Sleep(ms)) if *ms > 0 => out.push(Field::plain(
+                    field,
+                    quote!(::core::option::Option<::core::time::Duration>),
+                    quote!(::core::option::Option::None),
+                )),
+                Kind::Task { expr, ty } => {
+                    let span = crate::lower::first_span(expr);
+                    out.push(Field::plain(
+                        field,
+                        quote!(::bt::__private::TaskSlot<#ty>),
+                        quote_spanned!(span=> ::bt::__private::TaskSlot::<#ty>::new(#expr)),
+                    ));
+                }
+                Kind::Subtree { tree, .. } => out.push(Field::plain(
+                    field,
+                    tree.clone(),
+                    quote_spanned!(crate::lower::first_span(tree)=> #tree::new()),
+                )),
+                _ => {}
+            }
+            if node.hooks.has_guards() && runs {
+                out.push(Field::slot(
+                    self.field_of(id, "guarded_running"),
+                    quote!(bool),
+                    self.gate(id),
+                ));
+            }
+        }
+        out
+    }
+}
