@@ -3,9 +3,16 @@
 
 mod script;
 
+mod conditional;
 mod control;
 mod decorators;
+mod decorators_more;
+mod divergences;
 mod driving;
+mod guards_hooks;
 mod halting;
 mod leaves;
+mod parallel;
 mod subtrees;
+mod tasks;
+mod timed;
