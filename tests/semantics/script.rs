@@ -1,7 +1,8 @@
 //! A context whose leaves return planned statuses and that records every
 //! call and every halt, so tests can step a tree tick by tick.
 
-use bt::Status;
+use bt::{Clock, ManualClock, Status};
+use core::time::Duration;
 use std::collections::{BTreeMap, VecDeque};
 
 pub const S: Status = Status::Success;
@@ -15,6 +16,14 @@ pub struct Script {
     log: Vec<String>,
     /// A part of the context that `subtree(NAME, PLACE)` tests run on.
     pub arm: Arm,
+    /// The time timed nodes read; tests move it with `advance_ms`.
+    pub clock: ManualClock,
+}
+
+impl Clock for Script {
+    fn now(&self) -> Duration {
+        self.clock.now()
+    }
 }
 
 #[derive(Default)]
@@ -65,6 +74,16 @@ impl Script {
     /// An `#[on_halted]` hook: records the halt.
     pub fn halted(&mut self, leaf: &'static str) {
         self.log.push(format!("halt {leaf}"));
+    }
+
+    /// Moves the clock forward.
+    pub fn advance_ms(&mut self, ms: u64) {
+        self.clock.advance_ms(ms);
+    }
+
+    /// Records a hook or any other event by name.
+    pub fn note(&mut self, event: &str) {
+        self.log.push(event.to_owned());
     }
 
     /// The calls and halts since the last `take`, in order.
