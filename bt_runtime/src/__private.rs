@@ -27,12 +27,21 @@ impl<T> TaskSlot<T> {
         }
     }
 
-    /// Ticks the task as LEAF-3 says: `on_start` while idle, `on_running` while running.
+    /// Ticks the task as LEAF-3 says (`on_start` while idle, `on_running`
+    /// while running), or with `halt`, halts it if it is running. One
+    /// function for both, so a type that is not a task gets one error.
     #[inline(always)]
-    pub fn tick<C: ?Sized>(&mut self, ctx: &mut C) -> Status
+    pub fn run<C: ?Sized>(&mut self, ctx: &mut C, halt: bool) -> Status
     where
         T: Task<C>,
     {
+        if halt {
+            if self.running {
+                self.running = false;
+                self.task.on_halted(ctx);
+            }
+            return Status::Skipped;
+        }
         let status = if self.running {
             self.task.on_running(ctx)
         } else {
@@ -40,18 +49,6 @@ impl<T> TaskSlot<T> {
         };
         self.running = matches!(status, Status::Running);
         status
-    }
-
-    /// Halts the task if it is running.
-    #[inline(always)]
-    pub fn halt<C: ?Sized>(&mut self, ctx: &mut C)
-    where
-        T: Task<C>,
-    {
-        if self.running {
-            self.running = false;
-            self.task.on_halted(ctx);
-        }
     }
 }
 

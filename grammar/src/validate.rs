@@ -571,10 +571,7 @@ impl Params {
                 errors.push(
                     Error::new(
                         f.outer,
-                        format!(
-                            "`{}` takes literal parameters, not a Rust expression",
-                            out.keyword
-                        ),
+                        format!("`{}` expects literal parameters", out.keyword),
                     )
                     .with_help(usage(&out.keyword)),
                 );

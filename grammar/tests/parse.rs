@@ -210,3 +210,171 @@ fn duplicate_names_and_cycles_are_errors() {
         "{messages:?}"
     );
 }
+
+const NODE_LIBRARY: &str = r#"
+tree Library(c: Ctx) {
+    parallel(success = 2, failure = -1) {
+        parallel_all(max_failures = 2) { always_success always_failure }
+        if_then_else { condition(c.a) sleep(250ms) }
+        while_do_else { condition(c.a) action(c.b()) task(Wait::ms(3)) }
+        switch(c.mode) {
+            Mode::A | Mode::B => repeat(3) { action(c.x()) }
+            Mode::C { speed } if speed > 2 => retry(forever) { action(c.y()) }
+            _ => keep_running_until_failure { action(c.z()) }
+        }
+        run_once(then_skip = false) { delay(2s) { timeout(1min) { action(c.w()) } } }
+        #[skip_if(c.off)] #[while_(c.on)] #[post(c.done())] run_once { repeat(forever) { always_success } }
+    }
+}
+"#;
+
+#[test]
+fn node_library_parses_with_its_parameters() {
+    use bt_grammar::{Builtin, Count};
+    let tree = one_tree(NODE_LIBRARY);
+    let text = NODE_LIBRARY;
+    let root = tree.root.unwrap();
+    // Thresholds are resolved: -1 of 6 children is 6.
+    assert!(matches!(
+        root.kind,
+        NodeKind::Control(
+            Control::Parallel {
+                success: 2,
+                failure: 6,
+                success_relative: false
+            },
+            _
+        )
+    ));
+    let c = root.children();
+    assert!(matches!(
+        c[0].kind,
+        NodeKind::Control(Control::ParallelAll { max_failures: 2 }, _)
+    ));
+    assert!(matches!(
+        c[1].children()[1].kind,
+        NodeKind::Builtin(Builtin::Sleep(250))
+    ));
+    assert!(matches!(c[2].children()[2].kind, NodeKind::Task(_)));
+    let NodeKind::Switch { expr, arms } = &c[3].kind else {
+        panic!("{:?}", c[3])
+    };
+    assert_eq!(at(text, expr.inner), "c.mode");
+    let patterns: Vec<&str> = arms.iter().map(|a| at(text, a.pattern)).collect();
+    assert_eq!(
+        patterns,
+        ["Mode::A | Mode::B", "Mode::C { speed } if speed > 2", "_"]
+    );
+    assert!(matches!(
+        arms[0].node.kind,
+        NodeKind::Decorator(Decorator::Repeat(Count::Times(3)), _)
+    ));
+    assert!(matches!(
+        arms[1].node.kind,
+        NodeKind::Decorator(Decorator::Retry(Count::Forever), _)
+    ));
+    let NodeKind::Decorator(Decorator::RunOnce { then_skip: false }, delay) = &c[4].kind else {
+        panic!()
+    };
+    assert!(matches!(
+        delay.kind,
+        NodeKind::Decorator(Decorator::Delay(2000), _)
+    ));
+    assert!(matches!(
+        delay.children()[0].kind,
+        NodeKind::Decorator(Decorator::Timeout(60_000), _)
+    ));
+    let hooks: Vec<HookKind> = c[5].hooks.iter().map(|h| h.kind).collect();
+    assert_eq!(hooks, [HookKind::SkipIf, HookKind::While, HookKind::Post]);
+}
+
+#[test]
+fn parameter_errors_name_what_was_expected() {
+    let cases = [
+        (
+            "parallel(success = 3) { always_success always_success }",
+            "success = 3",
+            "`success = 3` needs 3 children, but the node has 2",
+        ),
+        (
+            "parallel(sucess = 1) { always_success }",
+            "sucess",
+            "`parallel` has no parameter `sucess`",
+        ),
+        (
+            "repeat(x.y) { always_success }",
+            "(x.y)",
+            "`repeat` expects literal parameters",
+        ),
+        (
+            "repeat(1.5) { always_success }",
+            "(1.5)",
+            "`repeat` expects literal parameters",
+        ),
+        (
+            "timeout(3) { always_success }",
+            "3",
+            "`timeout` expects a duration such as `250ms`, `2s` or `1min`",
+        ),
+        (
+            "delay { always_success }",
+            "delay",
+            "`delay` expects a duration such as `250ms`, `2s` or `1min`",
+        ),
+        (
+            "if_then_else { always_success }",
+            "if_then_else",
+            "`if_then_else` takes 2 or 3 children (condition, then, else), found 1",
+        ),
+        (
+            "run_once(then_skip = maybe) { always_success }",
+            "then_skip = maybe",
+            "`run_once` expects `true` or `false` for `then_skip`",
+        ),
+        (
+            "retry(2, 3) { always_success }",
+            "3",
+            "`retry` takes named parameters",
+        ),
+        (
+            "sleep(1s) { always_success }",
+            "{ always_success }",
+            "`sleep` is a leaf and takes no children",
+        ),
+        (
+            "switch(c.m) { }",
+            "switch(c.m) { }",
+            "`switch` needs at least one arm",
+        ),
+    ];
+    for (node, at_text, message) in cases {
+        let text = format!("tree A(c: C) {{ {node} }}");
+        let (at, got, _) = first_error(&text);
+        assert_eq!(
+            (at.as_str(), got.as_str()),
+            (at_text, message),
+            "for {node}"
+        );
+    }
+}
+
+#[test]
+fn hook_errors() {
+    let (at, message, help) = first_error("tree A(c: C) { #[skip_iff(c.x)] always_success }");
+    assert_eq!(
+        (at.as_str(), message.as_str()),
+        ("skip_iff", "unknown attribute `#[skip_iff]`")
+    );
+    assert_eq!(help.as_deref(), Some("did you mean `#[skip_if(...)]`?"));
+    let (_, message, _) =
+        first_error("tree A(c: C) { #[post(c.a())] #[post(c.b())] always_success }");
+    assert_eq!(
+        message,
+        "`#[post]` is given twice; combine the conditions in one"
+    );
+    let (_, message, _) = first_error("tree A(c: C) { #[while_] always_success }");
+    assert_eq!(
+        message,
+        "`#[while_]` needs a Rust expression, as in `#[while_(ctx.ready)]`"
+    );
+}

@@ -50,7 +50,6 @@ impl Emitter<'_> {
     fn halt_body(&self, id: usize) -> TokenStream {
         let node = self.node(id);
         let f = self.field(id);
-        let ctx = self.ctx();
         let first = || self.halt_child(node.children[0]);
         // Halts the first child only if the flag says it is running, then
         // clears the flag.
@@ -65,7 +64,10 @@ impl Emitter<'_> {
             // LEAF-4: halting forgets the start.
             Kind::Builtin(Builtin::Sleep(1..)) => quote!(self.#f = ::core::option::Option::None;),
             Kind::Condition(_) | Kind::Action { .. } | Kind::Builtin(_) => TokenStream::new(),
-            Kind::Task { .. } => quote!(::bt::__private::TaskSlot::halt(&mut self.#f, #ctx);),
+            Kind::Task { expr, .. } => {
+                let run = self.run_task(id, expr, true);
+                quote!(#run;)
+            }
             Kind::Subtree { tree, place } => {
                 let on = self.subtree_context(place);
                 let base = format_ident!("__BT_BASE_{}", id);

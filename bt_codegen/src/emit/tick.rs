@@ -37,10 +37,7 @@ impl Emitter<'_> {
                 let name = &self.tree.name;
                 quote!(::bt::IntoStatus::into_status(#name::#f(#ctx)))
             }
-            Kind::Task { .. } => {
-                let f = self.field(id);
-                quote_spanned!(node.keyword=> ::bt::__private::TaskSlot::tick(&mut self.#f, #ctx))
-            }
+            Kind::Task { expr, .. } => self.run_task(id, expr, false),
             Kind::Builtin(Builtin::AlwaysSuccess) => quote!(::bt::Status::Success),
             Kind::Builtin(Builtin::AlwaysFailure) => quote!(::bt::Status::Failure),
             Kind::Builtin(Builtin::Sleep(0)) => quote!(::bt::Status::Success),
@@ -79,8 +76,22 @@ impl Emitter<'_> {
     /// The context's time, read where a timed node is written so that a
     /// context without `bt::Clock` is reported at that node.
     pub(super) fn now(&self, id: usize) -> TokenStream {
-        let ctx = self.ctx();
-        quote_spanned!(self.node(id).keyword=> ::bt::__private::now(&*#ctx))
+        let span = self.node(id).keyword;
+        let mut ctx = self.ctx().clone();
+        ctx.set_span(span);
+        quote_spanned!(span=> ::bt::__private::now(&*#ctx))
+    }
+
+    /// Ticks or halts a task; both calls carry the task expression's span,
+    /// so a value that is not a task is one error there.
+    pub(super) fn run_task(&self, id: usize, expr: &TokenStream, halt: bool) -> TokenStream {
+        let span = crate::lower::first_span(expr);
+        let mut f = self.field(id);
+        f.set_span(span);
+        let ty = &self.tree.context;
+        let mut ctx = self.ctx().clone();
+        ctx.set_span(span);
+        quote_spanned!(span=> ::bt::__private::TaskSlot::run::<#ty>(&mut self.#f, #ctx, #halt))
     }
 
     /// LEAF-4: `sleep(D)` is running until D has passed since it started.
