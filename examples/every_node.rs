@@ -1,4 +1,5 @@
-//! A tree that uses every node, guard and hook, with a clock and a task.
+//! A tree that uses every node, guard and hook, with a clock and tasks:
+//! `cargo run --example every_node` ticks it and prints what its state costs.
 use bt::{Clock, ManualClock, Status, Ticks, Wait, bt};
 use core::time::Duration;
 
@@ -25,7 +26,7 @@ impl Clock for World {
 impl World {
     fn step(&mut self) -> Status {
         self.steps += 1;
-        if self.steps % 3 == 0 { Status::Success } else { Status::Running }
+        if self.steps.is_multiple_of(3) { Status::Success } else { Status::Running }
     }
 }
 
@@ -70,5 +71,5 @@ fn main() {
         let _ = tree.tick(&mut w);
     }
     tree.halt(&mut w);
-    println!("size_of::<Every>() = {}", core::mem::size_of::<Every>());
+    println!("{} nodes; size_of::<Every>() = {} bytes", <Every as bt::Tree>::NODES.len(), core::mem::size_of::<Every>());
 }
