@@ -4,17 +4,17 @@ use bt::{Clock, ManualClock, Status, Ticks, Wait, bt};
 use core::time::Duration;
 
 #[derive(Clone, Copy)]
-pub enum Mode {
+enum Mode {
     Search,
     Rescue { urgent: bool },
     Idle,
 }
 
-pub struct World {
-    pub clock: ManualClock,
-    pub mode: Mode,
-    pub ok: bool,
-    pub steps: u32,
+struct World {
+    clock: ManualClock,
+    mode: Mode,
+    ok: bool,
+    steps: u32,
 }
 
 impl Clock for World {
@@ -26,12 +26,16 @@ impl Clock for World {
 impl World {
     fn step(&mut self) -> Status {
         self.steps += 1;
-        if self.steps.is_multiple_of(3) { Status::Success } else { Status::Running }
+        if self.steps.is_multiple_of(3) {
+            Status::Success
+        } else {
+            Status::Running
+        }
     }
 }
 
 bt! {
-    pub tree Every(w: World) {
+    tree Every(w: World) {
         reactive_sequence {
             condition(w.ok)
             parallel(success = -1, failure = 1) {
@@ -59,17 +63,30 @@ bt! {
             }
         }
     }
-    pub tree Leaf(w: World) { repeat(forever) { action(w.step()) } }
+    tree Leaf(w: World) { repeat(forever) { action(w.step()) } }
 }
 
 fn main() {
-    let mut w = World { clock: ManualClock::new(), mode: Mode::Search, ok: true, steps: 0 };
+    let mut w = World {
+        clock: ManualClock::new(),
+        mode: Mode::Search,
+        ok: true,
+        steps: 0,
+    };
     let mut tree = Every::new();
     for i in 0..20 {
         w.clock.advance_ms(7);
-        w.mode = [Mode::Search, Mode::Rescue { urgent: i % 2 == 0 }, Mode::Idle][i % 3];
+        w.mode = [
+            Mode::Search,
+            Mode::Rescue { urgent: i % 2 == 0 },
+            Mode::Idle,
+        ][i % 3];
         let _ = tree.tick(&mut w);
     }
     tree.halt(&mut w);
-    println!("{} nodes; size_of::<Every>() = {} bytes", <Every as bt::Tree>::NODES.len(), core::mem::size_of::<Every>());
+    println!(
+        "{} nodes; size_of::<Every>() = {} bytes",
+        <Every as bt::Tree>::NODES.len(),
+        core::mem::size_of::<Every>()
+    );
 }

@@ -67,3 +67,41 @@ fn subtree_on_a_place() {
         tree Inner2(w: World) { action(w.wait()) }
     }));
 }
+
+/// Every node, guard and hook (the tree of `examples/every_node.rs`): the
+/// expansion must be valid Rust for syn, so that prettyplease and
+/// cargo-expand can show it.
+#[test]
+fn every_node() {
+    insta::assert_snapshot!(pretty(quote! {
+        pub tree Every(w: World) {
+            reactive_sequence {
+                condition(w.ok)
+                parallel(success = -1, failure = 1) {
+                    sequence {
+                        inverter { always_failure }
+                        force_success { always_failure }
+                        force_failure { always_success }
+                        retry(2) { always_success }
+                    }
+                    parallel_all(max_failures = 1) { always_success sleep(10ms) }
+                    fallback { always_failure selector { always_success } }
+                    reactive_fallback { always_failure action(w.step()) }
+                    sequence_with_memory { always_success task(Ticks::new(2)) }
+                    if_then_else { condition(w.ok) always_success always_failure }
+                    while_do_else { condition(w.ok) action(w.step()) always_success }
+                    switch(w.mode) {
+                        Mode::Search => repeat(2) { always_success }
+                        Mode::Rescue { urgent } if urgent => keep_running_until_failure { always_failure }
+                        _ => run_once(then_skip = false) { always_success }
+                    }
+                    delay(5ms) { timeout(1s) { task(Wait::ms(20)) } }
+                    #[skip_if(!w.ok)] #[success_if(false)] #[failure_if(false)] #[while_(w.ok)]
+                    #[on_success(w.steps += 0)] #[on_failure(())] #[post(())] #[on_halted(())]
+                    run_once { subtree(Leaf) }
+                }
+            }
+        }
+        pub tree Leaf(w: World) { repeat(forever) { action(w.step()) } }
+    }));
+}

@@ -85,13 +85,15 @@ impl Emitter<'_> {
             quote!({ #halt #clear break #l #result; })
         };
         let (succeed, fail) = (
-            finish(quote!(::bt::Status::Success)),
-            finish(quote!(::bt::Status::Failure)),
+            finish(quote!(<::bt::Status>::Success)),
+            finish(quote!(<::bt::Status>::Failure)),
         );
         // BT.CPP counts skipped children toward a threshold written negative;
-        // not when every child was skipped (DIV-2).
-        let skipped_succeed = relative
-            .then(|| quote!(|| (__bt_skipped + __bt_successes >= #success && __bt_skipped < #n)));
+        // here only once some child has done something, so that a node whose
+        // children all skip returns skipped (DIV-2).
+        let skipped_succeed = relative.then(|| {
+            quote!(|| ((__bt_m.done | __bt_m.running) != 0 && __bt_skipped + __bt_successes >= #success))
+        });
         let check = quote! {
             let __bt_successes = __bt_m.ok.count_ones() as usize;
             let __bt_failures = (__bt_m.done & !__bt_m.ok).count_ones() as usize;
