@@ -30,7 +30,7 @@
 //! ```
 #![no_std]
 
-pub use bt_macros::bt;
+pub use bt_macros::{bt, bt_file};
 
 /// The README's examples, compiled and run as doctests.
 #[cfg(doctest)]

@@ -7,6 +7,7 @@ fn ui() {
     let t = trybuild::TestCases::new();
     t.compile_fail("tests/ui/syntax/*.rs");
     t.compile_fail("tests/ui/nodes/*.rs");
+    t.compile_fail("tests/ui/files/*.rs");
     t.compile_fail("tests/ui/rust/*.rs");
     t.pass("tests/ui/pass/*.rs");
 }

@@ -2,30 +2,95 @@
 //! gets, so one mistake gives one error rather than a cascade at every use.
 
 use crate::lower::header_ident;
-use crate::source_map::SourceMap;
-use proc_macro2::TokenStream;
+use crate::source_map::Source;
+use proc_macro2::{Delimiter, TokenStream, TokenTree};
 use quote::quote;
 
 /// A grammar error as a `syn::Error` spanning the tokens it is about.
-pub fn error(map: &SourceMap, e: &bt_grammar::Error) -> syn::Error {
+pub fn error(map: &dyn Source, e: &bt_grammar::Error) -> syn::Error {
     let message = match &e.help {
         Some(help) => format!("{}; {help}", e.message),
         None => e.message.clone(),
     };
-    syn::Error::new_spanned(map.error_tokens(e.span), message)
+    map.error(e.span, &message)
+}
+
+/// What a stub needs: the tree's header, as the user's tokens.
+pub struct Header {
+    pub vis: TokenStream,
+    pub name: proc_macro2::Ident,
+    pub binding: proc_macro2::Ident,
+    pub context: TokenStream,
+}
+
+impl Header {
+    /// The header of a tree the grammar could read.
+    pub fn of(map: &dyn Source, tree: &bt_grammar::Tree) -> Option<Header> {
+        Some(Header {
+            vis: tree.vis.map(|v| map.tokens(v)).unwrap_or_default(),
+            name: header_ident(map, tree.name.span).ok()?,
+            binding: header_ident(map, tree.binding.span).ok()?,
+            context: map.tokens(tree.context),
+        })
+    }
+
+    /// Headers found by scanning the tokens when the grammar could not read
+    /// the input at all: `VIS? tree NAME(BINDING: TYPE)` at the top level.
+    pub fn scan(input: &TokenStream) -> Vec<Header> {
+        let tokens: Vec<TokenTree> = input.clone().into_iter().collect();
+        let mut out = Vec::new();
+        for (i, t) in tokens.iter().enumerate() {
+            let TokenTree::Ident(kw) = t else { continue };
+            if kw != "tree" {
+                continue;
+            }
+            let (Some(TokenTree::Ident(name)), Some(TokenTree::Group(params))) =
+                (tokens.get(i + 1), tokens.get(i + 2))
+            else {
+                continue;
+            };
+            if params.delimiter() != Delimiter::Parenthesis {
+                continue;
+            }
+            let inner: Vec<TokenTree> = params.stream().into_iter().collect();
+            let (Some(TokenTree::Ident(binding)), Some(TokenTree::Punct(colon))) =
+                (inner.first(), inner.get(1))
+            else {
+                continue;
+            };
+            if colon.as_char() != ':' || inner.len() < 3 {
+                continue;
+            }
+            let vis = match (
+                i.checked_sub(2).and_then(|j| tokens.get(j)),
+                i.checked_sub(1).and_then(|j| tokens.get(j)),
+            ) {
+                (Some(TokenTree::Ident(p)), Some(g @ TokenTree::Group(_))) if p == "pub" => {
+                    quote!(#p #g)
+                }
+                (_, Some(TokenTree::Ident(p))) if p == "pub" => quote!(#p),
+                _ => TokenStream::new(),
+            };
+            out.push(Header {
+                vis,
+                name: name.clone(),
+                binding: binding.clone(),
+                context: inner[2..].iter().cloned().collect(),
+            });
+        }
+        out
+    }
 }
 
 /// The tree's struct and API with bodies that do nothing, for a tree whose
 /// body had errors: code that uses the tree then still type-checks.
-pub fn stub(map: &SourceMap, tree: &bt_grammar::Tree) -> TokenStream {
-    let (Ok(name), Ok(ctx)) = (
-        header_ident(map, tree.name.span),
-        header_ident(map, tree.binding.span),
-    ) else {
-        return TokenStream::new();
-    };
-    let vis = tree.vis.map(|v| map.tokens(v)).unwrap_or_default();
-    let ty = map.tokens(tree.context);
+pub fn stub(header: &Header) -> TokenStream {
+    let Header {
+        vis,
+        name,
+        binding: ctx,
+        context: ty,
+    } = header;
     quote! {
         #vis struct #name {}
 

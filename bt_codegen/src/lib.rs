@@ -16,10 +16,12 @@
 
 mod diagnostics;
 mod emit;
+mod file_source;
+mod limits;
 mod lower;
 mod source_map;
 
-pub use source_map::SourceMap;
+pub use source_map::{Source, SourceMap};
 
 use proc_macro2::TokenStream;
 
@@ -29,29 +31,65 @@ use proc_macro2::TokenStream;
 /// the offending tokens, and each tree with a mistake still gets its struct
 /// and API as a stub, so the rest of the user's code type-checks.
 pub fn expand(input: TokenStream) -> TokenStream {
-    let map = SourceMap::render(input);
-    let parsed = bt_grammar::parse(map.text());
+    if let Err(e) = limits::check_depth(&input) {
+        return e.to_compile_error();
+    }
+    let map = SourceMap::render(input.clone());
+    generate(&map, Some(&input))
+}
+
+/// Expands `bt_file!("path")`: the trees of a `.bt` file, the path relative
+/// to `manifest_dir` (the crate's `CARGO_MANIFEST_DIR`). Errors name the
+/// file, line and column and show the line; the output includes the file
+/// with `include_str!`, so cargo rebuilds when it changes.
+pub fn expand_file(input: TokenStream, manifest_dir: &std::path::Path) -> TokenStream {
+    match file_source::FileSource::open(input, manifest_dir) {
+        Ok(file) => {
+            let mut out = generate(&file, None);
+            out.extend(file.track());
+            out
+        }
+        Err(e) => e.to_compile_error(),
+    }
+}
+
+/// Parses, lowers and emits every tree of `source`; `tokens` are the macro's
+/// input, scanned for tree headers when the text does not parse at all.
+fn generate(source: &dyn Source, tokens: Option<&TokenStream>) -> TokenStream {
+    let parsed = bt_grammar::parse(source.text());
     let mut errors: Option<syn::Error> = None;
     let mut push = |e: syn::Error| match &mut errors {
         Some(all) => all.combine(e),
         None => errors = Some(e),
     };
     for e in &parsed.errors {
-        push(diagnostics::error(&map, e));
+        push(diagnostics::error(source, e));
     }
     let mut out = TokenStream::new();
+    let stub = |tree| {
+        diagnostics::Header::of(source, tree)
+            .map(|h| diagnostics::stub(&h))
+            .unwrap_or_default()
+    };
     for tree in &parsed.file.trees {
         let lowered = tree
             .root
             .as_ref()
-            .map(|root| lower::lower(tree, root, &map));
+            .map(|root| lower::lower(tree, root, source));
         match lowered {
             Some(Ok(t)) => out.extend(emit::tree(&t)),
             Some(Err(e)) => {
                 push(e);
-                out.extend(diagnostics::stub(&map, tree));
+                out.extend(stub(tree));
             }
-            None => out.extend(diagnostics::stub(&map, tree)),
+            None => out.extend(stub(tree)),
+        }
+    }
+    // A syntax error leaves no trees: find their headers in the tokens, so
+    // the code that uses them does not fail too.
+    if let (true, Some(tokens)) = (parsed.file.trees.is_empty(), tokens) {
+        for header in diagnostics::Header::scan(tokens) {
+            out.extend(diagnostics::stub(&header));
         }
     }
     if let Some(e) = errors {

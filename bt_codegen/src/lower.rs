@@ -2,7 +2,7 @@
 //! numbered in pre-order, each Rust fragment as the user's own tokens, and
 //! for each node whether it can ever return `Running`.
 
-use crate::source_map::SourceMap;
+use crate::source_map::Source;
 use bt_grammar as ast;
 use proc_macro2::{Delimiter, Group, Ident, Span, TokenStream, TokenTree};
 use quote::ToTokens;
@@ -134,7 +134,7 @@ pub fn yields(node: &Node) -> bool {
 
 /// Lowers one tree whose root was valid; Rust fragments that are not valid
 /// Rust are reported at their own tokens.
-pub fn lower(tree: &ast::Tree, root: &ast::Node, map: &SourceMap) -> syn::Result<Tree> {
+pub fn lower(tree: &ast::Tree, root: &ast::Node, map: &dyn Source) -> syn::Result<Tree> {
     let mut lowering = Lowering {
         map,
         nodes: Vec::new(),
@@ -155,12 +155,12 @@ pub fn lower(tree: &ast::Tree, root: &ast::Node, map: &SourceMap) -> syn::Result
 }
 
 /// The identifier token at `range`, keeping its span.
-pub fn header_ident(map: &SourceMap, range: ast::Span) -> syn::Result<Ident> {
+pub fn header_ident(map: &dyn Source, range: ast::Span) -> syn::Result<Ident> {
     syn::parse2(map.tokens(range))
 }
 
 struct Lowering<'a> {
-    map: &'a SourceMap,
+    map: &'a dyn Source,
     nodes: Vec<Node>,
     errors: Option<syn::Error>,
 }
@@ -251,16 +251,13 @@ impl Lowering<'_> {
             (None, _) => {
                 // The keyword with its parameters, as written: `repeat(3)`, `timeout(2s)`.
                 let kw = node.keyword.start;
-                let end = node
-                    .children()
-                    .first()
-                    .map_or(node.span.end, |c| c.span.start);
-                let head = text[kw..end].trim_end().trim_end_matches('{').trim_end();
+                let rest = &text[kw..node.span.end];
+                let head = rest[..rest.find('{').unwrap_or(rest.len())].trim_end();
                 tidy(&self.map.tokens(bt_grammar::Span::new(kw, kw + head.len())))
             }
         };
         let keyword = self.map.span_at(node.keyword.start);
-        let line = keyword.start().line as u32;
+        let line = self.map.line(node.keyword.start);
         Node {
             id,
             parent,
@@ -309,6 +306,7 @@ impl Lowering<'_> {
     fn expr(&mut self, f: ast::Fragment) -> TokenStream {
         let tokens = self.map.tokens(f.inner);
         if let Err(e) = syn::parse2::<syn::Expr>(tokens.clone()) {
+            let e = self.map.fragment_error(f.inner, e);
             self.error(e);
         }
         TokenTree::Group(Group::new(Delimiter::None, tokens)).into_token_stream()
@@ -329,6 +327,7 @@ impl Lowering<'_> {
             tokens.clone(),
         );
         if let Err(e) = parsed {
+            let e = self.map.fragment_error(range, e);
             self.error(e);
         }
         tokens
@@ -359,10 +358,12 @@ impl Lowering<'_> {
         match ty {
             Some(path) => path.into_token_stream(),
             None => {
-                self.error(syn::Error::new_spanned(
+                let e = syn::Error::new_spanned(
                     &tokens,
                     "cannot tell this task's type: write `task(Type::new(..))`, `task(Type { .. })` or `task(Type)`",
-                ));
+                );
+                let e = self.map.fragment_error(f.inner, e);
+                self.error(e);
                 quote::quote!(())
             }
         }
@@ -371,6 +372,7 @@ impl Lowering<'_> {
     fn path(&mut self, range: ast::Span) -> TokenStream {
         let tokens = self.map.tokens(range);
         if let Err(e) = syn::parse2::<syn::Path>(tokens.clone()) {
+            let e = self.map.fragment_error(range, e);
             self.error(e);
         }
         tokens

@@ -5,6 +5,46 @@
 use bt_grammar::Span as Range;
 use proc_macro2::{Delimiter, Span, TokenStream, TokenTree};
 
+/// Where the DSL text came from: the macro's tokens or a `.bt` file. Every
+/// phase after parsing asks it for the Rust tokens of a byte range and for
+/// errors at one.
+pub trait Source {
+    /// The text the grammar parses.
+    fn text(&self) -> &str;
+    /// The Rust tokens of `range`, with the best spans the source has.
+    fn tokens(&self, range: Range) -> TokenStream;
+    /// The span for the token at byte `offset`.
+    fn span_at(&self, offset: usize) -> Span;
+    /// The 1-based line of byte `offset`.
+    fn line(&self, offset: usize) -> u32;
+    /// An error about `range`.
+    fn error(&self, range: Range, message: &str) -> syn::Error;
+    /// syn's error about the Rust fragment at `range`, where the user will
+    /// find it.
+    fn fragment_error(&self, range: Range, e: syn::Error) -> syn::Error;
+}
+
+impl Source for SourceMap {
+    fn text(&self) -> &str {
+        &self.text
+    }
+    fn tokens(&self, range: Range) -> TokenStream {
+        SourceMap::tokens(self, range)
+    }
+    fn span_at(&self, offset: usize) -> Span {
+        SourceMap::span_at(self, offset)
+    }
+    fn line(&self, offset: usize) -> u32 {
+        self.span_at(offset).start().line as u32
+    }
+    fn error(&self, range: Range, message: &str) -> syn::Error {
+        syn::Error::new_spanned(self.error_tokens(range), message)
+    }
+    fn fragment_error(&self, _: Range, e: syn::Error) -> syn::Error {
+        e
+    }
+}
+
 /// The rendered text and, for every token, its byte range.
 pub struct SourceMap {
     text: String,

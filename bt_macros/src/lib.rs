@@ -1,5 +1,6 @@
-//! The `bt!` procedural macro. All the work is in `bt_codegen`; this crate
-//! only forwards, as proc-macro crates cannot be tested as libraries.
+//! The `bt!` and `bt_file!` procedural macros. All the work is in
+//! `bt_codegen`; this crate only forwards, as proc-macro crates cannot be
+//! tested as libraries.
 
 use proc_macro::TokenStream;
 
@@ -8,4 +9,12 @@ use proc_macro::TokenStream;
 #[proc_macro]
 pub fn bt(input: TokenStream) -> TokenStream {
     bt_codegen::expand(input.into()).into()
+}
+
+/// Compiles the trees of a `.bt` file, its path relative to the crate's
+/// manifest directory: `bt_file!("trees/agent.bt")`.
+#[proc_macro]
+pub fn bt_file(input: TokenStream) -> TokenStream {
+    let dir = std::env::var_os("CARGO_MANIFEST_DIR").unwrap_or_default();
+    bt_codegen::expand_file(input.into(), std::path::Path::new(&dir)).into()
 }

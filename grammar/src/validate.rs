@@ -48,9 +48,35 @@ pub(crate) fn validate(raw: Vec<RawTree>, errors: &mut Vec<Error>) -> File {
     File { trees }
 }
 
+/// The most nodes one tree may have: the generated code is one function per
+/// tree, and rustc's time grows with it.
+pub const MAX_NODES: usize = 16_384;
+
 fn validate_tree(raw: RawTree, errors: &mut Vec<Error>) -> Tree {
     let before = errors.len();
     check_binding(&raw, errors);
+    let count = count_nodes(&raw.body);
+    if count > MAX_NODES {
+        errors.push(
+            Error::new(
+                raw.name.span,
+                format!(
+                    "tree `{}` has {count} nodes, more than the {MAX_NODES} a tree may have",
+                    raw.name.text
+                ),
+            )
+            .with_help("split it into trees that call each other with `subtree(Name)`"),
+        );
+        return Tree {
+            docs: raw.docs,
+            vis: raw.vis,
+            name: raw.name,
+            binding: raw.binding,
+            context: raw.context,
+            root: None,
+            span: raw.span,
+        };
+    }
     let root = match raw.body.len() {
         1 => raw
             .body
@@ -86,6 +112,21 @@ fn validate_tree(raw: RawTree, errors: &mut Vec<Error>) -> Tree {
         root: if errors.len() == before { root } else { None },
         span: raw.span,
     }
+}
+
+fn count_nodes(body: &[RawNode]) -> usize {
+    let mut stack: Vec<&RawNode> = body.iter().collect();
+    let mut count = 0;
+    while let Some(n) = stack.pop() {
+        count += 1;
+        if let Some((children, _)) = &n.children {
+            stack.extend(children);
+        }
+        if let Form::Switch { arms, .. } = &n.form {
+            stack.extend(arms.iter().map(|(_, node)| node));
+        }
+    }
+    count
 }
 
 /// The binding becomes a function parameter, so it must be a plain name.

@@ -1,0 +1,164 @@
+//! `.bt` files as a source: the grammar parses the file's text; each Rust
+//! fragment is lexed from its own text (a file has no tokens to keep), and
+//! errors say `path:line:col` and show the line, as rustc does.
+
+use crate::source_map::Source;
+use bt_grammar::Span as Range;
+use proc_macro2::{Span, TokenStream};
+use quote::quote_spanned;
+use std::path::{Path, PathBuf};
+
+pub struct FileSource {
+    /// The path as the user wrote it, for messages.
+    shown: String,
+    /// The file's absolute path, for `include_str!`.
+    path: PathBuf,
+    text: String,
+    /// The `bt_file!` argument: every error and fragment points here.
+    span: Span,
+}
+
+impl FileSource {
+    /// Reads the file named by the macro's string literal.
+    pub fn open(input: TokenStream, manifest_dir: &Path) -> syn::Result<FileSource> {
+        let lit: syn::LitStr = syn::parse2(input).map_err(|e| {
+            syn::Error::new(
+                e.span(),
+                "expected the path of a `.bt` file, as in `bt_file!(\"trees/agent.bt\")`",
+            )
+        })?;
+        let shown = lit.value();
+        let path = manifest_dir.join(&shown);
+        let text = std::fs::read_to_string(&path).map_err(|e| {
+            syn::Error::new(
+                lit.span(),
+                format!("cannot read `{shown}` ({}): {e}", path.display()),
+            )
+        })?;
+        let file = FileSource {
+            shown,
+            path,
+            text,
+            span: lit.span(),
+        };
+        file.check_depth()?;
+        Ok(file)
+    }
+
+    /// The grammar recurses on nesting: refuse deep files before parsing,
+    /// as `bt!` does for its tokens.
+    fn check_depth(&self) -> syn::Result<()> {
+        let (mut depth, mut in_string, mut escaped) = (0usize, false, false);
+        for (i, c) in self.text.char_indices() {
+            match c {
+                _ if escaped => escaped = false,
+                '\\' if in_string => escaped = true,
+                '"' => in_string = !in_string,
+                '(' | '[' | '{' if !in_string => {
+                    depth += 1;
+                    if depth > crate::limits::MAX_DEPTH {
+                        let message = format!(
+                            "this tree is nested more than {} brackets deep; split it into subtrees",
+                            crate::limits::MAX_DEPTH
+                        );
+                        return Err(self.error(Range::new(i, i + 1), &message));
+                    }
+                }
+                ')' | ']' | '}' if !in_string => depth = depth.saturating_sub(1),
+                _ => {}
+            }
+        }
+        Ok(())
+    }
+
+    /// `include_str!` of the file, so that cargo rebuilds when it changes.
+    pub fn track(&self) -> TokenStream {
+        let path = self.path.to_string_lossy();
+        quote_spanned!(self.span=> const _: &str = ::core::include_str!(#path);)
+    }
+
+    /// `path:line:col`, the line, and a caret under the range.
+    fn locate(&self, range: Range) -> String {
+        let start = range.start.min(self.text.len());
+        let line_start = self.text[..start].rfind('\n').map_or(0, |i| i + 1);
+        let line_end = self.text[start..]
+            .find('\n')
+            .map_or(self.text.len(), |i| start + i);
+        let line = self.text[..start].matches('\n').count() + 1;
+        let col = self.text[line_start..start].chars().count() + 1;
+        let source_line = &self.text[line_start..line_end];
+        let width = self.text[start..range.end.clamp(start, line_end)]
+            .chars()
+            .count()
+            .max(1);
+        let pad: String = source_line
+            .chars()
+            .take(col - 1)
+            .map(|c| if c == '\t' { '\t' } else { ' ' })
+            .collect();
+        format!(
+            "{}:{line}:{col}\n{:>w$} |\n{line} | {source_line}\n{:>w$} | {pad}{}",
+            self.shown,
+            "",
+            "",
+            "^".repeat(width),
+            w = line.to_string().len()
+        )
+    }
+}
+
+impl Source for FileSource {
+    fn text(&self) -> &str {
+        &self.text
+    }
+
+    fn tokens(&self, range: Range) -> TokenStream {
+        let text = &self.text[range.start.min(self.text.len())..range.end.min(self.text.len())];
+        match text.parse::<TokenStream>() {
+            Ok(tokens) => respan(tokens, self.span),
+            Err(e) => self
+                .error(range, &format!("this is not valid Rust: {e}"))
+                .to_compile_error(),
+        }
+    }
+
+    fn span_at(&self, _: usize) -> Span {
+        self.span
+    }
+
+    fn line(&self, offset: usize) -> u32 {
+        self.text[..offset.min(self.text.len())]
+            .matches('\n')
+            .count() as u32
+            + 1
+    }
+
+    fn error(&self, range: Range, message: &str) -> syn::Error {
+        syn::Error::new(
+            self.span,
+            format!("{message}\n  --> {}", self.locate(range)),
+        )
+    }
+
+    fn fragment_error(&self, range: Range, e: syn::Error) -> syn::Error {
+        self.error(range, &e.to_string())
+    }
+}
+
+/// Gives lexed tokens the macro call's span: tokens lexed from a string
+/// would otherwise point nowhere the user can see.
+fn respan(tokens: TokenStream, span: Span) -> TokenStream {
+    tokens
+        .into_iter()
+        .map(|mut t| {
+            if let proc_macro2::TokenTree::Group(g) = &t {
+                let mut group = proc_macro2::Group::new(g.delimiter(), respan(g.stream(), span));
+                group.set_span(span);
+                t = proc_macro2::TokenTree::Group(group);
+            } else {
+                t.set_span(span);
+            }
+            t
+        })
+        .collect()
+}

@@ -1,0 +1,3 @@
+bt::bt_file!("tests/trees/no-such-file.bt");
+
+fn main() {}
