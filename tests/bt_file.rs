@@ -2,9 +2,12 @@
 
 use bt::{Status, Tree, bt_file};
 
+/// The patrol tree's context.
 #[derive(Default)]
 pub struct Guard {
+    /// Whether the guard heard something.
     pub heard_noise: bool,
+    /// What the guard did, in order.
     pub log: Vec<&'static str>,
 }
 
