@@ -26,12 +26,23 @@ pub struct Header {
 impl Header {
     /// The header of a tree the grammar could read.
     pub fn of(map: &dyn Source, tree: &bt_grammar::Tree) -> Option<Header> {
-        Some(Header {
+        Header {
             vis: tree.vis.map(|v| map.tokens(v)).unwrap_or_default(),
             name: header_ident(map, tree.name.span).ok()?,
             binding: header_ident(map, tree.binding.span).ok()?,
             context: map.tokens(tree.context),
-        })
+        }
+        .checked()
+    }
+
+    /// The header, if a stub made of it is valid Rust: a mistake in the
+    /// header itself gets no stub rather than a second error.
+    fn checked(self) -> Option<Header> {
+        let vis_ok = self.vis.is_empty() || syn::parse2::<syn::Visibility>(self.vis.clone()).is_ok();
+        let ty_ok = syn::parse2::<syn::Type>(self.context.clone()).is_ok();
+        // syn refuses keywords as identifiers, as rustc would.
+        let names_ok = [&self.name, &self.binding].iter().all(|i| syn::parse_str::<syn::Ident>(&i.to_string()).is_ok());
+        (vis_ok && ty_ok && names_ok).then_some(self)
     }
 
     /// Headers found by scanning the tokens when the grammar could not read
@@ -71,12 +82,10 @@ impl Header {
                 (_, Some(TokenTree::Ident(p))) if p == "pub" => quote!(#p),
                 _ => TokenStream::new(),
             };
-            out.push(Header {
-                vis,
-                name: name.clone(),
-                binding: binding.clone(),
-                context: inner[2..].iter().cloned().collect(),
-            });
+            out.extend(
+                Header { vis, name: name.clone(), binding: binding.clone(), context: inner[2..].iter().cloned().collect() }
+                    .checked(),
+            );
         }
         out
     }

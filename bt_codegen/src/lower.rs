@@ -141,6 +141,10 @@ pub fn lower(tree: &ast::Tree, root: &ast::Node, map: &dyn Source) -> syn::Resul
         errors: None,
     };
     lowering.node(root, None);
+    let context = map.tokens(tree.context);
+    if let Err(e) = syn::parse2::<syn::Type>(context.clone()) {
+        lowering.error(map.fragment_error(tree.context, e));
+    }
     if let Some(e) = lowering.errors {
         return Err(e);
     }
