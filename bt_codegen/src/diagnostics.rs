@@ -38,10 +38,13 @@ impl Header {
     /// The header, if a stub made of it is valid Rust: a mistake in the
     /// header itself gets no stub rather than a second error.
     fn checked(self) -> Option<Header> {
-        let vis_ok = self.vis.is_empty() || syn::parse2::<syn::Visibility>(self.vis.clone()).is_ok();
+        let vis_ok =
+            self.vis.is_empty() || syn::parse2::<syn::Visibility>(self.vis.clone()).is_ok();
         let ty_ok = syn::parse2::<syn::Type>(self.context.clone()).is_ok();
         // syn refuses keywords as identifiers, as rustc would.
-        let names_ok = [&self.name, &self.binding].iter().all(|i| syn::parse_str::<syn::Ident>(&i.to_string()).is_ok());
+        let names_ok = [&self.name, &self.binding]
+            .iter()
+            .all(|i| syn::parse_str::<syn::Ident>(&i.to_string()).is_ok());
         (vis_ok && ty_ok && names_ok).then_some(self)
     }
 
@@ -83,8 +86,13 @@ impl Header {
                 _ => TokenStream::new(),
             };
             out.extend(
-                Header { vis, name: name.clone(), binding: binding.clone(), context: inner[2..].iter().cloned().collect() }
-                    .checked(),
+                Header {
+                    vis,
+                    name: name.clone(),
+                    binding: binding.clone(),
+                    context: inner[2..].iter().cloned().collect(),
+                }
+                .checked(),
             );
         }
         out

@@ -41,34 +41,7 @@ impl FileSource {
             text,
             span: lit.span(),
         };
-        file.check_depth()?;
         Ok(file)
-    }
-
-    /// The grammar recurses on nesting: refuse deep files before parsing,
-    /// as `bt!` does for its tokens.
-    fn check_depth(&self) -> syn::Result<()> {
-        let (mut depth, mut in_string, mut escaped) = (0usize, false, false);
-        for (i, c) in self.text.char_indices() {
-            match c {
-                _ if escaped => escaped = false,
-                '\\' if in_string => escaped = true,
-                '"' => in_string = !in_string,
-                '(' | '[' | '{' if !in_string => {
-                    depth += 1;
-                    if depth > crate::limits::MAX_DEPTH {
-                        let message = format!(
-                            "this tree is nested more than {} brackets deep; split it into subtrees",
-                            crate::limits::MAX_DEPTH
-                        );
-                        return Err(self.error(Range::new(i, i + 1), &message));
-                    }
-                }
-                ')' | ']' | '}' if !in_string => depth = depth.saturating_sub(1),
-                _ => {}
-            }
-        }
-        Ok(())
     }
 
     /// `include_str!` of the file, so that cargo rebuilds when it changes.

@@ -4,9 +4,8 @@
 
 use proc_macro2::{TokenStream, TokenTree};
 
-/// The deepest nesting of brackets the macro accepts: about half as many
-/// node levels, far beyond any tree a person writes.
-pub const MAX_DEPTH: usize = 256;
+/// The deepest nesting of brackets the macro accepts: the grammar's own.
+pub const MAX_DEPTH: usize = bt_grammar::MAX_DEPTH;
 
 /// Fails at the first group nested deeper than [`MAX_DEPTH`]; iterative, so
 /// the check itself cannot overflow the stack.

@@ -76,14 +76,84 @@ mod properties {
 
     /// Words the DSL and Rust fragments are made of, mistakes included.
     const WORDS: &[&str] = &[
-        "tree", "pub", "sequence", "fallback", "selector", "reactive_sequence", "reactive_fallback",
-        "sequence_with_memory", "parallel", "parallel_all", "if_then_else", "while_do_else", "switch",
-        "inverter", "force_success", "force_failure", "repeat", "retry", "keep_running_until_failure",
-        "run_once", "delay", "timeout", "condition", "action", "task", "always_success", "always_failure",
-        "sleep", "subtree", "forever", "success", "failure", "max_failures", "then_skip", "true", "false",
-        "ctx", "c", "Ctx", "A", "B", "self", "crate", "sequense", "on_halted", "skip_if", "while_", "post",
-        "x", "go", "Mode", "_", "if", "=>", "=", ",", ":", "::", ".", "#", "!", "-", "&&", "|", ";", "?",
-        "3", "0", "-1", "250ms", "2s", "1min", "1.5", "\"label\"", "'c'", "r#\"raw\"#", "///", "\n",
+        "tree",
+        "pub",
+        "sequence",
+        "fallback",
+        "selector",
+        "reactive_sequence",
+        "reactive_fallback",
+        "sequence_with_memory",
+        "parallel",
+        "parallel_all",
+        "if_then_else",
+        "while_do_else",
+        "switch",
+        "inverter",
+        "force_success",
+        "force_failure",
+        "repeat",
+        "retry",
+        "keep_running_until_failure",
+        "run_once",
+        "delay",
+        "timeout",
+        "condition",
+        "action",
+        "task",
+        "always_success",
+        "always_failure",
+        "sleep",
+        "subtree",
+        "forever",
+        "success",
+        "failure",
+        "max_failures",
+        "then_skip",
+        "true",
+        "false",
+        "ctx",
+        "c",
+        "Ctx",
+        "A",
+        "B",
+        "self",
+        "crate",
+        "sequense",
+        "on_halted",
+        "skip_if",
+        "while_",
+        "post",
+        "x",
+        "go",
+        "Mode",
+        "_",
+        "if",
+        "=>",
+        "=",
+        ",",
+        ":",
+        "::",
+        ".",
+        "#",
+        "!",
+        "-",
+        "&&",
+        "|",
+        ";",
+        "?",
+        "3",
+        "0",
+        "-1",
+        "250ms",
+        "2s",
+        "1min",
+        "1.5",
+        "\"label\"",
+        "'c'",
+        "r#\"raw\"#",
+        "///",
+        "\n",
     ];
 
     fn leaf() -> impl Strategy<Value = String> {
@@ -93,12 +163,14 @@ mod properties {
     /// Token soups with balanced groups, nested a few levels.
     fn soup() -> impl Strategy<Value = String> {
         leaf().prop_recursive(4, 64, 8, |inner| {
-            (prop::sample::select(&["()", "{}", "[]"][..]), prop::collection::vec(inner, 0..8)).prop_map(
-                |(delims, items)| {
+            (
+                prop::sample::select(&["()", "{}", "[]"][..]),
+                prop::collection::vec(inner, 0..8),
+            )
+                .prop_map(|(delims, items)| {
                     let (open, close) = delims.split_at(1);
                     format!("{open} {} {close}", items.join(" "))
-                },
-            )
+                })
         })
     }
 
@@ -110,7 +182,16 @@ mod properties {
 
     /// Splits a valid tree into tokens that re-join into the same text.
     fn pieces(text: &str) -> Vec<String> {
-        let spaced: String = text.chars().flat_map(|c| if "(){}[]".contains(c) { vec![' ', c, ' '] } else { vec![c] }).collect();
+        let spaced: String = text
+            .chars()
+            .flat_map(|c| {
+                if "(){}[]".contains(c) {
+                    vec![' ', c, ' ']
+                } else {
+                    vec![c]
+                }
+            })
+            .collect();
         spaced.split_whitespace().map(str::to_owned).collect()
     }
 
@@ -158,7 +239,10 @@ mod properties {
             return Ok(());
         };
         let out = bt_codegen::expand(tokens);
-        prop_assert!(syn::parse2::<syn::File>(out.clone()).is_ok(), "not Rust items for {text:?}:\n{out}");
+        prop_assert!(
+            syn::parse2::<syn::File>(out.clone()).is_ok(),
+            "not Rust items for {text:?}:\n{out}"
+        );
         Ok(())
     }
 

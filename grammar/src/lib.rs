@@ -36,9 +36,24 @@ pub struct Parsed {
     pub errors: Vec<Error>,
 }
 
+/// The deepest bracket nesting the grammar accepts: it recurses on nesting,
+/// so deeper text is refused before parsing (a tree about half as many node
+/// levels deep is far beyond any tree a person writes).
+pub const MAX_DEPTH: usize = 256;
+
 /// Parses and validates DSL text.
 pub fn parse(text: &str) -> Parsed {
     let mut errors = Vec::new();
+    if let Some(at) = too_deep(text) {
+        let message = format!(
+            "this tree is nested more than {MAX_DEPTH} brackets deep; split it into subtrees"
+        );
+        errors.push(Error::new(Span::new(at, at + 1), message));
+        return Parsed {
+            file: File { trees: Vec::new() },
+            errors,
+        };
+    }
     let file = match parser::parse_raw(text) {
         Ok(raw) => validate::validate(raw, &mut errors),
         Err(e) => {
@@ -48,4 +63,26 @@ pub fn parse(text: &str) -> Parsed {
     };
     errors.sort_by_key(|e| e.span.start);
     Parsed { file, errors }
+}
+
+/// The offset of the first bracket nested deeper than [`MAX_DEPTH`], outside
+/// string literals; iterative, so the check itself cannot overflow.
+fn too_deep(text: &str) -> Option<usize> {
+    let (mut depth, mut in_string, mut escaped) = (0usize, false, false);
+    for (i, c) in text.char_indices() {
+        match c {
+            _ if escaped => escaped = false,
+            '\\' if in_string => escaped = true,
+            '"' => in_string = !in_string,
+            '(' | '[' | '{' if !in_string => {
+                depth += 1;
+                if depth > MAX_DEPTH {
+                    return Some(i);
+                }
+            }
+            ')' | ']' | '}' if !in_string => depth = depth.saturating_sub(1),
+            _ => {}
+        }
+    }
+    None
 }
