@@ -71,7 +71,13 @@ fn generate(source: &dyn Source, tokens: Option<&TokenStream>) -> TokenStream {
             .map(|h| diagnostics::stub(&h))
             .unwrap_or_default()
     };
+    let mut names = std::collections::HashSet::new();
     for tree in &parsed.file.trees {
+        // A second tree of one name is an error already; emitting it too
+        // would add rustc's "defined multiple times".
+        if !names.insert(tree.name.text.as_str()) {
+            continue;
+        }
         let lowered = tree
             .root
             .as_ref()

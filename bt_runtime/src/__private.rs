@@ -5,6 +5,13 @@ use core::time::Duration;
 
 pub use core;
 
+/// The context a subtree runs on, checked once against the subtree's type:
+/// ticking and halting both go through here, so a wrong context is one error.
+#[inline(always)]
+pub fn context_of<T: crate::Tree>(ctx: &mut T::Context) -> &mut T::Context {
+    ctx
+}
+
 /// The context's time, for a timed node.
 #[inline(always)]
 pub fn now<C: Clock + ?Sized>(ctx: &C) -> Duration {

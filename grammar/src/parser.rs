@@ -233,7 +233,12 @@ fn raw_node(pair: Pair<'_, Rule>) -> RawNode {
             Rule::rust_group if rule == Rule::leaf => form = Form::Leaf(fragment(p)),
             Rule::rust_group => form = Form::Branch(Some(Args::Rust(fragment(p)))),
             Rule::params => form = Form::Branch(Some(params(p))),
-            Rule::tree_path => tree = Some(ident(p)),
+            Rule::tree_path => {
+                // Rendered tokens space the path out: `trees :: Count`.
+                let span = span(&p);
+                let text = p.as_str().split_whitespace().collect();
+                tree = Some(Ident { text, span });
+            }
             Rule::place => {
                 let inner = trimmed(text_span(&p));
                 place = Some(Fragment {
@@ -424,16 +429,20 @@ fn syntax_error(text: &str, e: pest::error::Error<Rule>) -> Error {
     expected.sort_unstable();
     expected.dedup();
     let message = match expected.as_slice() {
+        [] if closing_expected(text, at).is_none() => {
+            format!("expected a tree such as `tree Name(ctx: Context) {{ ... }}`, found {found}")
+        }
         [] => format!("unexpected {found}"),
         [one] => format!("expected {one}, found {found}"),
         many => format!("expected {}, found {found}", join_or(many)),
     };
     let error = Error::new(token, message);
     // The seed's Python and most BT libraries separate children with commas.
-    if token.text(text) == "," {
-        return error.with_help("children follow each other without commas");
+    match token.text(text) {
+        "," => error.with_help("children follow each other without commas"),
+        ":" => error.with_help("a label is a string literal, as in `\"label\": action(...)`"),
+        _ => error,
     }
-    error
 }
 
 /// pest does not list literal strings among its positives; name the closing

@@ -42,9 +42,13 @@ pub const KEYWORDS: &[&str] = &[
 
 /// Turns raw trees into the checked AST, collecting every error.
 pub(crate) fn validate(raw: Vec<RawTree>, errors: &mut Vec<Error>) -> File {
-    let trees: Vec<Tree> = raw.into_iter().map(|t| validate_tree(t, errors)).collect();
+    let mut trees: Vec<Tree> = raw.into_iter().map(|t| validate_tree(t, errors)).collect();
     check_unique_names(&trees, errors);
-    check_subtree_cycles(&trees, errors);
+    // The trees of a cycle keep only their headers: emitting them would make
+    // rustc report their infinite size too.
+    for i in check_subtree_cycles(&trees, errors) {
+        trees[i].root = None;
+    }
     File { trees }
 }
 
@@ -359,7 +363,13 @@ fn subtree(raw: &RawNode, errors: &mut Vec<Error>) -> Option<NodeKind> {
                 place: *place,
             })
         }
-        _ => None,
+        _ => {
+            errors.push(
+                Error::new(raw.span, "expected the name of a tree, as in `subtree(Name)` or `subtree(Name, ctx.part)`")
+                    .with_help("a tree defined elsewhere is named by its path: `subtree(crate::trees::Name)`"),
+            );
+            None
+        }
     }
 }
 
@@ -529,17 +539,25 @@ fn check_parallel_width(n: usize, keyword: Span, errors: &mut Vec<Error>) -> Opt
 fn threshold(t: i64, n: usize, name: &str, at: Span, errors: &mut Vec<Error>) -> Option<usize> {
     let n_i = n as i64;
     let resolved = if t < 0 { n_i + t + 1 } else { t };
-    if resolved > n_i || resolved < 0 {
-        errors.push(
-            Error::new(
-                at,
-                format!("`{name} = {t}` needs {resolved} children, but the node has {n}"),
-            )
-            .with_help(format!(
-                "use a value from -{} to {n}; negative values count from the number of children",
-                n + 1
-            )),
+    if resolved < 0 {
+        let children = if n == 1 {
+            "1 child"
+        } else {
+            &format!("{n} children")
+        };
+        let message = format!(
+            "`{name} = {t}` counts back past zero: with {children} the lowest is -{}",
+            n + 1
         );
+        errors.push(Error::new(at, message));
+        return None;
+    }
+    if resolved > n_i {
+        let message = format!("`{name} = {t}` needs {resolved} children, but the node has {n}");
+        errors.push(Error::new(at, message).with_help(format!(
+            "use a value from -{} to {n}; negative values count back from the number of children",
+            n + 1
+        )));
         return None;
     }
     Some(resolved as usize)
@@ -773,7 +791,8 @@ fn check_unique_names(trees: &[Tree], errors: &mut Vec<Error>) {
 }
 
 /// A tree that contains itself through subtrees would have infinite size.
-fn check_subtree_cycles(trees: &[Tree], errors: &mut Vec<Error>) {
+fn check_subtree_cycles(trees: &[Tree], errors: &mut Vec<Error>) -> Vec<usize> {
+    let mut in_cycles = Vec::new();
     let mut index: HashMap<&str, usize> = HashMap::new();
     for (i, t) in trees.iter().enumerate() {
         index.entry(t.name.text.as_str()).or_insert(i);
@@ -805,6 +824,8 @@ fn check_subtree_cycles(trees: &[Tree], errors: &mut Vec<Error>) {
                         stack.push((to, 0));
                     }
                     1 => {
+                        in_cycles
+                            .extend(stack.iter().skip_while(|(n, _)| *n != to).map(|(n, _)| *n));
                         let path: Vec<&str> = stack
                             .iter()
                             .skip_while(|(n, _)| *n != to)
@@ -823,6 +844,7 @@ fn check_subtree_cycles(trees: &[Tree], errors: &mut Vec<Error>) {
             }
         }
     }
+    in_cycles
 }
 
 fn collect_subtrees(node: &Node, index: &HashMap<&str, usize>, out: &mut Vec<(usize, Span)>) {

@@ -69,7 +69,7 @@ impl Emitter<'_> {
                 quote!(#run;)
             }
             Kind::Subtree { tree, place } => {
-                let on = self.subtree_context(place);
+                let on = self.subtree_context(tree, place, crate::lower::first_span(tree));
                 let base = format_ident!("__BT_BASE_{}", id);
                 let name = &self.tree.name;
                 quote! {

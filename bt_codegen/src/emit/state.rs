@@ -167,7 +167,9 @@ impl Emitter<'_> {
                 Kind::Subtree { tree, .. } => out.push(Field::plain(
                     field,
                     tree.clone(),
-                    quote_spanned!(crate::lower::first_span(tree)=> #tree::new()),
+                    // A qualified path, so that an unknown name is one error, the same
+                    // as at the field's type.
+                    quote_spanned!(crate::lower::first_span(tree)=> <#tree as ::core::default::Default>::default()),
                 )),
                 _ => {}
             }

@@ -44,7 +44,7 @@ impl Emitter<'_> {
             Kind::Builtin(Builtin::Sleep(ms)) => self.sleep(id, *ms),
             Kind::Subtree { tree, place } => {
                 let field = self.field(id);
-                let on = self.subtree_context(place);
+                let on = self.subtree_context(tree, place, crate::lower::first_span(tree));
                 let base = format_ident!("__BT_BASE_{}", id);
                 let name = &self.tree.name;
                 quote_spanned! {crate::lower::first_span(tree)=>
@@ -63,14 +63,23 @@ impl Emitter<'_> {
     }
 
     /// What a subtree runs on: the same context, or `&mut PLACE`.
-    pub(super) fn subtree_context(&self, place: &Option<TokenStream>) -> TokenStream {
-        match place {
+    /// What subtree `tree` runs on, the same context or `&mut PLACE`, checked
+    /// against the subtree's context type at `at`, the subtree's name.
+    pub(super) fn subtree_context(
+        &self,
+        tree: &TokenStream,
+        place: &Option<TokenStream>,
+        at: proc_macro2::Span,
+    ) -> TokenStream {
+        let on = match place {
             Some(p) => quote_spanned!(crate::lower::first_span(p)=> &mut #p),
             None => {
-                let ctx = self.ctx();
+                let mut ctx = self.ctx().clone();
+                ctx.set_span(at);
                 quote!(#ctx)
             }
-        }
+        };
+        quote_spanned!(at=> ::bt::__private::context_of::<#tree>(#on))
     }
 
     /// The context's time, read where a timed node is written so that a

@@ -1,0 +1,24 @@
+use bt::{Status, bt};
+
+struct Agent {
+    ready: bool,
+    fuel: u32,
+}
+
+impl Agent {
+    fn go(&mut self) -> Status {
+        Status::Running
+    }
+}
+
+bt! {
+    tree Explorer(agent: Agent) {
+        action(agent.og())
+    }
+}
+
+fn main() {
+    let mut agent = Agent { ready: true, fuel: 3 };
+    let _ = agent.fuel;
+    Explorer::new().tick(&mut agent);
+}
