@@ -1,20 +1,22 @@
+#![allow(missing_docs)]
 //! A tree that uses every node, guard and hook, with a clock and tasks:
 //! `cargo run --example every_node` ticks it and prints what its state costs.
 use bt::{Clock, ManualClock, Status, Ticks, Wait, bt};
 use core::time::Duration;
 
 #[derive(Clone, Copy)]
-enum Mode {
+pub enum Mode {
     Search,
     Rescue { urgent: bool },
     Idle,
 }
 
-struct World {
-    clock: ManualClock,
-    mode: Mode,
-    ok: bool,
-    steps: u32,
+pub struct World {
+    pub clock: ManualClock,
+    pub mode: Mode,
+    pub ok: bool,
+    pub steps: u32,
+    pub spins: u32,
 }
 
 impl Clock for World {
@@ -24,6 +26,18 @@ impl Clock for World {
 }
 
 impl World {
+    /// Its own counter: a `repeat(forever)` over a child that succeeds on
+    /// every fresh tick would yield on every pass, and `tick()` would never
+    /// return (as in BT.CPP).
+    fn spin(&mut self) -> Status {
+        self.spins += 1;
+        if self.spins.is_multiple_of(3) {
+            Status::Success
+        } else {
+            Status::Running
+        }
+    }
+
     fn step(&mut self) -> Status {
         self.steps += 1;
         if self.steps.is_multiple_of(3) {
@@ -35,14 +49,14 @@ impl World {
 }
 
 bt! {
-    tree Every(w: World) {
+    pub tree Every(w: World) {
         reactive_sequence {
             condition(w.ok)
             parallel(success = -1, failure = 1) {
                 sequence {
                     inverter { always_failure }
                     force_success { always_failure }
-                    force_failure { always_success }
+                    inverter { force_failure { always_success } }
                     retry(2) { always_success }
                 }
                 parallel_all(max_failures = 1) { always_success sleep(10ms) }
@@ -63,15 +77,17 @@ bt! {
             }
         }
     }
-    tree Leaf(w: World) { repeat(forever) { action(w.step()) } }
+    pub tree Leaf(w: World) { repeat(forever) { action(w.spin()) } }
 }
 
+#[allow(dead_code)] // also a module of tests/render.rs
 fn main() {
     let mut w = World {
         clock: ManualClock::new(),
         mode: Mode::Search,
         ok: true,
         steps: 0,
+        spins: 0,
     };
     let mut tree = Every::new();
     for i in 0..20 {

@@ -210,6 +210,16 @@ pub fn tick_decision<T: bt::Tree<Context = Agent>>(
 
 #[allow(dead_code)] // `tests/explorer.rs` includes this file without using `main`.
 fn main() {
+    // The trees as the seed document draws them.
+    println!(
+        "Explorer:\n{}",
+        bt::render::text(<Explorer as bt::Tree>::NODES)
+    );
+    println!(
+        "ExplorerWithResources:\n{}",
+        bt::render::text(<ExplorerWithResources as bt::Tree>::NODES)
+    );
+
     const CONFIDENCES: [f64; 4] = [0.3, 0.7, 0.71, 0.9];
     const BOOLS: [bool; 2] = [false, true];
 

@@ -113,6 +113,7 @@ pub fn stub(header: &Header) -> TokenStream {
 
         #[allow(dead_code, unused_variables)]
         impl #name {
+            pub const NODE_COUNT: usize = 0;
             pub const fn new() -> Self { Self {} }
             pub fn tick(&mut self, #ctx: &mut #ty) -> ::bt::Status { ::bt::Status::Failure }
             pub fn tick_with<O: ::bt::Observer>(&mut self, #ctx: &mut #ty, observer: &mut O) -> ::bt::Status {

@@ -25,6 +25,8 @@ pub struct Node {
     pub kind: Kind,
     pub children: Vec<usize>,
     pub label: String,
+    /// Whether the label is the user's.
+    pub labelled: bool,
     pub line: u32,
     /// The node's keyword, where errors about the node as a whole point.
     pub keyword: Span,
@@ -268,6 +270,7 @@ impl Lowering<'_> {
             kind,
             children: Vec::new(),
             label,
+            labelled: node.label.is_some(),
             line,
             keyword,
             hooks,

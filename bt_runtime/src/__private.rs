@@ -202,6 +202,7 @@ const PLACEHOLDER: crate::NodeInfo = crate::NodeInfo {
     id: 0,
     kind: crate::NodeKind::Action,
     label: "",
+    labelled: false,
     parent: None,
     line: 0,
     tree: "",

@@ -15,7 +15,9 @@
 mod action;
 mod clock;
 mod node;
+mod observe;
 mod observer;
+pub mod render;
 mod status;
 mod task;
 mod tree;
@@ -26,6 +28,7 @@ pub mod __private;
 pub use action::IntoStatus;
 pub use clock::{Clock, ManualClock};
 pub use node::{NodeId, NodeInfo, NodeKind};
+pub use observe::{Both, NodeStats, Recorder, Stats, TransitionLogger};
 pub use observer::{NoObserver, Observer, Offset};
 pub use status::{IDLE_WIRE_CODE, Status};
 pub use task::{Task, Ticks, Wait};

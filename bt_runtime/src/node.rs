@@ -120,6 +120,8 @@ pub struct NodeInfo {
     pub kind: NodeKind,
     /// The user's label, or the node's own source text.
     pub label: &'static str,
+    /// Whether the label is the user's (`"text": node`).
+    pub labelled: bool,
     /// The parent's index, `None` for the root.
     pub parent: Option<NodeId>,
     /// The 1-based source line of the node, 0 where unknown.

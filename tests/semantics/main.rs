@@ -12,6 +12,7 @@ mod driving;
 mod guards_hooks;
 mod halting;
 mod leaves;
+mod observers;
 mod parallel;
 mod subtrees;
 mod tasks;

@@ -23,13 +23,14 @@ impl Emitter<'_> {
                     }
                     None => quote!(::core::option::Option::None),
                 };
-                let label = &n.label;
+                let (label, labelled) = (&n.label, n.labelled);
                 let line = Literal::u32_unsuffixed(n.line);
                 quote! {
                     ::bt::NodeInfo {
                         id: #id,
                         kind: ::bt::NodeKind::#kind,
                         label: #label,
+                        labelled: #labelled,
                         parent: #parent,
                         line: #line,
                         tree: #tree_name,

@@ -200,6 +200,15 @@ impl Emitter<'_> {
         quote! {
             #[allow(dead_code)]
             impl #name {
+                /// How many nodes the tree has, subtrees included: the size
+                /// of `bt::Recorder`, `bt::Stats` and other observers.
+                pub const NODE_COUNT: usize = <Self as ::bt::Tree>::NODES.len();
+
+                /// A `bt::Recorder` of this tree's node statuses, for renderings.
+                pub const fn recorder() -> ::bt::Recorder<{ #name::NODE_COUNT }> {
+                    ::bt::Recorder::new(<Self as ::bt::Tree>::NODES)
+                }
+
                 /// A tree with every node idle.
                 #[must_use]
                 pub #constness fn new() -> Self {

@@ -1,0 +1,269 @@
+//! Observers that need no heap: each is sized by the tree's node count,
+//! `Tree::NODE_COUNT` of the generated struct (`<T as Tree>::NODES.len()`).
+
+use crate::{IDLE_WIRE_CODE, NodeId, NodeInfo, Observer, Status};
+use core::fmt;
+use core::time::Duration;
+
+/// The status every node returned in the latest pass, as wire codes
+/// (SEMANTICS STATUS-2): what the renderings show with `with_statuses`.
+///
+/// Each pass from the root starts with every node idle, so a rendering shows
+/// the path the last tick took; a halted node is idle.
+#[derive(Clone, Debug)]
+pub struct Recorder<const N: usize> {
+    nodes: &'static [NodeInfo],
+    codes: [u8; N],
+}
+
+impl<const N: usize> Recorder<N> {
+    /// A recorder for `nodes`, every node idle. `N` must be `nodes.len()`.
+    pub const fn new(nodes: &'static [NodeInfo]) -> Self {
+        assert!(nodes.len() == N, "Recorder::<N> needs N == NODES.len()");
+        Recorder {
+            nodes,
+            codes: [IDLE_WIRE_CODE; N],
+        }
+    }
+
+    /// The wire code of every node, indexed by node id.
+    pub fn codes(&self) -> &[u8] {
+        &self.codes
+    }
+
+    /// The last status of `node`, `None` while it is idle.
+    pub fn status(&self, node: NodeId) -> Option<Status> {
+        Status::from_wire_code(self.codes[node])
+    }
+
+    /// Makes every node idle.
+    pub fn clear(&mut self) {
+        self.codes = [IDLE_WIRE_CODE; N];
+    }
+
+    /// The nodes this recorder describes.
+    pub fn nodes(&self) -> &'static [NodeInfo] {
+        self.nodes
+    }
+}
+
+impl<const N: usize> Observer for Recorder<N> {
+    fn on_enter(&mut self, node: NodeId) {
+        if node == 0 {
+            self.clear();
+        }
+    }
+
+    fn on_result(&mut self, node: NodeId, status: Status) {
+        self.codes[node] = status.wire_code();
+    }
+
+    fn on_halt(&mut self, node: NodeId) {
+        self.codes[node] = IDLE_WIRE_CODE;
+    }
+}
+
+fn is_below(nodes: &[NodeInfo], mut id: NodeId, ancestor: NodeId) -> bool {
+    while let Some(p) = nodes[id].parent {
+        if p == ancestor {
+            return true;
+        }
+        id = p;
+    }
+    false
+}
+
+/// Writes one line per status change, as BehaviorTree.CPP's console logger
+/// does: `[time]: label  OLD -> NEW`.
+///
+/// The time is whatever the caller last gave [`set_time`](Self::set_time)
+/// (the simulation's clock, say), printed in seconds.
+pub struct TransitionLogger<W, const N: usize> {
+    nodes: &'static [NodeInfo],
+    codes: [u8; N],
+    out: W,
+    now: Duration,
+    width: usize,
+}
+
+impl<W: fmt::Write, const N: usize> TransitionLogger<W, N> {
+    /// A logger for `nodes` writing to `out`. `N` must be `nodes.len()`.
+    pub fn new(nodes: &'static [NodeInfo], out: W) -> Self {
+        assert!(
+            nodes.len() == N,
+            "TransitionLogger::<_, N> needs N == NODES.len()"
+        );
+        let width = nodes
+            .iter()
+            .map(|n| n.label.chars().count())
+            .max()
+            .unwrap_or(0)
+            .min(40);
+        TransitionLogger {
+            nodes,
+            codes: [IDLE_WIRE_CODE; N],
+            out,
+            now: Duration::ZERO,
+            width,
+        }
+    }
+
+    /// Sets the time printed on the next lines.
+    pub fn set_time(&mut self, now: Duration) {
+        self.now = now;
+    }
+
+    /// The writer, with everything logged so far.
+    pub fn output(&self) -> &W {
+        &self.out
+    }
+
+    /// Gives the writer back.
+    pub fn into_output(self) -> W {
+        self.out
+    }
+
+    fn change(&mut self, node: NodeId, code: u8) {
+        let old = self.codes[node];
+        if old == code {
+            return;
+        }
+        self.codes[node] = code;
+        // A logger must not fail the tree: a full writer loses lines.
+        let _ = writeln!(
+            self.out,
+            "[{}.{:03}]: {:<w$} {} -> {}",
+            self.now.as_secs(),
+            self.now.subsec_millis(),
+            self.nodes[node].label,
+            name(old),
+            name(code),
+            w = self.width
+        );
+    }
+}
+
+/// BT.CPP's name for a wire code.
+fn name(code: u8) -> &'static str {
+    Status::from_wire_code(code).map_or("IDLE", Status::as_str)
+}
+
+impl<W: fmt::Write, const N: usize> Observer for TransitionLogger<W, N> {
+    fn on_enter(&mut self, node: NodeId) {
+        // BT.CPP shows a control node as running while it ticks its children.
+        if !self.nodes[node].kind.is_leaf() {
+            self.change(node, Status::Running.wire_code());
+        }
+    }
+
+    fn on_result(&mut self, node: NodeId, status: Status) {
+        if status.is_completed() {
+            let nodes = self.nodes;
+            for d in nodes.iter().filter(|n| is_below(nodes, n.id, node)) {
+                self.change(d.id, IDLE_WIRE_CODE);
+            }
+        }
+        self.change(node, status.wire_code());
+    }
+
+    fn on_halt(&mut self, node: NodeId) {
+        self.change(node, IDLE_WIRE_CODE);
+    }
+}
+
+/// How often each node was ticked, succeeded, failed, was skipped and was
+/// halted: counts for tests and profiling.
+#[derive(Clone, Debug)]
+pub struct Stats<const N: usize> {
+    counts: [NodeStats; N],
+}
+
+/// One node's counts in [`Stats`].
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct NodeStats {
+    /// Times the node was ticked.
+    pub ticks: u32,
+    /// Times it returned `Success`.
+    pub successes: u32,
+    /// Times it returned `Failure`.
+    pub failures: u32,
+    /// Times it returned `Running`.
+    pub running: u32,
+    /// Times it returned `Skipped`.
+    pub skipped: u32,
+    /// Times it was halted while running.
+    pub halts: u32,
+}
+
+impl<const N: usize> Stats<N> {
+    /// Every count zero.
+    pub const fn new() -> Self {
+        const ZERO: NodeStats = NodeStats {
+            ticks: 0,
+            successes: 0,
+            failures: 0,
+            running: 0,
+            skipped: 0,
+            halts: 0,
+        };
+        Stats { counts: [ZERO; N] }
+    }
+
+    /// The counts of `node`.
+    pub fn node(&self, node: NodeId) -> NodeStats {
+        self.counts[node]
+    }
+
+    /// Every node's counts, indexed by node id.
+    pub fn all(&self) -> &[NodeStats] {
+        &self.counts
+    }
+}
+
+impl<const N: usize> Default for Stats<N> {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl<const N: usize> Observer for Stats<N> {
+    fn on_enter(&mut self, node: NodeId) {
+        self.counts[node].ticks += 1;
+    }
+
+    fn on_result(&mut self, node: NodeId, status: Status) {
+        let c = &mut self.counts[node];
+        match status {
+            Status::Success => c.successes += 1,
+            Status::Failure => c.failures += 1,
+            Status::Running => c.running += 1,
+            Status::Skipped => c.skipped += 1,
+        }
+    }
+
+    fn on_halt(&mut self, node: NodeId) {
+        self.counts[node].halts += 1;
+    }
+}
+
+/// Two observers at once: every event goes to `.0`, then to `.1`.
+#[derive(Debug, Default)]
+pub struct Both<A, B>(pub A, pub B);
+
+impl<A: Observer, B: Observer> Observer for Both<A, B> {
+    #[inline(always)]
+    fn on_enter(&mut self, node: NodeId) {
+        self.0.on_enter(node);
+        self.1.on_enter(node);
+    }
+    #[inline(always)]
+    fn on_result(&mut self, node: NodeId, status: Status) {
+        self.0.on_result(node, status);
+        self.1.on_result(node, status);
+    }
+    #[inline(always)]
+    fn on_halt(&mut self, node: NodeId) {
+        self.0.on_halt(node);
+        self.1.on_halt(node);
+    }
+}

@@ -1,0 +1,110 @@
+//! Renderings of the seed tree and of a tree with every node kind, as
+//! text, Graphviz and Mermaid, with and without recorded statuses.
+
+#[path = "../examples/explorer.rs"]
+#[allow(dead_code)]
+mod explorer;
+
+#[path = "../examples/every_node.rs"]
+mod every_node;
+
+use bt::{ManualClock, Tree, render};
+use explorer::{Agent, ExplorerWithResources};
+
+#[test]
+fn seed_tree_as_text() {
+    insta::assert_snapshot!(render::text(ExplorerWithResources::NODES).to_string());
+}
+
+#[test]
+fn seed_tree_as_dot() {
+    insta::assert_snapshot!(render::dot(ExplorerWithResources::NODES).to_string());
+}
+
+#[test]
+fn seed_tree_as_mermaid() {
+    insta::assert_snapshot!(render::mermaid(ExplorerWithResources::NODES).to_string());
+}
+
+/// The statuses of one tick: teammate nearby, low confidence.
+#[test]
+fn seed_tree_with_statuses() {
+    let mut agent = Agent::new(0.5, true, true, false);
+    let mut tree = ExplorerWithResources::new();
+    let mut recorder = ExplorerWithResources::recorder();
+    tree.tick_with(&mut agent, &mut recorder);
+    insta::assert_snapshot!(
+        render::text(ExplorerWithResources::NODES)
+            .with_statuses(recorder.codes())
+            .to_string()
+    );
+}
+
+#[test]
+fn every_node_as_text_dot_and_mermaid() {
+    let nodes = every_node::Every::NODES;
+    insta::assert_snapshot!("every_node_text", render::text(nodes).to_string());
+    insta::assert_snapshot!("every_node_dot", render::dot(nodes).to_string());
+    insta::assert_snapshot!("every_node_mermaid", render::mermaid(nodes).to_string());
+}
+
+#[test]
+fn every_node_with_statuses_after_three_ticks() {
+    let mut w = every_node::World {
+        clock: ManualClock::new(),
+        mode: every_node::Mode::Search,
+        ok: true,
+        steps: 0,
+        spins: 0,
+    };
+    let mut tree = every_node::Every::new();
+    let mut recorder = every_node::Every::recorder();
+    for _ in 0..3 {
+        w.clock.advance_ms(7);
+        tree.tick_with(&mut w, &mut recorder);
+    }
+    let nodes = every_node::Every::NODES;
+    insta::assert_snapshot!(
+        "every_node_statuses_text",
+        render::text(nodes)
+            .with_statuses(recorder.codes())
+            .to_string()
+    );
+    insta::assert_snapshot!(
+        "every_node_statuses_mermaid",
+        render::mermaid(nodes)
+            .with_statuses(recorder.codes())
+            .to_string()
+    );
+}
+
+/// Graphviz accepts the DOT rendering, where it is installed (`.ci/run`
+/// installs it from Debian's `graphviz` package).
+#[test]
+fn graphviz_accepts_the_dot_rendering() {
+    use std::io::Write;
+    use std::process::{Command, Stdio};
+    let Ok(mut dot) = Command::new("dot")
+        .arg("-Tsvg")
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+    else {
+        eprintln!("skipped: Graphviz `dot` is not installed");
+        return;
+    };
+    let text = render::dot(every_node::Every::NODES).to_string();
+    dot.stdin
+        .take()
+        .unwrap()
+        .write_all(text.as_bytes())
+        .unwrap();
+    let out = dot.wait_with_output().unwrap();
+    assert!(
+        out.status.success(),
+        "dot rejected:\n{text}\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(String::from_utf8_lossy(&out.stdout).contains("<svg"));
+}
