@@ -1,0 +1,132 @@
+//! Runs one implementation for a number of decisions, for instruction
+//! counting under callgrind (`instructions.sh` runs it twice per
+//! implementation and divides the difference, so setup cancels out).
+//!
+//! `instructions <implementation> <decisions>`; `instructions list` names them.
+
+use bt::Observer;
+use bt_bench::scenarios::{game, seed, vacuum};
+use std::hint::black_box;
+
+struct Nothing;
+impl Observer for Nothing {}
+
+/// Runs `decide` `n` times over `inputs`, cyclically.
+fn run<I: Copy>(inputs: &[I], n: usize, mut decide: impl FnMut(I)) {
+    for i in 0..n {
+        decide(black_box(inputs[i % inputs.len()]));
+    }
+}
+
+const IMPLEMENTATIONS: &[&str] = &[
+    "seed/if-then",
+    "seed/bt",
+    "seed/bt-observed",
+    "seed/box-dyn",
+    "seed/bonsai",
+    "seed/behaviortree-rs",
+    "game-ai/if-then",
+    "game-ai/bt",
+    "game-ai/box-dyn",
+    "vacuum/state-machine",
+    "vacuum/bt",
+    "vacuum/box-dyn",
+];
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let (Some(which), Some(n)) = (
+        args.first(),
+        args.get(1).and_then(|n| n.parse::<usize>().ok()),
+    ) else {
+        println!("{}", IMPLEMENTATIONS.join("\n"));
+        return;
+    };
+    match which.as_str() {
+        "seed/if-then" => run(&seed::inputs(), n, |mut a| {
+            seed::if_then(&mut a);
+            black_box(a.decision);
+        }),
+        "seed/bt" => {
+            let mut t = seed::Explorer::new();
+            run(&seed::inputs(), n, |mut a| {
+                t.tick(&mut a);
+                black_box(a.decision);
+            })
+        }
+        "seed/bt-observed" => {
+            let mut t = seed::Explorer::new();
+            run(&seed::inputs(), n, |mut a| {
+                t.tick_with(&mut a, &mut Nothing);
+                black_box(a.decision);
+            })
+        }
+        "seed/box-dyn" => {
+            let t = seed::boxed::build();
+            run(&seed::inputs(), n, |mut a| {
+                t.run(&mut a);
+                black_box(a.decision);
+            })
+        }
+        "seed/bonsai" => {
+            let mut t = bt_bench::peers::bonsai::SeedBonsai::new();
+            run(&seed::inputs(), n, |mut a| {
+                t.decide(&mut a);
+                black_box(a.decision);
+            })
+        }
+        "seed/behaviortree-rs" => {
+            let mut t = bt_bench::peers::btrs::SeedBtrs::new();
+            run(&seed::inputs(), n, |mut a| {
+                t.decide(&mut a);
+                black_box(a.decision);
+            })
+        }
+        "game-ai/if-then" => run(&game::inputs(), n, |mut e| {
+            game::if_then(&mut e);
+            black_box(e.decision);
+        }),
+        "game-ai/bt" => {
+            let mut t = game::EnemyAi::new();
+            run(&game::inputs(), n, |mut e| {
+                t.tick(&mut e);
+                black_box(e.decision);
+            })
+        }
+        "game-ai/box-dyn" => {
+            let t = game::boxed::build();
+            run(&game::inputs(), n, |mut e| {
+                t.run(&mut e);
+                black_box(e.decision);
+            })
+        }
+        "vacuum/state-machine" => {
+            let mut r = vacuum::Robot::default();
+            run(&vacuum::inputs(), n, |x| {
+                vacuum::sense(&mut r, x);
+                vacuum::state_machine(&mut r);
+                black_box(r.doing);
+            })
+        }
+        "vacuum/bt" => {
+            let (mut r, mut t) = (vacuum::Robot::default(), vacuum::Vacuum::new());
+            run(&vacuum::inputs(), n, |x| {
+                vacuum::sense(&mut r, x);
+                t.tick(&mut r);
+                black_box(r.doing);
+            })
+        }
+        "vacuum/box-dyn" => {
+            let (mut r, mut t) = (vacuum::Robot::default(), vacuum::boxed::build());
+            run(&vacuum::inputs(), n, |x| {
+                vacuum::sense(&mut r, x);
+                t.tick(&mut r);
+                black_box(r.doing);
+            })
+        }
+        other => {
+            eprintln!("unknown implementation `{other}`; `instructions list` names them");
+            std::process::exit(2);
+        }
+    }
+}
