@@ -77,7 +77,7 @@ impl Emitter<'_> {
                 }
             }
             Kind::Control(Control::Sequence | Control::Fallback) => {
-                let running = self.halt_running_child(id, 0, self.get(id), None);
+                let running = self.halt_running_child(id, 1, self.get(id), None);
                 let reset = self.set(id, quote!(0));
                 quote!(#running #reset)
             }

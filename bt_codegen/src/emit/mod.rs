@@ -134,6 +134,22 @@ impl Emitter<'_> {
         Self::set_slot(&self.field(id), &self.int(id), value)
     }
 
+    /// Whether the root is running, read off the root's own state where it
+    /// has one (a cursor that is 0 when idle), so no flag is stored for it.
+    fn root_state(&self) -> Option<TokenStream> {
+        use bt_grammar::Control;
+        let known = matches!(
+            self.node(0).kind,
+            Kind::Control(Control::Sequence | Control::Fallback | Control::ReactiveSequence | Control::ReactiveFallback)
+                | Kind::Switch { .. }
+        );
+        if !known || !self.root_runs() {
+            return None;
+        }
+        let get = self.get(0);
+        Some(quote!(#get != 0))
+    }
+
     fn root_runs(&self) -> bool {
         self.node(0).runs != Runs::Never
     }
@@ -270,8 +286,16 @@ impl Emitter<'_> {
         } = self.tree;
         let root = self.tick(0);
         let nodes = self.nodes_const();
-        let (record, halt) = if self.root_runs() {
-            (
+        let (record, halt) = match (self.root_runs(), self.root_state()) {
+            (true, Some(running)) => (
+                TokenStream::new(),
+                quote! {
+                    if #running {
+                        self.__bt_halt_0(#ctx, __bt_obs);
+                    }
+                },
+            ),
+            (true, None) => (
                 Self::set_slot(
                     &format_ident!("running"),
                     &quote!(bool),
@@ -283,9 +307,8 @@ impl Emitter<'_> {
                         ::bt::__private::Cell::<bool>::set(&mut self.running, false);
                     }
                 },
-            )
-        } else {
-            (TokenStream::new(), quote!(let _ = (#ctx, __bt_obs);))
+            ),
+            (false, _) => (TokenStream::new(), quote!(let _ = (#ctx, __bt_obs);)),
         };
         let can_run = self.gate(0);
         let yields = self.yields();

@@ -33,11 +33,13 @@ impl Emitter<'_> {
         let l = label("", id);
         let cursor = node.runs != Runs::Never;
         let (go, stop) = (status(seq), status(!seq));
+        // The cursor holds the running child plus one, 0 when idle, so that
+        // the node itself knows whether it is running.
         let children = node.children.iter().enumerate().map(|(i, &c)| {
             let child = self.tick(c);
-            let idx = self.index(id, i);
+            let mark = self.index(id, i + 1);
             let running = if cursor && self.node(c).runs != Runs::Never {
-                let set = self.set(id, idx.clone());
+                let set = self.set(id, mark.clone());
                 quote!(::bt::Status::Running => { #set break #l __bt_c; })
             } else {
                 quote!(::bt::Status::Running => break #l __bt_c,)
@@ -52,17 +54,13 @@ impl Emitter<'_> {
                     ::bt::Status::Skipped => {}
                 }
             };
-            match (cursor, i) {
-                (true, 0) => quote!(if __bt_from == 0 { #arm }),
-                (true, _) => quote!(if __bt_from <= #idx { #arm }),
-                (false, _) => arm,
-            }
+            if cursor { quote!(if __bt_from <= #mark { #arm }) } else { arm }
         });
         let get = self.get(id);
         // A resumed sequence has seen its earlier children finish, so it is
         // not "all skipped".
         let (from, skipped) = if cursor {
-            (quote!(let __bt_from = #get;), quote!(__bt_from == 0))
+            (quote!(let __bt_from = #get;), quote!(__bt_from <= 1))
         } else {
             (TokenStream::new(), quote!(true))
         };

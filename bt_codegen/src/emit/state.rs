@@ -77,7 +77,7 @@ impl Emitter<'_> {
     /// Each state field with its type and idle value.
     pub(super) fn fields(&self) -> Vec<Field> {
         let mut out = Vec::new();
-        if self.root_runs() {
+        if self.root_runs() && self.root_state().is_none() {
             out.push(Field::slot(
                 format_ident!("running"),
                 quote!(bool),
