@@ -19,6 +19,16 @@ pub struct FileSource {
 }
 
 impl FileSource {
+    /// A source for `text`, shown in messages as `shown`, outside any macro.
+    pub fn from_text(shown: &str, text: &str) -> FileSource {
+        FileSource {
+            shown: shown.to_owned(),
+            path: PathBuf::from(shown),
+            text: text.to_owned(),
+            span: Span::call_site(),
+        }
+    }
+
     /// Reads the file named by the macro's string literal.
     pub fn open(input: TokenStream, manifest_dir: &Path) -> syn::Result<FileSource> {
         let lit: syn::LitStr = syn::parse2(input).map_err(|e| {

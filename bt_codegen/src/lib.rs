@@ -53,6 +53,120 @@ pub fn expand_file(input: TokenStream, manifest_dir: &std::path::Path) -> TokenS
     }
 }
 
+/// Expands the trees of a `.bt` file's `text` (shown in messages as `path`)
+/// outside any macro: what `btc expand` prints and a build script writes.
+/// Errors are `compile_error!`s in the output, as with the macro.
+pub fn expand_text(text: &str, path: &str) -> TokenStream {
+    generate(&file_source::FileSource::from_text(path, text), None)
+}
+
+/// Every error in a `.bt` file's `text`, each formatted as rustc formats
+/// errors (`path:line:col`, the line, carets), for `btc check`. Only what
+/// the macro itself checks; Rust type errors need rustc.
+pub fn check_text(text: &str, path: &str) -> Vec<String> {
+    let out = expand_text(text, path);
+    let Ok(file) = syn::parse2::<syn::File>(out) else {
+        return vec![format!(
+            "{path}: the expansion is not Rust; this is a bug in bt"
+        )];
+    };
+    file.items
+        .iter()
+        .filter_map(|item| match item {
+            syn::Item::Macro(m)
+                if m.mac
+                    .path
+                    .segments
+                    .last()
+                    .is_some_and(|s| s.ident == "compile_error") =>
+            {
+                m.mac
+                    .parse_body::<syn::LitStr>()
+                    .ok()
+                    .map(|lit| lit.value())
+            }
+            _ => None,
+        })
+        .collect()
+}
+
+/// One node of a tree described without compiling it: what `btc render`
+/// and exporters need.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct NodeDescription {
+    /// The `bt::NodeKind` variant's name, such as `"Sequence"`.
+    pub kind: &'static str,
+    /// The label.
+    pub label: String,
+    /// Whether the label is the user's.
+    pub labelled: bool,
+    /// The parent's index.
+    pub parent: Option<usize>,
+    /// The 1-based source line.
+    pub line: u32,
+}
+
+/// The nodes of every tree in a `.bt` file's `text`, numbered as the
+/// compiled trees number them (subtrees of the same file spliced after the
+/// tree's own nodes), or the file's errors.
+pub fn describe(
+    text: &str,
+    path: &str,
+) -> Result<Vec<(String, Vec<NodeDescription>)>, Vec<String>> {
+    let errors = check_text(text, path);
+    if !errors.is_empty() {
+        return Err(errors);
+    }
+    let source = file_source::FileSource::from_text(path, text);
+    let parsed = bt_grammar::parse(text);
+    let mut own = std::collections::HashMap::new();
+    for tree in &parsed.file.trees {
+        let Some(root) = &tree.root else { continue };
+        if let Ok(t) = lower::lower(tree, root, &source) {
+            own.insert(tree.name.text.clone(), t);
+        }
+    }
+    let mut out = Vec::new();
+    for tree in &parsed.file.trees {
+        let mut nodes = Vec::new();
+        splice(&own, &tree.name.text, None, &mut nodes, 0);
+        out.push((tree.name.text.clone(), nodes));
+    }
+    Ok(out)
+}
+
+/// Appends `name`'s nodes, then its subtrees' (those of the same file),
+/// as `bt::__private::Nodes` does at compile time.
+fn splice(
+    trees: &std::collections::HashMap<String, lower::Tree>,
+    name: &str,
+    parent: Option<usize>,
+    out: &mut Vec<NodeDescription>,
+    depth: usize,
+) {
+    let Some(tree) = trees.get(name) else { return };
+    let base = out.len();
+    for n in &tree.nodes {
+        out.push(NodeDescription {
+            kind: emit::kind_name(&n.kind),
+            label: n.label.clone(),
+            labelled: n.labelled,
+            parent: n.parent.map(|p| p + base).or(parent),
+            line: n.line,
+        });
+    }
+    // Cycles are errors before this point; the depth bound is a backstop.
+    if depth > 64 {
+        return;
+    }
+    for n in tree.subtrees() {
+        if let lower::Kind::Subtree { tree: path, .. } = &n.kind {
+            let sub = path.to_string().replace(' ', "");
+            splice(trees, &sub, Some(n.id + base), out, depth + 1);
+        }
+    }
+}
+
 /// Parses, lowers and emits every tree of `source`; `tokens` are the macro's
 /// input, scanned for tree headers when the text does not parse at all.
 fn generate(source: &dyn Source, tokens: Option<&TokenStream>) -> TokenStream {

@@ -17,11 +17,13 @@
 
 mod ast;
 mod error;
+mod format;
 mod parser;
 mod validate;
 
 pub use ast::*;
 pub use error::Error;
+pub use format::format;
 pub use validate::{KEYWORDS, suggest};
 
 /// What parsing produced: the trees that could be read, and every error.

@@ -14,7 +14,7 @@ impl Emitter<'_> {
             .nodes
             .iter()
             .map(|n| {
-                let kind = format_ident!("{}", kind_variant(&n.kind));
+                let kind = format_ident!("{}", kind_name(&n.kind));
                 let id = Literal::usize_unsuffixed(n.id);
                 let parent = match n.parent {
                     Some(p) => {
@@ -97,7 +97,8 @@ impl Emitter<'_> {
     }
 }
 
-fn kind_variant(kind: &Kind) -> &'static str {
+/// The `bt::NodeKind` variant of a node.
+pub fn kind_name(kind: &Kind) -> &'static str {
     use bt_grammar::{Builtin, Control, Decorator};
     match kind {
         Kind::Control(Control::Sequence) => "Sequence",

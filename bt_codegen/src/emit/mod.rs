@@ -14,6 +14,8 @@ use crate::lower::{Kind, Node, Runs, Tree};
 use proc_macro2::{Ident, TokenStream};
 use quote::{format_ident, quote, quote_spanned};
 
+pub use meta::kind_name;
+
 /// Emits one lowered tree.
 pub fn tree(tree: &Tree) -> TokenStream {
     let e = Emitter { tree };
@@ -140,8 +142,12 @@ impl Emitter<'_> {
         use bt_grammar::Control;
         let known = matches!(
             self.node(0).kind,
-            Kind::Control(Control::Sequence | Control::Fallback | Control::ReactiveSequence | Control::ReactiveFallback)
-                | Kind::Switch { .. }
+            Kind::Control(
+                Control::Sequence
+                    | Control::Fallback
+                    | Control::ReactiveSequence
+                    | Control::ReactiveFallback
+            ) | Kind::Switch { .. }
         );
         if !known || !self.root_runs() {
             return None;

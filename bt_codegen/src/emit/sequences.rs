@@ -54,7 +54,11 @@ impl Emitter<'_> {
                     ::bt::Status::Skipped => {}
                 }
             };
-            if cursor { quote!(if __bt_from <= #mark { #arm }) } else { arm }
+            if cursor {
+                quote!(if __bt_from <= #mark { #arm })
+            } else {
+                arm
+            }
         });
         let get = self.get(id);
         // A resumed sequence has seen its earlier children finish, so it is

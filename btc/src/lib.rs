@@ -1,0 +1,145 @@
+//! The library behind the `btc` command, for build scripts and tools: what
+//! each subcommand computes, as functions from text to text.
+//!
+//! ```
+//! let rust = btc::expand("tree Guard(ctx: World) { action(ctx.hide()) }", "guard.bt").unwrap();
+//! assert!(rust.contains("pub fn tick(&mut self, ctx: &mut World)"));
+//! ```
+
+use bt_runtime::{NodeInfo, NodeKind};
+
+/// What went wrong, ready to print: rustc-style messages for `.bt` errors.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Errors(pub Vec<String>);
+
+impl std::fmt::Display for Errors {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        for (i, e) in self.0.iter().enumerate() {
+            if i > 0 {
+                writeln!(f)?;
+            }
+            writeln!(f, "error: {e}")?;
+        }
+        Ok(())
+    }
+}
+
+impl std::error::Error for Errors {}
+
+/// The errors `bt_file!` would report for the file `text`, shown as `path`.
+pub fn check(text: &str, path: &str) -> Result<(), Errors> {
+    let errors = bt_codegen::check_text(text, path);
+    if errors.is_empty() {
+        Ok(())
+    } else {
+        Err(Errors(errors))
+    }
+}
+
+/// The file in its canonical layout.
+pub fn format(text: &str, path: &str) -> Result<String, Errors> {
+    bt_grammar::format(text).map_err(|_| Errors(bt_codegen::check_text(text, path)))
+}
+
+/// The Rust the file compiles to, formatted: what a build script writes to
+/// `OUT_DIR` for `include!`, and what `btc expand` shows.
+pub fn expand(text: &str, path: &str) -> Result<String, Errors> {
+    check(text, path)?;
+    let tokens = bt_codegen::expand_text(text, path);
+    let file: syn::File = syn::parse2(tokens).map_err(|e| Errors(vec![format!("{path}: {e}")]))?;
+    Ok(prettyplease::unparse(&file))
+}
+
+/// How `render` draws a tree.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Format {
+    /// The indented tree.
+    Text,
+    /// Graphviz DOT.
+    Dot,
+    /// A Mermaid flowchart.
+    Mermaid,
+}
+
+/// Every tree of the file drawn in `format`; `only` picks one by name.
+pub fn render(
+    text: &str,
+    path: &str,
+    format: Format,
+    only: Option<&str>,
+) -> Result<String, Errors> {
+    let trees = bt_codegen::describe(text, path).map_err(Errors)?;
+    let mut out = String::new();
+    let mut found = false;
+    for (name, nodes) in &trees {
+        if only.is_some_and(|o| o != name) {
+            continue;
+        }
+        found = true;
+        let infos = infos(name, nodes);
+        if format == Format::Text && only.is_none() {
+            out.push_str(&format!("{name}:\n"));
+        }
+        out.push_str(&match format {
+            Format::Text => bt_runtime::render::text(&infos).to_string(),
+            Format::Dot => bt_runtime::render::dot(&infos).to_string(),
+            Format::Mermaid => bt_runtime::render::mermaid(&infos).to_string(),
+        });
+    }
+    match (found, only) {
+        (false, Some(name)) => Err(Errors(vec![format!("{path} has no tree named `{name}`")])),
+        _ => Ok(out),
+    }
+}
+
+/// The runtime's metadata for described nodes. The renderers take static
+/// labels, as compiled trees have; a command that runs once may leak them.
+fn infos(tree: &str, nodes: &[bt_codegen::NodeDescription]) -> Vec<NodeInfo> {
+    let tree: &'static str = Box::leak(tree.to_owned().into_boxed_str());
+    nodes
+        .iter()
+        .enumerate()
+        .map(|(id, n)| NodeInfo {
+            id,
+            kind: kind(n.kind),
+            label: Box::leak(n.label.clone().into_boxed_str()),
+            labelled: n.labelled,
+            parent: n.parent,
+            line: n.line,
+            tree,
+        })
+        .collect()
+}
+
+/// The runtime's kind for the generator's variant name.
+fn kind(name: &str) -> NodeKind {
+    use NodeKind::*;
+    match name {
+        "Sequence" => Sequence,
+        "SequenceWithMemory" => SequenceWithMemory,
+        "ReactiveSequence" => ReactiveSequence,
+        "Fallback" => Fallback,
+        "ReactiveFallback" => ReactiveFallback,
+        "Parallel" => Parallel,
+        "ParallelAll" => ParallelAll,
+        "IfThenElse" => IfThenElse,
+        "WhileDoElse" => WhileDoElse,
+        "Switch" => Switch,
+        "Inverter" => Inverter,
+        "ForceSuccess" => ForceSuccess,
+        "ForceFailure" => ForceFailure,
+        "Repeat" => Repeat,
+        "Retry" => Retry,
+        "KeepRunningUntilFailure" => KeepRunningUntilFailure,
+        "RunOnce" => RunOnce,
+        "Delay" => Delay,
+        "Timeout" => Timeout,
+        "Condition" => Condition,
+        "Task" => Task,
+        "AlwaysSuccess" => AlwaysSuccess,
+        "AlwaysFailure" => AlwaysFailure,
+        "Sleep" => Sleep,
+        "Subtree" => Subtree,
+        _ => Action,
+    }
+}

@@ -1,0 +1,149 @@
+//! The `btc` command as a script uses it: exit codes, standard error, output.
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+fn btc(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_btc"))
+        .args(args)
+        .output()
+        .expect("btc runs")
+}
+
+/// A file in a fresh directory, removed when the test ends.
+struct Temp(PathBuf);
+
+impl Temp {
+    fn new(name: &str, text: &str) -> Temp {
+        let dir = std::env::temp_dir().join(format!("btc-cli-{}-{name}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join(name);
+        std::fs::write(&path, text).unwrap();
+        Temp(path)
+    }
+    fn path(&self) -> &str {
+        self.0.to_str().unwrap()
+    }
+}
+
+impl Drop for Temp {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(self.0.parent().unwrap());
+    }
+}
+
+const GOOD: &str = "/// Investigate noises.\ntree Guard(g: G) {\n    fallback {\n        sequence {\n            condition(g.heard)\n            action(g.look())\n        }\n        subtree(Walk)\n    }\n}\n\ntree Walk(g: G) {\n    action(g.walk())\n}\n";
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+#[test]
+fn check_passes_a_good_file_and_reports_a_bad_one_as_rustc_does() {
+    let good = Temp::new("good.bt", GOOD);
+    let o = btc(&["check", good.path()]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let bad = Temp::new(
+        "bad.bt",
+        "tree T(g: G) {\n    sequence {\n        conditon(g.ok)\n    }\n}\n",
+    );
+    let o = btc(&["check", bad.path()]);
+    assert_eq!(o.status.code(), Some(1));
+    let err = stderr(&o);
+    assert!(
+        err.starts_with("error: unknown node `conditon`; did you mean `condition`?"),
+        "{err}"
+    );
+    assert!(err.contains("bad.bt:3:9\n"), "{err}");
+    assert!(err.contains("3 |         conditon(g.ok)\n"), "{err}");
+    assert!(err.contains("  |         ^^^^^^^^"), "{err}");
+}
+
+#[test]
+fn missing_files_and_bad_arguments_exit_2() {
+    assert_eq!(btc(&["check", "/no/such/file.bt"]).status.code(), Some(2));
+    assert_eq!(
+        btc(&["render", "x.bt", "--format", "png"]).status.code(),
+        Some(2)
+    );
+    assert_eq!(btc(&["frobnicate"]).status.code(), Some(2));
+}
+
+#[test]
+fn fmt_check_and_rewrite() {
+    let good = Temp::new("canonical.bt", GOOD);
+    assert_eq!(btc(&["fmt", "--check", good.path()]).status.code(), Some(0));
+    let messy = Temp::new("messy.bt", "tree Walk(g:G){action( g.walk() )}");
+    let o = btc(&["fmt", "--check", messy.path()]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("is not in the canonical layout"));
+    assert_eq!(btc(&["fmt", messy.path()]).status.code(), Some(0));
+    assert_eq!(
+        std::fs::read_to_string(&messy.0).unwrap(),
+        "tree Walk(g: G) {\n    action(g.walk())\n}\n"
+    );
+    assert_eq!(
+        btc(&["fmt", "--check", messy.path()]).status.code(),
+        Some(0)
+    );
+}
+
+#[test]
+fn render_in_each_format() {
+    let good = Temp::new("render.bt", GOOD);
+    let text = stdout(&btc(&["render", good.path(), "--tree", "Guard"]));
+    assert_eq!(
+        text,
+        "fallback\n├─ sequence\n│  ├─ g.heard\n│  └─ g.look()\n└─ Walk\n   └─ g.walk()\n"
+    );
+    let dot = stdout(&btc(&[
+        "render",
+        good.path(),
+        "--format",
+        "dot",
+        "--tree",
+        "Guard",
+    ]));
+    assert!(
+        dot.starts_with("digraph \"Guard\" {") && dot.contains("n4 -> n5;"),
+        "{dot}"
+    );
+    let mermaid = stdout(&btc(&["render", good.path(), "--format", "mermaid"]));
+    assert!(
+        mermaid.starts_with("flowchart TD") && mermaid.contains("n0 --> n1"),
+        "{mermaid}"
+    );
+    assert_eq!(
+        btc(&["render", good.path(), "--tree", "Nope"])
+            .status
+            .code(),
+        Some(1)
+    );
+}
+
+#[test]
+fn expand_prints_formatted_rust() {
+    let good = Temp::new("expand.bt", GOOD);
+    let o = btc(&["expand", good.path()]);
+    assert_eq!(o.status.code(), Some(0));
+    let rust = stdout(&o);
+    assert!(
+        rust.contains("/// Investigate noises.\nstruct Guard {"),
+        "{rust}"
+    );
+    assert!(syn::parse_file(&rust).is_ok());
+}
+
+#[test]
+fn help_explains_each_command() {
+    let help = stdout(&btc(&["--help"]));
+    for command in ["check", "fmt", "render", "expand"] {
+        assert!(help.contains(command), "{help}");
+    }
+    let fmt = stdout(&btc(&["fmt", "--help"]));
+    assert!(fmt.contains("--check") && fmt.contains("exit 1"), "{fmt}");
+}
