@@ -211,10 +211,15 @@ fn table(rows: &[Row]) -> String {
             (Some(t), Some(b)) => format!("{:.2}x", t / b),
             _ => "–".into(),
         };
+        let allocations = if r.allocations == 0.0 {
+            "0".to_owned()
+        } else {
+            format!("{:.1}", r.allocations)
+        };
         let _ = writeln!(
             out,
-            "| {} | {} | {time} | {ratio} | {} | {} |",
-            r.scenario, r.implementation, r.allocations, r.state
+            "| {} | {} | {time} | {ratio} | {allocations} | {} |",
+            r.scenario, r.implementation, r.state
         );
     }
     out
@@ -283,9 +288,59 @@ fn chart(rows: &[Row]) -> String {
     svg
 }
 
+/// The seed's implementations again on one state repeated: branches
+/// predicted perfectly, the best case for branchy code.
+fn with_same_input(rows: Vec<Row>) -> Vec<Row> {
+    let mut out = Vec::new();
+    for r in rows {
+        let same = (r.scenario == "seed").then(|| Row {
+            scenario: "seed-same-input",
+            implementation: r.implementation,
+            nanos: nanos("seed-same-input", r.implementation),
+            allocations: r.allocations,
+            state: r.state.clone(),
+        });
+        out.push(r);
+        out.extend(same);
+    }
+    // Keep each scenario's rows together, in first-seen order.
+    let mut order: Vec<&str> = Vec::new();
+    for r in &out {
+        if !order.contains(&r.scenario) {
+            order.push(r.scenario);
+        }
+    }
+    let mut sorted: Vec<Row> = Vec::new();
+    for s in order {
+        sorted.extend(out.iter().filter(|r| r.scenario == s).map(|r| Row {
+            state: r.state.clone(),
+            ..*r
+        }));
+    }
+    sorted
+}
+
+/// The growth of expansion time with tree size, from the `expand` bench.
+fn expansion() -> Option<String> {
+    let at = |n: &str| nanos("expand", n).map(|t| t * WINDOW);
+    let (a, b, c) = (at("100")?, at("1000")?, at("10000")?);
+    Some(format!(
+        "| 100 nodes | 1,000 nodes | 10,000 nodes | 10x growth (100 to 1,000) | 10x growth (1,000 to 10,000) |\n| ---: | ---: | ---: | ---: | ---: |\n| {:.2} ms | {:.1} ms | {:.0} ms | {:.1}x | {:.1}x |\n",
+        a / 1e6,
+        b / 1e6,
+        c / 1e6,
+        b / a,
+        c / b
+    ))
+}
+
 fn main() {
-    let rows = rows();
+    let rows = with_same_input(rows());
     print!("{}", table(&rows));
+    if let Some(expansion) = expansion() {
+        println!();
+        print!("{expansion}");
+    }
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/chart.svg");
     std::fs::write(path, chart(&rows)).expect("write the chart");
     eprintln!("wrote {path}");
