@@ -12,6 +12,12 @@
 //! ```
 #![no_std]
 
+#[cfg(feature = "std")]
+extern crate std;
+
+#[cfg(feature = "std")]
+pub mod btlog;
+
 mod action;
 mod clock;
 mod node;

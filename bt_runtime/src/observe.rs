@@ -83,7 +83,6 @@ pub struct TransitionLogger<W, const N: usize> {
     codes: [u8; N],
     out: W,
     now: Duration,
-    width: usize,
 }
 
 impl<W: fmt::Write, const N: usize> TransitionLogger<W, N> {
@@ -93,18 +92,11 @@ impl<W: fmt::Write, const N: usize> TransitionLogger<W, N> {
             nodes.len() == N,
             "TransitionLogger::<_, N> needs N == NODES.len()"
         );
-        let width = nodes
-            .iter()
-            .map(|n| n.label.chars().count())
-            .max()
-            .unwrap_or(0)
-            .min(40);
         TransitionLogger {
             nodes,
             codes: [IDLE_WIRE_CODE; N],
             out,
             now: Duration::ZERO,
-            width,
         }
     }
 
@@ -130,15 +122,15 @@ impl<W: fmt::Write, const N: usize> TransitionLogger<W, N> {
         }
         self.codes[node] = code;
         // A logger must not fail the tree: a full writer loses lines.
+        // BT.CPP's StdCoutLogger pads the name to 25 columns.
         let _ = writeln!(
             self.out,
-            "[{}.{:03}]: {:<w$} {} -> {}",
+            "[{}.{:03}]: {:<25} {} -> {}",
             self.now.as_secs(),
             self.now.subsec_millis(),
             self.nodes[node].label,
             name(old),
             name(code),
-            w = self.width
         );
     }
 }

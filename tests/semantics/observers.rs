@@ -162,13 +162,13 @@ fn transition_logger_lines() {
     assert_eq!(
         lines,
         [
-            "[0.000]: reactive_sequence IDLE -> RUNNING",
-            "[0.000]: s.run(\"a\")        IDLE -> SUCCESS",
-            "[0.000]: s.run(\"b\")        IDLE -> RUNNING",
-            "[1.500]: s.run(\"a\")        SUCCESS -> FAILURE",
-            "[1.500]: s.run(\"b\")        RUNNING -> IDLE",
-            "[1.500]: s.run(\"a\")        FAILURE -> IDLE",
-            "[1.500]: reactive_sequence RUNNING -> FAILURE",
+            "[0.000]: reactive_sequence         IDLE -> RUNNING",
+            "[0.000]: s.run(\"a\")                IDLE -> SUCCESS",
+            "[0.000]: s.run(\"b\")                IDLE -> RUNNING",
+            "[1.500]: s.run(\"a\")                SUCCESS -> FAILURE",
+            "[1.500]: s.run(\"b\")                RUNNING -> IDLE",
+            "[1.500]: s.run(\"a\")                FAILURE -> IDLE",
+            "[1.500]: reactive_sequence         RUNNING -> FAILURE",
         ]
     );
     assert_eq!(both.0.node(2).halts, 1);
