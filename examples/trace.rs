@@ -1,8 +1,10 @@
 //! Watching a tree run: `cargo run --example trace` ticks a courier robot
 //! whose delivery takes several ticks, prints the tree with each node's
 //! status after every tick, then the transition log, as BehaviorTree.CPP's
-//! console logger writes it.
+//! console logger writes it. With `-- --btlog FILE.btlog` it also writes the
+//! run in BehaviorTree.CPP's replay format, which Groot2 opens.
 
+use bt::btlog::BtLog;
 use bt::{Both, Status, TransitionLogger, Tree, bt, render};
 use std::time::Duration;
 
@@ -76,10 +78,24 @@ fn main() {
     let logger =
         TransitionLogger::<String, { Delivery::NODE_COUNT }>::new(Delivery::NODES, String::new());
     let mut observers = Both(Delivery::recorder(), logger);
+    let path = std::env::args().skip_while(|a| a != "--btlog").nth(1);
+    let file = path
+        .as_ref()
+        .map(|p| std::fs::File::create(p).expect("create the .btlog file"));
+    let mut replay = file.map(|f| {
+        BtLog::new(Delivery::NODES, std::io::BufWriter::new(f)).expect("write the header")
+    });
 
     for tick in 1..=7 {
-        observers.1.set_time(Duration::from_millis(100 * tick));
-        let status = tree.tick_with(&mut courier, &mut observers);
+        let now = Duration::from_millis(100 * tick);
+        observers.1.set_time(now);
+        let status = match &mut replay {
+            Some(log) => {
+                log.set_time(now);
+                tree.tick_with(&mut courier, &mut Both(&mut observers, log))
+            }
+            None => tree.tick_with(&mut courier, &mut observers),
+        };
         println!(
             "tick {tick}: {status}, battery {}%, delivered {}",
             courier.battery, courier.delivered
@@ -91,6 +107,10 @@ fn main() {
         println!();
     }
     tree.halt_with(&mut courier, &mut observers);
+    if let (Some(log), Some(path)) = (replay, &path) {
+        log.finish().expect("write the .btlog file");
+        println!("Replay for Groot2 written to {path}\n");
+    }
 
     println!("Transitions:");
     print!("{}", observers.1.output());

@@ -8,8 +8,9 @@
 //! start, the node's `u16` uid, its new status (STATUS-2 wire codes).
 
 use crate::{NodeId, NodeInfo, NodeKind, Observer, Status};
-use std::io::{self, Write};
+use std::borrow::ToOwned;
 use std::format;
+use std::io::{self, Write};
 use std::string::String;
 use std::time::{Duration, SystemTime, UNIX_EPOCH};
 use std::vec::Vec;
@@ -39,9 +40,18 @@ impl<W: Write> BtLog<W> {
         out.write_all(&[1])?;
         out.write_all(&(xml.len() as i32).to_le_bytes())?;
         out.write_all(xml.as_bytes())?;
-        let start = SystemTime::now().duration_since(UNIX_EPOCH).unwrap_or_default();
+        let start = SystemTime::now()
+            .duration_since(UNIX_EPOCH)
+            .unwrap_or_default();
         out.write_all(&(start.as_micros() as i64).to_le_bytes())?;
-        Ok(BtLog { out, nodes, uids, codes: std::vec![0; nodes.len()], now: Duration::ZERO, error: None })
+        Ok(BtLog {
+            out,
+            nodes,
+            uids,
+            codes: std::vec![0; nodes.len()],
+            now: Duration::ZERO,
+            error: None,
+        })
     }
 
     /// Sets the time of the next records, since the log began.
@@ -118,7 +128,12 @@ fn children(nodes: &[NodeInfo], id: NodeId) -> impl Iterator<Item = &NodeInfo> {
 fn uids(nodes: &[NodeInfo]) -> Vec<u16> {
     let mut uids = std::vec![0u16; nodes.len()];
     let mut next = 1u16;
-    let mut stack: Vec<NodeId> = nodes.iter().filter(|n| n.parent.is_none()).map(|n| n.id).rev().collect();
+    let mut stack: Vec<NodeId> = nodes
+        .iter()
+        .filter(|n| n.parent.is_none())
+        .map(|n| n.id)
+        .rev()
+        .collect();
     while let Some(id) = stack.pop() {
         uids[id] = next;
         next = next.saturating_add(1);
@@ -154,7 +169,7 @@ pub fn element(n: &NodeInfo) -> String {
         NodeKind::AlwaysFailure => "AlwaysFailure",
         NodeKind::Sleep => "Sleep",
         NodeKind::Subtree => "SubTree",
-        _ => return leaf_id(n.label),
+        _ => return leaf_id(n),
     };
     fixed.into()
 }
@@ -162,10 +177,26 @@ pub fn element(n: &NodeInfo) -> String {
 /// A leaf's ID from its source text: the CamelCase of the last name in the
 /// path it starts with (`agent.explore(Mode::Solo)` is `Explore`,
 /// `agent.model_confidence > 0.7` is `ModelConfidence`).
-pub fn leaf_id(label: &str) -> String {
-    let start = label.trim_start_matches(|c: char| !(c.is_alphanumeric() || c == '_'));
-    let path: String = start.chars().take_while(|c| c.is_alphanumeric() || matches!(c, '_' | '.' | ':')).collect();
-    let word = path.rsplit(['.', ':']).find(|w| !w.is_empty()).unwrap_or("");
+/// A user's label gives its words instead: `"drop parcel"` is `DropParcel`.
+pub fn leaf_id(n: &NodeInfo) -> String {
+    let label = n.label;
+    let word: String = if n.labelled {
+        label
+            .split(|c: char| !c.is_alphanumeric())
+            .filter(|w| !w.is_empty())
+            .collect::<Vec<_>>()
+            .join("_")
+    } else {
+        let start = label.trim_start_matches(|c: char| !(c.is_alphanumeric() || c == '_'));
+        let path: String = start
+            .chars()
+            .take_while(|c| c.is_alphanumeric() || matches!(c, '_' | '.' | ':'))
+            .collect();
+        path.rsplit(['.', ':'])
+            .find(|w| !w.is_empty())
+            .unwrap_or("")
+            .to_owned()
+    };
     let mut out = String::new();
     for part in word.split('_').filter(|p| !p.is_empty()) {
         let mut chars = part.chars();
@@ -210,7 +241,12 @@ fn tree_xml(nodes: &[NodeInfo], uids: &[u16]) -> String {
     while i < instances.len() {
         let (root, path) = instances[i].clone();
         let name = nodes[root].tree;
-        let _ = writeln!(xml, "    <BehaviorTree ID=\"{}\" _fullpath=\"{}\">", escape(name), escape(&path));
+        let _ = writeln!(
+            xml,
+            "    <BehaviorTree ID=\"{}\" _fullpath=\"{}\">",
+            escape(name),
+            escape(&path)
+        );
         let mut stack = std::vec![(root, 2usize)];
         let mut open: Vec<(usize, String)> = Vec::new();
         while let Some((id, depth)) = stack.pop() {
@@ -225,7 +261,13 @@ fn tree_xml(nodes: &[NodeInfo], uids: &[u16]) -> String {
                 let sub = children(nodes, id).next();
                 let sub_name = sub.map_or(n.label, |s| s.tree);
                 let full = format!("{sub_name}::{}", uids[id]);
-                let _ = writeln!(xml, "{pad}<SubTree ID=\"{}\" _fullpath=\"{}\" _uid=\"{}\"/>", escape(sub_name), escape(&full), uids[id]);
+                let _ = writeln!(
+                    xml,
+                    "{pad}<SubTree ID=\"{}\" _fullpath=\"{}\" _uid=\"{}\"/>",
+                    escape(sub_name),
+                    escape(&full),
+                    uids[id]
+                );
                 if let Some(s) = sub {
                     instances.push((s.id, full));
                 }
@@ -249,9 +291,18 @@ fn tree_xml(nodes: &[NodeInfo], uids: &[u16]) -> String {
     }
     xml.push_str("    <TreeNodesModel>\n");
     let mut seen: Vec<(String, &str)> = Vec::new();
-    for n in nodes.iter().filter(|n| matches!(n.kind, NodeKind::Condition | NodeKind::Action | NodeKind::Task)) {
-        let id = leaf_id(n.label);
-        let kind = if n.kind == NodeKind::Condition { "Condition" } else { "Action" };
+    for n in nodes.iter().filter(|n| {
+        matches!(
+            n.kind,
+            NodeKind::Condition | NodeKind::Action | NodeKind::Task
+        )
+    }) {
+        let id = leaf_id(n);
+        let kind = if n.kind == NodeKind::Condition {
+            "Condition"
+        } else {
+            "Action"
+        };
         if !seen.iter().any(|(s, _)| *s == id) {
             seen.push((id, kind));
         }
@@ -269,10 +320,42 @@ mod tests {
     use super::*;
 
     const NODES: &[NodeInfo] = &[
-        NodeInfo { id: 0, kind: NodeKind::Sequence, label: "sequence", labelled: false, parent: None, line: 1, tree: "Main" },
-        NodeInfo { id: 1, kind: NodeKind::Subtree, label: "Door", labelled: false, parent: Some(0), line: 2, tree: "Main" },
-        NodeInfo { id: 2, kind: NodeKind::Action, label: "ctx.pass_through()", labelled: false, parent: Some(0), line: 3, tree: "Main" },
-        NodeInfo { id: 3, kind: NodeKind::Condition, label: "ctx.door_open", labelled: false, parent: Some(1), line: 1, tree: "Door" },
+        NodeInfo {
+            id: 0,
+            kind: NodeKind::Sequence,
+            label: "sequence",
+            labelled: false,
+            parent: None,
+            line: 1,
+            tree: "Main",
+        },
+        NodeInfo {
+            id: 1,
+            kind: NodeKind::Subtree,
+            label: "Door",
+            labelled: false,
+            parent: Some(0),
+            line: 2,
+            tree: "Main",
+        },
+        NodeInfo {
+            id: 2,
+            kind: NodeKind::Action,
+            label: "ctx.pass_through()",
+            labelled: false,
+            parent: Some(0),
+            line: 3,
+            tree: "Main",
+        },
+        NodeInfo {
+            id: 3,
+            kind: NodeKind::Condition,
+            label: "ctx.door_open",
+            labelled: false,
+            parent: Some(1),
+            line: 1,
+            tree: "Door",
+        },
     ];
 
     #[test]
@@ -292,9 +375,18 @@ mod tests {
         assert_eq!(bytes[18], 1);
         let len = i32::from_le_bytes(bytes[19..23].try_into().unwrap()) as usize;
         let xml = std::str::from_utf8(&bytes[23..23 + len]).unwrap();
-        assert!(xml.contains("<SubTree ID=\"Door\" _fullpath=\"Door::2\" _uid=\"2\"/>"), "{xml}");
-        assert!(xml.contains("<BehaviorTree ID=\"Door\" _fullpath=\"Door::2\">"), "{xml}");
-        assert!(xml.contains("<DoorOpen name=\"ctx.door_open\" _uid=\"3\"/>"), "{xml}");
+        assert!(
+            xml.contains("<SubTree ID=\"Door\" _fullpath=\"Door::2\" _uid=\"2\"/>"),
+            "{xml}"
+        );
+        assert!(
+            xml.contains("<BehaviorTree ID=\"Door\" _fullpath=\"Door::2\">"),
+            "{xml}"
+        );
+        assert!(
+            xml.contains("<DoorOpen name=\"ctx.door_open\" _uid=\"3\"/>"),
+            "{xml}"
+        );
         assert!(xml.contains("<Action ID=\"PassThrough\"/>"), "{xml}");
         let records = &bytes[23 + len + 8..];
         assert_eq!(records.len(), 18);
@@ -305,10 +397,22 @@ mod tests {
 
     #[test]
     fn leaf_ids_are_camel_case() {
-        assert_eq!(leaf_id("agent.explore(Mode::Solo)"), "Explore");
-        assert_eq!(leaf_id("ctx.battery_low"), "BatteryLow");
-        assert_eq!(leaf_id("agent.model_confidence > 0.7"), "ModelConfidence");
-        assert_eq!(leaf_id("!ctx.ready"), "Ready");
-        assert_eq!(leaf_id("()"), "Leaf");
+        let id = |label: &'static str, labelled: bool| {
+            leaf_id(&NodeInfo {
+                id: 0,
+                kind: NodeKind::Action,
+                label,
+                labelled,
+                parent: None,
+                line: 0,
+                tree: "T",
+            })
+        };
+        assert_eq!(id("agent.explore(Mode::Solo)", false), "Explore");
+        assert_eq!(id("ctx.battery_low", false), "BatteryLow");
+        assert_eq!(id("agent.model_confidence > 0.7", false), "ModelConfidence");
+        assert_eq!(id("!ctx.ready", false), "Ready");
+        assert_eq!(id("()", false), "Leaf");
+        assert_eq!(id("drop parcel", true), "DropParcel");
     }
 }
