@@ -7,6 +7,7 @@
 //! 9-byte record per status change: 6 bytes of microseconds since the
 //! start, the node's `u16` uid, its new status (STATUS-2 wire codes).
 
+use crate::observe::{Event, transitions};
 use crate::{NodeId, NodeInfo, NodeKind, Observer, Status};
 use std::borrow::ToOwned;
 use std::format;
@@ -87,36 +88,22 @@ impl<W: Write> BtLog<W> {
 
 impl<W: Write> Observer for BtLog<W> {
     fn on_enter(&mut self, node: NodeId) {
-        if !self.nodes[node].kind.is_leaf() {
-            self.record(node, Status::Running.wire_code());
-        }
+        transitions(self.nodes, Event::Enter(node), |n, code| {
+            self.record(n, code)
+        });
     }
 
     fn on_result(&mut self, node: NodeId, status: Status) {
-        if status.is_completed() {
-            let nodes = self.nodes;
-            for n in nodes {
-                if is_below(nodes, n.id, node) {
-                    self.record(n.id, 0);
-                }
-            }
-        }
-        self.record(node, status.wire_code());
+        transitions(self.nodes, Event::Result(node, status), |n, code| {
+            self.record(n, code)
+        });
     }
 
     fn on_halt(&mut self, node: NodeId) {
-        self.record(node, 0);
+        transitions(self.nodes, Event::Halt(node), |n, code| {
+            self.record(n, code)
+        });
     }
-}
-
-fn is_below(nodes: &[NodeInfo], mut id: NodeId, ancestor: NodeId) -> bool {
-    while let Some(p) = nodes[id].parent {
-        if p == ancestor {
-            return true;
-        }
-        id = p;
-    }
-    false
 }
 
 fn children(nodes: &[NodeInfo], id: NodeId) -> impl Iterator<Item = &NodeInfo> {

@@ -142,24 +142,56 @@ fn name(code: u8) -> &'static str {
 
 impl<W: fmt::Write, const N: usize> Observer for TransitionLogger<W, N> {
     fn on_enter(&mut self, node: NodeId) {
-        // BT.CPP shows a control node as running while it ticks its children.
-        if !self.nodes[node].kind.is_leaf() {
-            self.change(node, Status::Running.wire_code());
-        }
+        transitions(self.nodes, Event::Enter(node), |n, code| {
+            self.change(n, code)
+        });
     }
 
     fn on_result(&mut self, node: NodeId, status: Status) {
-        if status.is_completed() {
-            let nodes = self.nodes;
-            for d in nodes.iter().filter(|n| is_below(nodes, n.id, node)) {
-                self.change(d.id, IDLE_WIRE_CODE);
-            }
-        }
-        self.change(node, status.wire_code());
+        transitions(self.nodes, Event::Result(node, status), |n, code| {
+            self.change(n, code)
+        });
     }
 
     fn on_halt(&mut self, node: NodeId) {
-        self.change(node, IDLE_WIRE_CODE);
+        transitions(self.nodes, Event::Halt(node), |n, code| {
+            self.change(n, code)
+        });
+    }
+}
+
+/// An observer event.
+#[derive(Clone, Copy, Debug)]
+pub(crate) enum Event {
+    Enter(NodeId),
+    Result(NodeId, Status),
+    Halt(NodeId),
+}
+
+/// The status changes BT.CPP's loggers see for `event`, in its order, as
+/// `change(node, new wire code)`: a control node is running while it ticks
+/// its children, and a node that completes resets its descendants to idle
+/// first (BT.CPP's `resetChildren`). Callers skip changes to the same code.
+pub(crate) fn transitions(
+    nodes: &'static [NodeInfo],
+    event: Event,
+    mut change: impl FnMut(NodeId, u8),
+) {
+    match event {
+        Event::Enter(node) => {
+            if !nodes[node].kind.is_leaf() {
+                change(node, Status::Running.wire_code());
+            }
+        }
+        Event::Result(node, status) => {
+            if status.is_completed() {
+                for d in nodes.iter().filter(|n| is_below(nodes, n.id, node)) {
+                    change(d.id, IDLE_WIRE_CODE);
+                }
+            }
+            change(node, status.wire_code());
+        }
+        Event::Halt(node) => change(node, IDLE_WIRE_CODE),
     }
 }
 
