@@ -90,6 +90,7 @@ fn enemy_ai(c: &mut Criterion) {
         boxed.run(&mut e);
         black_box(e.decision);
     });
+    peers::game(&mut g, &inputs);
     g.finish();
 }
 
@@ -116,6 +117,7 @@ fn robot_vacuum(c: &mut Criterion) {
         boxed.tick(&mut robot);
         black_box(robot.doing);
     });
+    peers::vacuum(&mut g, &inputs);
     g.finish();
 }
 
@@ -138,7 +140,8 @@ fn generated_tree(c: &mut Criterion) {
 mod peers {
     use super::*;
 
-    use bt_bench::peers::{bonsai::SeedBonsai, btrs::SeedBtrs};
+    use bt_bench::peers::bonsai::{GameBonsai, SeedBonsai, VacuumBonsai};
+    use bt_bench::peers::btrs::{GameBtrs, SeedBtrs, VacuumBtrs};
 
     pub fn seed(g: &mut BenchmarkGroup<'_, WallTime>, inputs: &[seed::Agent]) {
         let mut bonsai = SeedBonsai::new();
@@ -150,6 +153,35 @@ mod peers {
         walk(g, "behaviortree-rs", inputs, |mut a| {
             btrs.decide(&mut a);
             black_box(a.decision);
+        });
+    }
+
+    pub fn game(g: &mut BenchmarkGroup<'_, WallTime>, inputs: &[game::Enemy]) {
+        let mut bonsai = GameBonsai::new();
+        walk(g, "bonsai", inputs, |mut e| {
+            bonsai.decide(&mut e);
+            black_box(e.decision);
+        });
+        let mut btrs = GameBtrs::new();
+        walk(g, "behaviortree-rs", inputs, |mut e| {
+            btrs.decide(&mut e);
+            black_box(e.decision);
+        });
+    }
+
+    /// Each peer drives its own robot through the readings in order.
+    pub fn vacuum(g: &mut BenchmarkGroup<'_, WallTime>, inputs: &[vacuum::Reading]) {
+        let (mut robot, mut bonsai) = (vacuum::Robot::default(), VacuumBonsai::new());
+        walk(g, "bonsai", inputs, |r| {
+            vacuum::sense(&mut robot, r);
+            bonsai.tick(&mut robot);
+            black_box(robot.doing);
+        });
+        let (mut robot, mut btrs) = (vacuum::Robot::default(), VacuumBtrs::new());
+        walk(g, "behaviortree-rs", inputs, |r| {
+            vacuum::sense(&mut robot, r);
+            btrs.tick(&mut robot);
+            black_box(robot.doing);
         });
     }
 }

@@ -28,9 +28,13 @@ const IMPLEMENTATIONS: &[&str] = &[
     "game-ai/if-then",
     "game-ai/bt",
     "game-ai/box-dyn",
+    "game-ai/bonsai",
+    "game-ai/behaviortree-rs",
     "vacuum/state-machine",
     "vacuum/bt",
     "vacuum/box-dyn",
+    "vacuum/bonsai",
+    "vacuum/behaviortree-rs",
 ];
 
 fn main() {
@@ -100,6 +104,20 @@ fn main() {
                 black_box(e.decision);
             })
         }
+        "game-ai/bonsai" => {
+            let mut t = bt_bench::peers::bonsai::GameBonsai::new();
+            run(&game::inputs(), n, |mut e| {
+                t.decide(&mut e);
+                black_box(e.decision);
+            })
+        }
+        "game-ai/behaviortree-rs" => {
+            let mut t = bt_bench::peers::btrs::GameBtrs::new();
+            run(&game::inputs(), n, |mut e| {
+                t.decide(&mut e);
+                black_box(e.decision);
+            })
+        }
         "vacuum/state-machine" => {
             let mut r = vacuum::Robot::default();
             run(&vacuum::inputs(), n, |x| {
@@ -118,6 +136,24 @@ fn main() {
         }
         "vacuum/box-dyn" => {
             let (mut r, mut t) = (vacuum::Robot::default(), vacuum::boxed::build());
+            run(&vacuum::inputs(), n, |x| {
+                vacuum::sense(&mut r, x);
+                t.tick(&mut r);
+                black_box(r.doing);
+            })
+        }
+        "vacuum/bonsai" => {
+            let mut r = vacuum::Robot::default();
+            let mut t = bt_bench::peers::bonsai::VacuumBonsai::new();
+            run(&vacuum::inputs(), n, |x| {
+                vacuum::sense(&mut r, x);
+                t.tick(&mut r);
+                black_box(r.doing);
+            })
+        }
+        "vacuum/behaviortree-rs" => {
+            let mut r = vacuum::Robot::default();
+            let mut t = bt_bench::peers::btrs::VacuumBtrs::new();
             run(&vacuum::inputs(), n, |x| {
                 vacuum::sense(&mut r, x);
                 t.tick(&mut r);

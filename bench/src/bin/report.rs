@@ -146,6 +146,20 @@ fn rows() -> Vec<Row> {
         allocations(N, |i| forget(boxed.run(&mut black_box(inputs[i])))),
         format!("{} heap", bytes(size)),
     );
+    let (mut bonsai, size) = heap(bt_bench::peers::bonsai::GameBonsai::new);
+    row(
+        "game-ai",
+        "bonsai",
+        allocations(N, |i| bonsai.decide(&mut black_box(inputs[i]))),
+        format!("{} heap", bytes(size)),
+    );
+    let (mut btrs, size) = heap(bt_bench::peers::btrs::GameBtrs::new);
+    row(
+        "game-ai",
+        "behaviortree-rs",
+        allocations(N, |i| btrs.decide(&mut black_box(inputs[i]))),
+        format!("{} heap", bytes(size)),
+    );
 
     let inputs = vacuum::inputs();
     let mut r = vacuum::Robot::default();
@@ -167,6 +181,25 @@ fn rows() -> Vec<Row> {
         boxed.tick(&mut r);
     });
     row("vacuum", "box-dyn", a, format!("{} heap", bytes(size)));
+    let (mut bonsai, size) = heap(bt_bench::peers::bonsai::VacuumBonsai::new);
+    let mut r = vacuum::Robot::default();
+    let a = allocations(N, |i| {
+        vacuum::sense(&mut r, inputs[i]);
+        bonsai.tick(&mut r);
+    });
+    row("vacuum", "bonsai", a, format!("{} heap", bytes(size)));
+    let (mut btrs, size) = heap(bt_bench::peers::btrs::VacuumBtrs::new);
+    let mut r = vacuum::Robot::default();
+    let a = allocations(N, |i| {
+        vacuum::sense(&mut r, inputs[i]);
+        btrs.tick(&mut r);
+    });
+    row(
+        "vacuum",
+        "behaviortree-rs",
+        a,
+        format!("{} heap", bytes(size)),
+    );
 
     let mut rng = bt_bench::inputs::Rng::new(0x1000);
     let bits: Vec<u64> = (0..N).map(|_| rng.next_u64()).collect();
