@@ -50,6 +50,23 @@ pub fn expand(text: &str, path: &str) -> Result<String, Errors> {
     Ok(prettyplease::unparse(&file))
 }
 
+/// BehaviorTree.CPP v4 XML as `.bt` text and the Rust its leaves need (a
+/// context struct and a trait with one method per leaf ID). Errors are
+/// `path:line:col: message`.
+pub fn import(xml: &str, path: &str) -> Result<bt_xml::Imported, Errors> {
+    bt_xml::import(xml)
+        .map_err(|errors| Errors(errors.iter().map(|e| format!("{path}:{e}")).collect()))
+}
+
+/// The file as BehaviorTree.CPP v4 XML, with a `<TreeNodesModel>`, for
+/// Groot2 and BT.CPP.
+pub fn export(text: &str, path: &str) -> Result<String, Errors> {
+    check(text, path)?;
+    let parsed = bt_grammar::parse(text);
+    bt_xml::export(&parsed.file, text)
+        .map_err(|errors| Errors(errors.iter().map(|e| format!("{path}:{e}")).collect()))
+}
+
 /// How `render` draws a tree.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Format {

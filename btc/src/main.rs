@@ -1,4 +1,5 @@
-//! `btc`: check, format, render and expand `.bt` behavior-tree files.
+//! `btc`: check, format, render and expand `.bt` behavior-tree files, and
+//! import and export BehaviorTree.CPP v4 XML.
 //!
 //! Exit codes: 0 success; 1 the input has errors (or `fmt --check` found a
 //! file to reformat); 2 the command line or a file could not be used.
@@ -53,6 +54,26 @@ enum Command {
         /// The .bt file.
         file: PathBuf,
     },
+    /// Convert BehaviorTree.CPP v4 XML to a .bt file and the Rust its leaves
+    /// need (a context struct and a trait with one method per leaf ID).
+    Import {
+        /// The XML file.
+        file: PathBuf,
+        /// Where to write the .bt file (standard output without it).
+        #[arg(long)]
+        bt: Option<PathBuf>,
+        /// Where to write the Rust (standard output without it).
+        #[arg(long)]
+        rust: Option<PathBuf>,
+    },
+    /// Convert a .bt file to BehaviorTree.CPP v4 XML that Groot2 opens.
+    Export {
+        /// The .bt file.
+        file: PathBuf,
+        /// Where to write the XML (standard output without it).
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
 }
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -92,6 +113,11 @@ impl From<btc::Errors> for Failure {
 fn read(path: &Path) -> Result<String, Failure> {
     std::fs::read_to_string(path)
         .map_err(|e| Failure::Use(format!("cannot read {}: {e}", path.display())))
+}
+
+fn write(path: &Path, text: &str) -> Result<(), Failure> {
+    std::fs::write(path, text)
+        .map_err(|e| Failure::Use(format!("cannot write {}: {e}", path.display())))
 }
 
 fn run(command: Command) -> Result<ExitCode, Failure> {
@@ -136,6 +162,26 @@ fn run(command: Command) -> Result<ExitCode, Failure> {
         Command::Expand { file } => {
             let shown = file.display().to_string();
             print!("{}", btc::expand(&read(&file)?, &shown)?);
+        }
+        Command::Import { file, bt, rust } => {
+            let shown = file.display().to_string();
+            let imported = btc::import(&read(&file)?, &shown)?;
+            match &bt {
+                Some(path) => write(path, &imported.bt)?,
+                None => print!("{}", imported.bt),
+            }
+            match &rust {
+                Some(path) => write(path, &imported.rust)?,
+                None => print!("\n// ---- Rust for the leaves ----\n\n{}", imported.rust),
+            }
+        }
+        Command::Export { file, out } => {
+            let shown = file.display().to_string();
+            let xml = btc::export(&read(&file)?, &shown)?;
+            match &out {
+                Some(path) => write(path, &xml)?,
+                None => print!("{xml}"),
+            }
         }
     }
     Ok(ExitCode::SUCCESS)

@@ -139,9 +139,63 @@ fn expand_prints_formatted_rust() {
 }
 
 #[test]
+fn import_and_export_bt_cpp_xml() {
+    let xml = Temp::new(
+        "tree.xml",
+        r#"<root BTCPP_format="4" main_tree_to_execute="Main">
+  <BehaviorTree ID="Main">
+    <Sequence>
+      <CheckBattery/>
+      <Action ID="OpenGripper"/>
+    </Sequence>
+  </BehaviorTree>
+  <TreeNodesModel>
+    <Condition ID="CheckBattery"/>
+    <Action ID="OpenGripper"/>
+  </TreeNodesModel>
+</root>"#,
+    );
+    let dir = xml.0.parent().unwrap().to_path_buf();
+    let (bt, rust) = (dir.join("tree.bt"), dir.join("leaves.rs"));
+    let o = btc(&[
+        "import",
+        xml.path(),
+        "--bt",
+        bt.to_str().unwrap(),
+        "--rust",
+        rust.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let text = std::fs::read_to_string(&bt).unwrap();
+    assert!(text.contains("condition(ctx.check_battery())"), "{text}");
+    assert!(
+        std::fs::read_to_string(&rust)
+            .unwrap()
+            .contains("fn open_gripper(&mut self)")
+    );
+    // The imported file is valid DSL, and exports back to XML.
+    assert_eq!(btc(&["check", bt.to_str().unwrap()]).status.code(), Some(0));
+    let o = btc(&["export", bt.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let back = stdout(&o);
+    assert!(
+        back.contains("<BehaviorTree ID=\"Main\">") && back.contains("<CheckBattery"),
+        "{back}"
+    );
+    // Malformed XML is an error with a line and column, exit 1.
+    let broken = Temp::new(
+        "broken.xml",
+        "<root BTCPP_format=\"4\">\n  <BehaviorTree ID=\"M\">\n    <Sequence>\n</root>",
+    );
+    let o = btc(&["import", broken.path()]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("broken.xml:"), "{}", stderr(&o));
+}
+
+#[test]
 fn help_explains_each_command() {
     let help = stdout(&btc(&["--help"]));
-    for command in ["check", "fmt", "render", "expand"] {
+    for command in ["check", "fmt", "render", "expand", "import", "export"] {
         assert!(help.contains(command), "{help}");
     }
     let fmt = stdout(&btc(&["fmt", "--help"]));

@@ -1,0 +1,318 @@
+//! Leaves as BT.CPP nodes: a call on the context becomes a node with ports,
+//! an expression over keys a script, anything else a node named after it.
+
+use super::args::{Arg, argument, first_name, group_end, meta, split_args, task_name};
+use crate::expr::{self, Stmt};
+use crate::lex::{self, Tok, Token};
+use crate::names::{id_for, unraw};
+use std::collections::HashMap;
+
+/// How a leaf is written in the DSL.
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub enum LeafKind {
+    /// `condition(..)`.
+    Condition,
+    /// `action(..)`.
+    Action,
+    /// `task(..)`.
+    Task,
+}
+
+/// A port's direction in the model.
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub enum Dir {
+    /// `<input_port>`.
+    In,
+    /// `<output_port>`.
+    Out,
+    /// `<inout_port>`.
+    InOut,
+}
+
+impl Dir {
+    /// The model's element for it.
+    pub fn tag(self) -> &'static str {
+        match self {
+            Dir::In => "input_port",
+            Dir::Out => "output_port",
+            Dir::InOut => "inout_port",
+        }
+    }
+}
+
+/// A port of a model entry.
+#[derive(Clone, Debug)]
+pub struct PortModel {
+    /// Its name.
+    pub name: String,
+    /// Its direction.
+    pub dir: Dir,
+    /// The type a comment gave (`Some(None)`: `_`, untyped).
+    pub stated: Option<Option<String>>,
+    /// The type a literal argument implies.
+    pub implied: Option<&'static str>,
+}
+
+impl PortModel {
+    /// The `type` attribute to write.
+    pub fn ty(&self) -> Option<&str> {
+        match &self.stated {
+            Some(t) => t.as_deref(),
+            None => self.implied,
+        }
+    }
+}
+
+/// One `<TreeNodesModel>` entry.
+#[derive(Clone, Debug)]
+pub struct Entry {
+    /// The ID.
+    pub id: String,
+    /// `<Condition>` rather than `<Action>`.
+    pub condition: bool,
+    /// The ports, in argument order.
+    pub ports: Vec<PortModel>,
+}
+
+/// What a leaf node is written as.
+pub struct LeafNode {
+    /// The element's tag: an ID, `Script` or `ScriptCondition`.
+    pub tag: String,
+    /// Its ports (not `name`).
+    pub attrs: Vec<(String, String)>,
+}
+
+/// Every leaf ID given so far, and what it stands for.
+#[derive(Default)]
+pub struct Registry {
+    /// The model entries, in first-use order.
+    pub entries: Vec<Entry>,
+    by_origin: HashMap<(String, bool), usize>,
+    /// Names a leaf ID must not take: the trees'.
+    pub taken: Vec<String>,
+}
+impl Registry {
+    /// A registry whose IDs avoid `taken`.
+    pub fn new(taken: Vec<String>) -> Self {
+        Registry {
+            taken,
+            ..Registry::default()
+        }
+    }
+
+    /// The node for a leaf whose expression is `text`; `rename` gives a
+    /// field's key in the current tree.
+    pub fn leaf(
+        &mut self,
+        kind: LeafKind,
+        text: &str,
+        binding: &str,
+        rename: &dyn Fn(&str) -> String,
+    ) -> Result<LeafNode, String> {
+        let tokens = lex::lex(text);
+        let code = lex::code(&tokens);
+        if kind != LeafKind::Task {
+            if let Some(node) = self.call(kind, text, &tokens, &code, binding, rename)? {
+                return Ok(node);
+            }
+            if let Ok(stmts) = expr::parse_rust(text, binding) {
+                let script = match (kind, stmts.as_slice()) {
+                    (LeafKind::Condition, [Stmt::Expr(_)]) => Some("ScriptCondition"),
+                    (LeafKind::Action, s) if s.iter().all(|s| matches!(s, Stmt::Assign(..))) => {
+                        Some("Script")
+                    }
+                    _ => None,
+                };
+                if let Some(tag) = script {
+                    let code = expr::script(&stmts, rename)?;
+                    return Ok(LeafNode {
+                        tag: tag.into(),
+                        attrs: vec![("code".into(), code)],
+                    });
+                }
+            }
+        }
+        let base = match kind {
+            LeafKind::Task => task_name(&code),
+            _ => first_name(&code, binding),
+        }
+        .unwrap_or_else(|| {
+            if kind == LeafKind::Condition {
+                "Condition".into()
+            } else {
+                "Action".into()
+            }
+        });
+        let origin = format!("{kind:?}:{}", lex::tidy(text));
+        let i = self.entry(&base, &origin, kind == LeafKind::Condition, Vec::new());
+        Ok(LeafNode {
+            tag: self.entries[i].id.clone(),
+            attrs: Vec::new(),
+        })
+    }
+
+    /// The entry for `origin`, made with ID `base` (or `base2`, ...) if new.
+    fn entry(&mut self, base: &str, origin: &str, condition: bool, ports: Vec<PortModel>) -> usize {
+        if let Some(&i) = self.by_origin.get(&(origin.to_owned(), condition)) {
+            return i;
+        }
+        let mut id = base.to_owned();
+        let mut n = 1;
+        while self.entries.iter().any(|e| e.id == id)
+            || self.taken.contains(&id)
+            || crate::import::is_builtin(&id)
+        {
+            n += 1;
+            id = format!("{base}{n}");
+        }
+        self.entries.push(Entry {
+            id,
+            condition,
+            ports,
+        });
+        self.by_origin
+            .insert((origin.to_owned(), condition), self.entries.len() - 1);
+        self.entries.len() - 1
+    }
+
+    /// `B.method(args)` with every argument a literal, a key or an output.
+    fn call(
+        &mut self,
+        kind: LeafKind,
+        text: &str,
+        tokens: &[Token],
+        code: &[Token],
+        binding: &str,
+        rename: &dyn Fn(&str) -> String,
+    ) -> Result<Option<LeafNode>, String> {
+        let method = match code {
+            [
+                Token {
+                    tok: Tok::Ident(b), ..
+                },
+                Token {
+                    tok: Tok::Punct("."),
+                    ..
+                },
+                Token {
+                    tok: Tok::Ident(m), ..
+                },
+                open,
+                ..,
+                close,
+            ] if b == binding
+                && open.tok == Tok::Open('(')
+                && close.tok == Tok::Close(')')
+                && group_end(&code[3..]) == Some(code.len() - 4) =>
+            {
+                m.clone()
+            }
+            _ => return Ok(None),
+        };
+        let (start, end) = (code[3].end, code[code.len() - 1].start);
+        let inner: Vec<Token> = tokens
+            .iter()
+            .filter(|t| t.start >= start && t.end <= end)
+            .cloned()
+            .collect();
+        let mut args = Vec::new();
+        for part in split_args(&inner) {
+            let comment = part
+                .iter()
+                .take_while(|t| matches!(t.tok, Tok::Comment(_)))
+                .filter_map(|t| match &t.tok {
+                    Tok::Comment(c) => Some(c.clone()),
+                    _ => None,
+                })
+                .last();
+            let code_part = lex::code(part);
+            if code_part.is_empty() {
+                return Ok(None);
+            }
+            let meta = match comment {
+                Some(c) => Some(meta(&c).ok_or_else(|| {
+                    format!("the comment `/*{c}*/` should name a port, as in `/* goal: Pose2D */`")
+                })?),
+                None => None,
+            };
+            let arg_text = &text[code_part[0].start..code_part[code_part.len() - 1].end];
+            args.push((meta, argument(&code_part, arg_text, binding)));
+        }
+        let condition = kind == LeafKind::Condition;
+        let origin = format!("method:{}", unraw(&method));
+        let i = self.entry(&id_for(&method), &origin, condition, Vec::new());
+        let entry = &mut self.entries[i];
+        let fresh = entry.ports.is_empty() && !args.is_empty();
+        if !fresh && entry.ports.len() != args.len() {
+            return Err(format!(
+                "`{method}` is called with {} arguments here and {} elsewhere",
+                args.len(),
+                entry.ports.len()
+            ));
+        }
+        let mut attrs = Vec::new();
+        for (n, (meta, arg)) in args.into_iter().enumerate() {
+            let (value, dir, implied) = match &arg {
+                Arg::Literal(v, t) => (v.clone(), Dir::In, *t),
+                Arg::Key(k) => (format!("{{{}}}", rename(k)), Dir::In, None),
+                Arg::Out(k) => (format!("{{{}}}", rename(k)), Dir::Out, None),
+                Arg::Rust(t) => (t.clone(), Dir::In, None),
+            };
+            let dir = match (&meta, dir) {
+                (Some(m), Dir::Out) if m.inout => Dir::InOut,
+                (_, d) => d,
+            };
+            let name = match (&meta, &arg) {
+                (Some(m), _) => m.name.clone(),
+                (None, _) if !fresh => entry.ports[n].name.clone(),
+                (None, Arg::Key(k) | Arg::Out(k)) if !entry.ports.iter().any(|p| p.name == *k) => {
+                    rename(k)
+                }
+                _ => format!("arg{n}"),
+            };
+            if fresh {
+                if entry.ports.iter().any(|p| p.name == name) {
+                    return Err(format!("two arguments of `{method}` are port `{name}`"));
+                }
+                entry.ports.push(PortModel {
+                    name: name.clone(),
+                    dir,
+                    stated: None,
+                    implied: None,
+                });
+            }
+            let port = &mut entry.ports[n];
+            if port.name != name {
+                return Err(format!(
+                    "argument {} of `{method}` is port `{name}` here but `{}` elsewhere",
+                    n + 1,
+                    port.name
+                ));
+            }
+            if port.dir != dir {
+                return Err(format!(
+                    "port `{name}` of `{method}` is written here but read elsewhere (or the other way round)"
+                ));
+            }
+            if let Some(ty) = meta.and_then(|m| m.ty) {
+                match &port.stated {
+                    Some(t) if *t != ty => {
+                        let show = |t: &Option<String>| t.clone().unwrap_or_else(|| "_".into());
+                        return Err(format!(
+                            "port `{name}` of `{method}` has type `{}` here but `{}` elsewhere",
+                            show(&ty),
+                            show(t)
+                        ));
+                    }
+                    _ => port.stated = Some(ty),
+                }
+            }
+            port.implied = port.implied.or(implied);
+            attrs.push((name, value));
+        }
+        Ok(Some(LeafNode {
+            tag: entry.id.clone(),
+            attrs,
+        }))
+    }
+}

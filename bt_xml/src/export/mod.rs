@@ -1,0 +1,287 @@
+//! The DSL to BT.CPP v4 XML: each tree a `<BehaviorTree>`, each node its
+//! BT.CPP counterpart, and a `<TreeNodesModel>` of the leaves.
+
+mod args;
+mod leaf;
+mod nodes;
+mod xml;
+
+use crate::error::{Errors, Pos, XmlError};
+use crate::lex::{self, Tok};
+use crate::remap::{self, Call};
+use bt_grammar::{File, Node, NodeKind};
+use leaf::Registry;
+use std::cell::Cell;
+use std::collections::{BTreeSet, HashMap};
+use xml::Element;
+
+/// Exports `file`, parsed from `text`.
+pub fn export(file: &File, text: &str) -> Result<String, Vec<XmlError>> {
+    let mut errors = Errors::default();
+    if file.trees.is_empty() {
+        errors.push(Pos { line: 1, column: 1 }, "there is no tree to export");
+    }
+    for t in &file.trees {
+        if t.root.is_none() {
+            errors.push(
+                Pos::of(text, t.name.span.start),
+                format!(
+                    "tree `{}` has errors; fix them before exporting",
+                    t.name.text
+                ),
+            );
+        }
+    }
+    if errors.len() > 0 {
+        return errors.finish(String::new());
+    }
+    let index: HashMap<String, usize> = file
+        .trees
+        .iter()
+        .enumerate()
+        .map(|(i, t)| (t.name.text.clone(), i))
+        .collect();
+    let mut keys: Vec<BTreeSet<String>> = Vec::new();
+    let mut calls = Vec::new();
+    for (i, t) in file.trees.iter().enumerate() {
+        let binding = &t.binding.text;
+        let mut set = BTreeSet::new();
+        if let Some(root) = &t.root {
+            visit(root, &mut |n| {
+                for f in fragments(n) {
+                    fields(slice(text, f), binding, &mut set);
+                }
+                if let NodeKind::Subtree { tree, place: None } = &n.kind
+                    && let Some(&callee) = index.get(&tree.text)
+                {
+                    match remapping(slice(text, n.span)) {
+                        Ok((remaps, autoremap)) => {
+                            calls.push(Call {
+                                caller: i,
+                                callee,
+                                remaps,
+                                autoremap,
+                                pos: Pos::of(text, n.span.start),
+                            });
+                        }
+                        Err(why) => errors.push(Pos::of(text, n.span.start), why),
+                    }
+                }
+            });
+        }
+        keys.push(set);
+    }
+    let relevant = |tree: usize, _: &str, global: &str| keys[tree].contains(global);
+    let maps = remap::resolve(file.trees.len(), &calls, &relevant, &mut errors);
+    let mut to_local = Vec::new();
+    for (i, map) in maps.iter().enumerate() {
+        let mut inverse = HashMap::new();
+        for (local, global) in map {
+            if inverse.insert(global.clone(), local.clone()).is_some() {
+                let t = &file.trees[i];
+                errors.push(Pos::of(text, t.name.span.start), format!("tree `{}` is given field `{global}` under two names by its callers' remappings", t.name.text));
+            }
+        }
+        to_local.push(inverse);
+    }
+    let mut ex = Exporter {
+        text,
+        index,
+        to_local,
+        registry: Registry::new(file.trees.iter().map(|t| t.name.text.clone()).collect()),
+        errors,
+        tree: 0,
+        binding: String::new(),
+        used: Cell::new(false),
+        uses_keys: vec![false; file.trees.len()],
+    };
+    let mut trees = Vec::new();
+    for (i, t) in file.trees.iter().enumerate() {
+        ex.tree = i;
+        ex.binding = t.binding.text.clone();
+        ex.used.set(false);
+        let root = t.root.as_ref().and_then(|r| ex.node(r));
+        ex.uses_keys[i] = ex.used.get();
+        let mut e = Element::new("BehaviorTree");
+        e.attr("ID", t.name.text.clone());
+        e.comments = t.docs.iter().map(|d| d.text.clone()).collect();
+        e.children.extend(root);
+        trees.push(e);
+    }
+    // A subtree that touches the blackboard shares the caller's, as the DSL does.
+    let mut uses = ex.uses_keys.clone();
+    for _ in 0..uses.len() {
+        for c in calls.iter().filter(|c| c.autoremap) {
+            uses[c.caller] |= uses[c.callee];
+        }
+    }
+    for t in &mut trees {
+        mark_autoremap(t, &uses);
+    }
+    let Exporter {
+        registry,
+        mut errors,
+        ..
+    } = ex;
+    let mut out = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    let main = &file.trees[0].name.text;
+    out.push_str(&format!(
+        "<root BTCPP_format=\"4\" main_tree_to_execute=\"{main}\">\n"
+    ));
+    for t in &trees {
+        if let Err(bad) = t.write(1, &mut out) {
+            errors.push(
+                Pos { line: 1, column: 1 },
+                format!("{bad:?} holds a character XML cannot carry"),
+            );
+        }
+    }
+    if let Err(bad) = model(&registry).write(1, &mut out) {
+        errors.push(
+            Pos { line: 1, column: 1 },
+            format!("port name {bad:?} holds a character XML cannot carry"),
+        );
+    }
+    out.push_str("</root>\n");
+    errors.finish(out)
+}
+
+/// The text of `span`, or nothing when it does not fit `text` (a file
+/// parsed from another text must not make export panic).
+fn slice(text: &str, span: bt_grammar::Span) -> &str {
+    text.get(span.start..span.end).unwrap_or("")
+}
+
+fn mark_autoremap(e: &mut Element, uses: &[bool]) {
+    if let Some(callee) = e.autoremap_of
+        && uses.get(callee).copied().unwrap_or(false)
+    {
+        e.attr("_autoremap", "true");
+    }
+    for c in &mut e.children {
+        mark_autoremap(c, uses);
+    }
+}
+
+fn model(registry: &Registry) -> Element {
+    let mut m = Element::new("TreeNodesModel");
+    for entry in &registry.entries {
+        let mut e = Element::new(if entry.condition {
+            "Condition"
+        } else {
+            "Action"
+        });
+        e.attr("ID", entry.id.clone());
+        for p in &entry.ports {
+            let mut port = Element::new(p.dir.tag());
+            port.attr("name", p.name.clone());
+            if let Some(t) = p.ty() {
+                port.attr("type", t);
+            }
+            e.children.push(port);
+        }
+        m.children.push(e);
+    }
+    m
+}
+
+/// Walking state.
+struct Exporter<'a> {
+    text: &'a str,
+    index: HashMap<String, usize>,
+    to_local: Vec<HashMap<String, String>>,
+    registry: Registry,
+    errors: Errors,
+    tree: usize,
+    binding: String,
+    used: Cell<bool>,
+    uses_keys: Vec<bool>,
+}
+
+impl Exporter<'_> {
+    /// The key a field is in the current tree.
+    fn rename(&self, field: &str) -> String {
+        self.used.set(true);
+        self.to_local[self.tree]
+            .get(field)
+            .cloned()
+            .unwrap_or_else(|| field.to_owned())
+    }
+
+    fn error(&mut self, offset: usize, message: impl Into<String>) {
+        self.errors.push(Pos::of(self.text, offset), message);
+    }
+}
+
+fn visit<'a>(node: &'a Node, f: &mut dyn FnMut(&'a Node)) {
+    f(node);
+    for c in node.child_nodes() {
+        visit(c, f);
+    }
+}
+
+/// A node's Rust fragments: its expression and its hooks'.
+fn fragments(n: &Node) -> Vec<bt_grammar::Span> {
+    let mut out: Vec<bt_grammar::Span> = n.hooks.iter().map(|h| h.expr.inner).collect();
+    match &n.kind {
+        NodeKind::Condition(f) | NodeKind::Action(f) | NodeKind::Task(f) => out.push(f.inner),
+        NodeKind::Switch { expr, .. } => out.push(expr.inner),
+        _ => {}
+    }
+    out
+}
+
+/// The fields a fragment names: `B.key`, and `x.key` inside `|x| ..`.
+fn fields(text: &str, binding: &str, out: &mut BTreeSet<String>) {
+    let tokens = lex::code(&lex::lex(text));
+    let mut names = vec![binding.to_owned()];
+    for w in tokens.windows(3) {
+        if let (Tok::Punct("|"), Tok::Ident(x), Tok::Punct("|")) = (&w[0].tok, &w[1].tok, &w[2].tok)
+        {
+            names.push(x.clone());
+        }
+    }
+    for w in tokens.windows(3) {
+        if let (Tok::Ident(b), Tok::Punct("."), Tok::Ident(k)) = (&w[0].tok, &w[1].tok, &w[2].tok)
+            && names.contains(b)
+        {
+            out.insert(crate::names::unraw(k).to_owned());
+        }
+    }
+}
+
+/// The remapping a `subtree(Name /* port="{key}" */)` comment keeps:
+/// `(subtree's key, caller's key)` pairs and `_autoremap`. Without a comment
+/// the subtree shares the whole context, which is `_autoremap`.
+fn remapping(node_text: &str) -> Result<(Vec<(String, String)>, bool), String> {
+    let Some(comment) = lex::lex(node_text).into_iter().find_map(|t| match t.tok {
+        Tok::Comment(c) => Some(c),
+        _ => None,
+    }) else {
+        return Ok((Vec::new(), true));
+    };
+    let xml = format!("<SubTree {comment}/>");
+    let doc = roxmltree::Document::parse(&xml)
+        .map_err(|e| format!("the subtree's comment should hold its BT.CPP remapping, as in `/* target=\"{{goal}}\" */`: {e}"))?;
+    let mut remaps = Vec::new();
+    let mut autoremap = false;
+    for a in doc.root_element().attributes() {
+        if a.name() == "_autoremap" {
+            autoremap = a.value().trim() == "true";
+            continue;
+        }
+        let v = a.value().trim();
+        match v.strip_prefix('{').and_then(|r| r.strip_suffix('}')) {
+            Some("=") => remaps.push((a.name().to_owned(), a.name().to_owned())),
+            Some(k) => remaps.push((a.name().to_owned(), k.trim().to_owned())),
+            None => {
+                return Err(format!(
+                    "`{}=\"{v}\"` in the subtree's comment should remap a key, as `{}=\"{{key}}\"`",
+                    a.name(),
+                    a.name()
+                ));
+            }
+        }
+    }
+    Ok((remaps, autoremap))
+}

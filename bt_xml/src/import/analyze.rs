@@ -1,0 +1,294 @@
+//! What the trees need once read: every leaf's ports in order with defaults
+//! filled in, each tree's keys mapped to the context's fields across subtree
+//! remappings, and the type of every key and port.
+
+use super::ir::{Kind, Node, PortArg, Tree, Value};
+use super::model::{Dir, LeafDecl};
+use super::rustify::{self, Hint};
+use super::types::{Ty, Types, Var};
+use crate::error::{Errors, Pos};
+use crate::expr;
+use crate::remap::{self, Call, Maps};
+use std::collections::{BTreeMap, HashMap};
+
+/// The result: fields, their types, and how each tree names them.
+pub struct Analysis {
+    /// Each tree's local keys that are another field.
+    pub maps: Maps,
+    /// Every field of the context and its type, in name order.
+    pub keys: BTreeMap<String, Ty>,
+    /// Every port's type.
+    pub ports: HashMap<(String, String), Ty>,
+}
+
+impl Analysis {
+    /// The field a tree's local key is.
+    pub fn global(&self, tree: usize, key: &str) -> String {
+        global(&self.maps, tree, key)
+    }
+}
+
+fn global(maps: &Maps, tree: usize, key: &str) -> String {
+    maps.get(tree)
+        .and_then(|m| m.get(key))
+        .cloned()
+        .unwrap_or_else(|| key.to_owned())
+}
+
+fn visit<'a>(node: &'a Node, f: &mut dyn FnMut(&'a Node)) {
+    f(node);
+    for c in node.children() {
+        visit(c, f);
+    }
+}
+
+/// Runs every analysis; `None` after errors.
+pub fn analyze(
+    trees: &mut [Tree],
+    decls: &BTreeMap<String, LeafDecl>,
+    errors: &mut Errors,
+) -> Option<Analysis> {
+    for t in trees.iter_mut() {
+        if let Some(root) = &mut t.root {
+            complete(root, decls, errors);
+        }
+    }
+    if errors.len() > 0 {
+        return None;
+    }
+    let index: HashMap<&str, usize> = trees
+        .iter()
+        .enumerate()
+        .map(|(i, t)| (t.id.as_str(), i))
+        .collect();
+    let mut calls = Vec::new();
+    let mut locals: Vec<BTreeMap<String, Pos>> = vec![BTreeMap::new(); trees.len()];
+    for (i, t) in trees.iter().enumerate() {
+        if let Some(root) = &t.root {
+            visit(root, &mut |n| {
+                collect(n, i, &index, &mut calls, &mut locals[i])
+            });
+        }
+    }
+    let relevant = |tree: usize, local: &str, _: &str| locals[tree].contains_key(local);
+    let maps = remap::resolve(trees.len(), &calls, &relevant, errors);
+    let mut fields: BTreeMap<String, Pos> = BTreeMap::new();
+    for (i, t) in trees.iter().enumerate() {
+        let mut seen: HashMap<String, &str> = HashMap::new();
+        for (k, &pos) in &locals[i] {
+            let g = global(&maps, i, k);
+            if crate::names::rust_ident(&g).is_none() {
+                errors.push(pos, format!("blackboard key `{g}` is not a Rust identifier, which a field of the context must be"));
+            }
+            if let Some(other) = seen.insert(g.clone(), k) {
+                errors.push(t.pos, format!("in tree `{}`, keys `{other}` and `{k}` would both be the field `{g}` after subtree remapping", t.id));
+            }
+            fields.entry(g).or_insert(pos);
+        }
+    }
+    if errors.len() > 0 {
+        return None;
+    }
+    let (keys, ports) = infer(trees, decls, &maps, &fields, errors)?;
+    Some(Analysis { maps, keys, ports })
+}
+
+/// Puts a leaf's ports in its model's order, filling defaults in.
+fn complete(node: &mut Node, decls: &BTreeMap<String, LeafDecl>, errors: &mut Errors) {
+    let pos = node.pos;
+    match &mut node.kind {
+        Kind::Leaf { id, ports } => {
+            let Some(decl) = decls.get(id.as_str()) else {
+                return;
+            };
+            let mut out = Vec::new();
+            for p in &decl.ports {
+                let arg = match ports.iter().find(|a| a.name == p.name) {
+                    Some(a) => a.clone(),
+                    None => match &p.default {
+                        Some(d) => PortArg {
+                            name: p.name.clone(),
+                            value: Value::parse(d, &p.name),
+                            pos,
+                        },
+                        None => {
+                            errors.push(pos, format!("`{id}` needs port `{}`: it is not set here and <TreeNodesModel> gives no default", p.name));
+                            continue;
+                        }
+                    },
+                };
+                if p.dir != Dir::In && matches!(arg.value, Value::Literal(_)) {
+                    errors.push(
+                        arg.pos,
+                        format!(
+                            "output port `{}` of `{id}` needs a blackboard key such as `{{{}}}`",
+                            p.name, p.name
+                        ),
+                    );
+                }
+                out.push(arg);
+            }
+            *ports = out;
+        }
+        Kind::Branch { children, .. } | Kind::Switch { children, .. } => {
+            for c in children {
+                complete(c, decls, errors);
+            }
+        }
+        _ => {}
+    }
+}
+
+/// Records a node's subtree call and the local keys it uses.
+fn collect(
+    node: &Node,
+    tree: usize,
+    index: &HashMap<&str, usize>,
+    calls: &mut Vec<Call>,
+    keys: &mut BTreeMap<String, Pos>,
+) {
+    let mut add = |k: &str, pos: Pos| {
+        keys.entry(k.to_owned()).or_insert(pos);
+    };
+    for h in &node.hooks {
+        for k in script_keys(&h.stmts) {
+            add(&k, h.pos);
+        }
+    }
+    match &node.kind {
+        Kind::Leaf { ports, .. } => {
+            for p in ports {
+                if let Value::Key(k) = &p.value {
+                    add(k, p.pos);
+                }
+            }
+        }
+        Kind::Script { stmts, pos, .. } => {
+            for k in script_keys(stmts) {
+                add(&k, *pos);
+            }
+        }
+        Kind::Switch { key, .. } => add(key, node.pos),
+        Kind::Subtree {
+            id,
+            remaps,
+            autoremap,
+            ..
+        } => {
+            for (_, p) in remaps {
+                add(p, node.pos);
+            }
+            if let Some(&callee) = index.get(id.as_str()) {
+                calls.push(Call {
+                    caller: tree,
+                    callee,
+                    remaps: remaps.clone(),
+                    autoremap: *autoremap,
+                    pos: node.pos,
+                });
+            }
+        }
+        _ => {}
+    }
+}
+
+/// The keys a script reads or writes.
+pub fn script_keys(stmts: &[expr::Stmt]) -> Vec<String> {
+    let mut out = Vec::new();
+    for s in stmts {
+        match s {
+            expr::Stmt::Assign(k, _, e) => {
+                out.push(k.clone());
+                expr::keys(e, &mut out);
+            }
+            expr::Stmt::Expr(e) => expr::keys(e, &mut out),
+        }
+    }
+    out
+}
+
+type Inferred = (BTreeMap<String, Ty>, HashMap<(String, String), Ty>);
+
+fn infer(
+    trees: &[Tree],
+    decls: &BTreeMap<String, LeafDecl>,
+    maps: &Maps,
+    fields: &BTreeMap<String, Pos>,
+    errors: &mut Errors,
+) -> Option<Inferred> {
+    let mut types = Types::default();
+    for (id, d) in decls {
+        for p in &d.ports {
+            if let Some(ty) = p.type_text.as_deref().and_then(Ty::from_cpp) {
+                let _ = types.set(&Var::Port(id.clone(), p.name.clone()), ty, d.pos);
+            }
+        }
+    }
+    let mut hints: Vec<(Hint, Pos, usize)> = Vec::new();
+    let mut switches: Vec<(String, Pos)> = Vec::new();
+    for (i, t) in trees.iter().enumerate() {
+        let Some(root) = &t.root else { continue };
+        visit(root, &mut |n| {
+            for h in &n.hooks {
+                let mut hs = Vec::new();
+                rustify::hints(&h.stmts, h.kind.is_guard(), &mut hs);
+                hints.extend(hs.into_iter().map(|x| (x, h.pos, i)));
+            }
+            match &n.kind {
+                Kind::Leaf { id, ports } => {
+                    for p in ports {
+                        if let Value::Key(k) = &p.value {
+                            let key = Var::Key(global(maps, i, k));
+                            if let Err(e) =
+                                types.union(&Var::Port(id.clone(), p.name.clone()), &key, p.pos)
+                            {
+                                errors.push(p.pos, e);
+                            }
+                        }
+                    }
+                }
+                Kind::Script {
+                    condition,
+                    stmts,
+                    pos,
+                } => {
+                    let mut hs = Vec::new();
+                    rustify::hints(stmts, *condition, &mut hs);
+                    hints.extend(hs.into_iter().map(|x| (x, *pos, i)));
+                }
+                Kind::Switch { key, .. } => switches.push((global(maps, i, key), n.pos)),
+                _ => {}
+            }
+        });
+    }
+    for (h, pos, tree) in &hints {
+        if let Hint::Same(a, b) = h {
+            let (a, b) = (global(maps, *tree, a), global(maps, *tree, b));
+            // A clash shows again, with its place, when the script is written.
+            let _ = types.union(&Var::Key(a), &Var::Key(b), *pos);
+        }
+    }
+    for (h, pos, tree) in hints {
+        if let Hint::Is(k, ty) = h {
+            types.hint(&Var::Key(global(maps, tree, &k)), ty, pos);
+        }
+    }
+    for (k, pos) in switches {
+        types.hint(&Var::Key(k), Ty::Str, pos);
+    }
+    if errors.len() > 0 {
+        return None;
+    }
+    let keys: BTreeMap<String, Ty> = fields
+        .keys()
+        .map(|k| (k.clone(), types.get(&Var::Key(k.clone()))))
+        .collect();
+    let mut ports = HashMap::new();
+    for (id, d) in decls {
+        for p in &d.ports {
+            let v = Var::Port(id.clone(), p.name.clone());
+            ports.insert((id.clone(), p.name.clone()), types.get(&v));
+        }
+    }
+    Some((keys, ports))
+}

@@ -1,0 +1,345 @@
+//! Writes the `.bt` text: one tree per `<BehaviorTree>`, leaves as method
+//! calls on the context with their ports as arguments, scripts as Rust.
+
+use super::analyze::Analysis;
+use super::ir::{Hook, Kind, Node, PortArg, Tree, Value};
+use super::model::{Dir, LeafDecl, PortDecl};
+use super::read::parse_bool;
+use super::rustify::{self, Env};
+use super::types::Ty;
+use crate::ImportOptions;
+use crate::error::Errors;
+use crate::names::{method_for, rust_ident, rust_string};
+use std::collections::BTreeMap;
+
+/// Writing state for one document.
+pub struct Emitter<'a> {
+    /// The caller's options.
+    pub opts: &'a ImportOptions,
+    /// The leaves.
+    pub decls: &'a BTreeMap<String, LeafDecl>,
+    /// Fields, types and remappings.
+    pub analysis: &'a Analysis,
+    /// Errors found while writing (type mismatches in scripts and ports).
+    pub errors: &'a mut Errors,
+    /// The text so far.
+    pub out: String,
+    tree: usize,
+}
+
+const INDENT: &str = "    ";
+
+fn field(key: &str) -> String {
+    rust_ident(key).unwrap_or_else(|| key.to_owned())
+}
+
+impl<'a> Emitter<'a> {
+    /// An emitter writing into an empty text.
+    pub fn new(
+        opts: &'a ImportOptions,
+        decls: &'a BTreeMap<String, LeafDecl>,
+        analysis: &'a Analysis,
+        errors: &'a mut Errors,
+    ) -> Self {
+        Emitter {
+            opts,
+            decls,
+            analysis,
+            errors,
+            out: String::new(),
+            tree: 0,
+        }
+    }
+
+    /// Writes tree `index`.
+    pub fn tree(&mut self, index: usize, t: &Tree) {
+        self.tree = index;
+        for d in &t.docs {
+            self.out.push_str(&format!("///{d}\n"));
+        }
+        let o = self.opts;
+        self.out.push_str(&format!(
+            "pub tree {}({}: {}) {{\n",
+            t.id, o.binding, o.context
+        ));
+        if let Some(root) = &t.root {
+            self.out.push_str(INDENT);
+            self.node(root, 1);
+            self.out.push('\n');
+        }
+        self.out.push_str("}\n");
+    }
+
+    fn key(&self, local: &str) -> (String, Ty) {
+        let g = self.analysis.global(self.tree, local);
+        let ty = self.analysis.keys.get(&g).cloned().unwrap_or(Ty::Str);
+        (field(&g), ty)
+    }
+
+    fn env_render<T>(&self, f: impl FnOnce(&Env<'_>) -> T) -> T {
+        let field_of = |k: &str| self.key(k).0;
+        let ty_of = |k: &str| self.key(k).1;
+        let env = Env {
+            binding: &self.opts.binding,
+            field: &field_of,
+            ty: &ty_of,
+        };
+        f(&env)
+    }
+
+    fn newline(&mut self, depth: usize) {
+        self.out.push('\n');
+        for _ in 0..depth {
+            self.out.push_str(INDENT);
+        }
+    }
+
+    /// Writes `node` at the cursor, which is already indented to `depth`.
+    fn node(&mut self, node: &Node, depth: usize) {
+        for h in &node.hooks {
+            let text = self.hook(h);
+            self.out.push_str(&format!("#[{}({text})]", h.kind.name()));
+            self.newline(depth);
+        }
+        let body = self.body(node, depth);
+        let leafy = matches!(node.kind, Kind::Leaf { .. } | Kind::Script { .. });
+        if let Some(label) = &node.label {
+            // A leaf's name that is its own source text is the DSL's default label.
+            let inner = body.find('(').map_or("", |i| &body[i + 1..body.len() - 1]);
+            if !(leafy && crate::lex::tidy(inner) == *label) {
+                self.out.push_str(&rust_string(label));
+                self.out.push_str(": ");
+            }
+        }
+        self.out.push_str(&body);
+    }
+
+    fn hook(&mut self, h: &Hook) -> String {
+        let result = self.env_render(|env| match (h.kind.is_guard(), h.stmts.as_slice()) {
+            (true, [crate::expr::Stmt::Expr(e)]) => rustify::condition(e, env),
+            _ => rustify::assignments(&h.stmts, env),
+        });
+        result.unwrap_or_else(|why| {
+            self.errors.push(h.pos, format!("`{}`: {why}", h.attr));
+            "false".into()
+        })
+    }
+
+    fn body(&mut self, node: &Node, depth: usize) -> String {
+        match &node.kind {
+            Kind::Branch { head, children } => {
+                let saved = std::mem::take(&mut self.out);
+                self.out.push_str(head);
+                self.out.push_str(" {");
+                for c in children {
+                    self.newline(depth + 1);
+                    self.node(c, depth + 1);
+                }
+                self.newline(depth);
+                self.out.push('}');
+                std::mem::replace(&mut self.out, saved)
+            }
+            Kind::Switch {
+                key,
+                cases,
+                children,
+            } => self.switch(node, key, cases, children, depth),
+            Kind::Leaf { id, ports } => self.leaf(node, id, ports),
+            Kind::Script {
+                condition,
+                stmts,
+                pos,
+            } => {
+                let r = self.env_render(|env| match (condition, stmts.as_slice()) {
+                    (true, [crate::expr::Stmt::Expr(e)]) => rustify::condition(e, env),
+                    _ => rustify::assignments(stmts, env),
+                });
+                let kw = if *condition { "condition" } else { "action" };
+                match r {
+                    Ok(text) => format!("{kw}({text})"),
+                    Err(why) => {
+                        self.errors.push(*pos, format!("`code`: {why}"));
+                        format!("{kw}(false)")
+                    }
+                }
+            }
+            Kind::Builtin(text) => text.clone(),
+            Kind::Subtree { id, attrs, .. } if attrs.is_empty() => format!("subtree({id})"),
+            Kind::Subtree { id, attrs, .. } => format!("subtree({id} /* {attrs} */)"),
+        }
+    }
+
+    fn switch(
+        &mut self,
+        node: &Node,
+        key: &str,
+        cases: &[String],
+        children: &[Node],
+        depth: usize,
+    ) -> String {
+        let (f, ty) = self.key(key);
+        let b = &self.opts.binding;
+        let (scrutinee, patterns): (String, Vec<String>) = match ty {
+            Ty::Str => (
+                format!("{b}.{f}.as_str()"),
+                cases.iter().map(|c| rust_string(c)).collect(),
+            ),
+            Ty::Int | Ty::UInt => {
+                let mut pats = Vec::new();
+                for c in cases {
+                    match c.trim().parse::<i64>() {
+                        Ok(v) if v >= 0 || ty == Ty::Int => pats.push(v.to_string()),
+                        _ => {
+                            self.errors.push(
+                                node.pos,
+                                format!(
+                                    "case `{c}` is not a value of key `{key}`, which is {}",
+                                    ty.describe()
+                                ),
+                            );
+                            pats.push("_".into());
+                        }
+                    }
+                }
+                (format!("{b}.{f}"), pats)
+            }
+            other => {
+                self.errors.push(node.pos, format!("a switch on key `{key}`, which is {}, has no Rust match; switch on a string or an integer", other.describe()));
+                (
+                    format!("{b}.{f}"),
+                    cases.iter().map(|_| "_".to_owned()).collect(),
+                )
+            }
+        };
+        let saved = std::mem::take(&mut self.out);
+        self.out.push_str(&format!("switch({scrutinee}) {{"));
+        let arms = patterns.iter().map(String::as_str).chain(["_"]);
+        for (pattern, child) in arms.zip(children) {
+            self.newline(depth + 1);
+            self.out.push_str(pattern);
+            self.out.push_str(" => ");
+            self.node(child, depth + 1);
+        }
+        self.newline(depth);
+        self.out.push('}');
+        std::mem::replace(&mut self.out, saved)
+    }
+
+    fn leaf(&mut self, node: &Node, id: &str, ports: &[PortArg]) -> String {
+        let Some(decl) = self.decls.get(id) else {
+            return "always_failure".into();
+        };
+        let kw = if decl.is_condition() {
+            "condition"
+        } else {
+            "action"
+        };
+        let Some(method) = method_for(id) else {
+            self.errors.push(
+                node.pos,
+                format!("leaf ID `{id}` cannot be a Rust method name"),
+            );
+            return format!("{kw}(false)");
+        };
+        let by_ref = decl.is_condition() && !decl.writes();
+        let mut args = Vec::new();
+        for (p, a) in decl.ports.iter().zip(ports) {
+            let value = self.argument(id, p, a, by_ref);
+            let literal = matches!(a.value, Value::Literal(_));
+            let comment = port_comment(p, literal);
+            if !comment_safe(&comment[2..comment.len() - 2]) {
+                self.errors.push(
+                    node.pos,
+                    format!("port `{}` of `{id}` has a name or type that a comment in the DSL cannot hold: {comment}", p.name),
+                );
+            }
+            args.push(format!("{comment} {value}"));
+        }
+        format!("{kw}({}.{method}({}))", self.opts.binding, args.join(", "))
+    }
+
+    fn argument(&mut self, id: &str, p: &PortDecl, a: &PortArg, by_ref: bool) -> String {
+        let b = &self.opts.binding;
+        match &a.value {
+            Value::Key(k) if p.dir != Dir::In => format!("|b| &mut b.{}", self.key(k).0),
+            Value::Key(k) => {
+                let (f, ty) = self.key(k);
+                match ty {
+                    t if t.is_copy() => format!("{b}.{f}"),
+                    Ty::Str if by_ref => format!("&{b}.{f}"),
+                    Ty::Str => format!("&{b}.{f}.clone()"),
+                    _ => format!("{b}.{f}.clone()"),
+                }
+            }
+            Value::Literal(v) => {
+                let ty = self
+                    .analysis
+                    .ports
+                    .get(&(id.to_owned(), p.name.clone()))
+                    .cloned()
+                    .unwrap_or(Ty::Str);
+                literal(v, &ty).unwrap_or_else(|| {
+                    self.errors.push(
+                        a.pos,
+                        format!(
+                            "`{}=\"{v}\"` of `{id}` is not a valid {}",
+                            p.name,
+                            ty.describe()
+                        ),
+                    );
+                    "Default::default()".into()
+                })
+            }
+        }
+    }
+}
+
+/// `/* name */`, `/* name: type */`, `/* name: inout type */`: the port's
+/// name and model, kept for export. An untyped port given a literal is
+/// `/* name: _ */`, since export would otherwise type it by the literal.
+fn port_comment(p: &PortDecl, literal: bool) -> String {
+    let inout = if p.dir == Dir::InOut { "inout " } else { "" };
+    match (&p.type_text, inout) {
+        (Some(t), _) => format!("/* {}: {inout}{t} */", p.name),
+        (None, "") if literal => format!("/* {}: _ */", p.name),
+        (None, "") => format!("/* {} */", p.name),
+        (None, _) => format!("/* {}: inout */", p.name),
+    }
+}
+
+/// Whether a comment inside a Rust fragment can hold `text`: the grammar
+/// balances brackets and skips strings through it.
+fn comment_safe(text: &str) -> bool {
+    let mut stack = Vec::new();
+    for c in text.chars() {
+        match c {
+            '(' | '[' | '{' => stack.push(c),
+            ')' | ']' | '}' => {
+                let open = match c {
+                    ')' => '(',
+                    ']' => '[',
+                    _ => '{',
+                };
+                if stack.pop() != Some(open) {
+                    return false;
+                }
+            }
+            '"' | '\'' | '\\' => return false,
+            _ => {}
+        }
+    }
+    stack.is_empty() && !text.contains("*/") && !text.contains("/*")
+}
+
+/// A port's text as a Rust literal of its type.
+fn literal(v: &str, ty: &Ty) -> Option<String> {
+    let t = v.trim();
+    Some(match ty {
+        Ty::Int => t.parse::<i64>().ok()?.to_string(),
+        Ty::UInt => t.parse::<u64>().ok()?.to_string(),
+        Ty::Double => rustify::rust_float(t)?,
+        Ty::Bool => parse_bool(t)?.to_string(),
+        Ty::Str => rust_string(v),
+        Ty::User(_) => format!("{}.into()", rust_string(v)),
+    })
+}

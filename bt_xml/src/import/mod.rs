@@ -1,0 +1,217 @@
+//! BT.CPP v4 XML to the DSL: read the document, check it as BT.CPP would,
+//! map keys and types, and write the `.bt` and Rust texts.
+
+mod analyze;
+mod builtins;
+mod depth;
+mod emit_bt;
+mod emit_rust;
+mod ir;
+mod model;
+mod read;
+mod rustify;
+mod types;
+
+use crate::error::{Errors, Pos, XmlError};
+use crate::{ImportOptions, Imported};
+use roxmltree::{Document, Node as X, ParsingOptions};
+use std::collections::{BTreeMap, BTreeSet};
+
+/// The most XML nodes a document may have: far beyond any tree, and a bound
+/// on the work a hostile input can cause.
+const MAX_XML_NODES: u32 = 1_000_000;
+
+/// Whether `id` is a node BT.CPP builds in (a leaf ID must not be one).
+pub fn is_builtin(id: &str) -> bool {
+    id == "SubTree" || builtins::builtin(id).is_some()
+}
+
+/// Imports `xml` with the names of `opts`.
+pub fn import(xml: &str, opts: &ImportOptions) -> Result<Imported, Vec<XmlError>> {
+    let mut errors = Errors::default();
+    check_options(opts, &mut errors);
+    if let Some(at) = depth::too_deep(xml) {
+        let message = format!(
+            "elements are nested more than {} deep; split the tree into subtrees",
+            depth::MAX_NESTING
+        );
+        errors.push(Pos::of(xml, at), message);
+        return errors.finish(Imported::default());
+    }
+    let options = ParsingOptions {
+        allow_dtd: false,
+        nodes_limit: MAX_XML_NODES,
+    };
+    let doc = match Document::parse_with_options(xml, options) {
+        Ok(doc) => doc,
+        Err(e) => {
+            let p = e.pos();
+            errors.push(
+                Pos {
+                    line: p.row,
+                    column: p.col,
+                },
+                format!("malformed XML: {e}"),
+            );
+            return errors.finish(Imported::default());
+        }
+    };
+    let pos = |offset: usize| {
+        let p = doc.text_pos_at(offset);
+        Pos {
+            line: p.row,
+            column: p.col,
+        }
+    };
+    let root = doc.root_element();
+    if root.tag_name().name() != "root" {
+        errors.push(
+            pos(root.range().start),
+            format!(
+                "expected <root BTCPP_format=\"4\">, found <{}>",
+                root.tag_name().name()
+            ),
+        );
+        return errors.finish(Imported::default());
+    }
+    let main_attr = root_attributes(root, &pos, &mut errors);
+    let mut decls = BTreeMap::new();
+    let mut tree_elems: Vec<(X, String, Vec<String>)> = Vec::new();
+    let mut ids = BTreeSet::new();
+    let mut docs = Vec::new();
+    for child in root.children() {
+        if child.is_comment() {
+            let text = child.text().unwrap_or("");
+            docs.extend(text.trim().lines().map(|l| format!(" {}", l.trim())));
+            continue;
+        }
+        if child.is_text() {
+            if child.text().is_some_and(|t| t.matches('\n').count() > 1) {
+                docs.clear();
+            }
+            continue;
+        }
+        if !child.is_element() {
+            continue;
+        }
+        let at = pos(child.range().start);
+        match child.tag_name().name() {
+            "BehaviorTree" => match child.attribute("ID") {
+                Some(id) if !crate::names::is_ident(id) || crate::names::is_keyword(id) => {
+                    errors.push(at, format!("tree ID `{id}` is not a Rust identifier, which a DSL tree's name must be"));
+                }
+                Some(id) if !ids.insert(id.to_owned()) => {
+                    errors.push(at, format!("two trees have the ID `{id}`"));
+                }
+                Some(id) => tree_elems.push((child, id.to_owned(), std::mem::take(&mut docs))),
+                None => errors.push(at, "<BehaviorTree> needs an `ID`"),
+            },
+            "TreeNodesModel" => model::read(child, &pos, &mut decls, &mut errors),
+            "include" => errors.push(at, "<include> has no DSL equivalent: put the included trees in this document"),
+            other => errors.push(at, format!("unknown element <{other}> in <root>; expected <BehaviorTree> or <TreeNodesModel>")),
+        }
+        docs.clear();
+    }
+    if tree_elems.is_empty() && errors.len() == 0 {
+        errors.push(
+            pos(root.range().start),
+            "the document has no <BehaviorTree>",
+        );
+    }
+    let mut reader = read::Reader::new(&doc, decls, ids, errors);
+    let mut trees: Vec<ir::Tree> = tree_elems
+        .into_iter()
+        .map(|(e, id, d)| reader.tree(e, id, d))
+        .collect();
+    let read::Reader {
+        decls, mut errors, ..
+    } = reader;
+    // The main tree comes first: export makes the first tree the main one.
+    let main = match &main_attr {
+        Some((name, at)) => match trees.iter().position(|t| &t.id == name) {
+            Some(i) => i,
+            None => {
+                errors.push(*at, format!("`main_tree_to_execute=\"{name}\"`: there is no <BehaviorTree ID=\"{name}\">"));
+                0
+            }
+        },
+        None => 0,
+    };
+    if main > 0 {
+        let t = trees.remove(main);
+        trees.insert(0, t);
+    }
+    if errors.len() > 0 {
+        return errors.finish(Imported::default());
+    }
+    let Some(analysis) = analyze::analyze(&mut trees, &decls, &mut errors) else {
+        return errors.finish(Imported::default());
+    };
+    let mut emitter = emit_bt::Emitter::new(opts, &decls, &analysis, &mut errors);
+    emitter
+        .out
+        .push_str("// Generated by bt_xml from BehaviorTree.CPP XML.\n");
+    for (i, t) in trees.iter().enumerate() {
+        emitter.out.push('\n');
+        emitter.tree(i, t);
+    }
+    let bt = std::mem::take(&mut emitter.out);
+    let (used, timed) = used_leaves(&trees);
+    let rust = emit_rust::rust(opts, &decls, &used, &analysis, timed);
+    errors.finish(Imported { bt, rust })
+}
+
+fn check_options(opts: &ImportOptions, errors: &mut Errors) {
+    for (what, name) in [
+        ("binding", &opts.binding),
+        ("context", &opts.context),
+        ("trait_name", &opts.trait_name),
+    ] {
+        if !crate::names::is_ident(name) || crate::names::is_keyword(name) {
+            errors.push(
+                Pos { line: 1, column: 1 },
+                format!("ImportOptions::{what} `{name}` is not a Rust identifier"),
+            );
+        }
+    }
+}
+
+/// Checks `<root>`'s attributes; returns `main_tree_to_execute`.
+fn root_attributes(
+    root: X<'_, '_>,
+    pos: &dyn Fn(usize) -> Pos,
+    errors: &mut Errors,
+) -> Option<(String, Pos)> {
+    let mut main = None;
+    for a in root.attributes() {
+        let at = pos(a.range().start);
+        match a.name() {
+            "BTCPP_format" if a.value().trim() == "4" => {}
+            "BTCPP_format" => errors.push(at, format!("`BTCPP_format=\"{}\"`: only BehaviorTree.CPP's version 4 format can be imported", a.value())),
+            "main_tree_to_execute" => main = Some((a.value().to_owned(), at)),
+            other => errors.push(at, format!("<root> has no attribute `{other}`")),
+        }
+    }
+    main
+}
+
+/// The leaf IDs the trees use, in first-use order, and whether any node is timed.
+fn used_leaves(trees: &[ir::Tree]) -> (Vec<String>, bool) {
+    let mut used = Vec::new();
+    let mut timed = false;
+    let mut stack: Vec<&ir::Node> = trees.iter().filter_map(|t| t.root.as_ref()).rev().collect();
+    while let Some(n) = stack.pop() {
+        match &n.kind {
+            ir::Kind::Leaf { id, .. } if !used.contains(id) => used.push(id.clone()),
+            ir::Kind::Branch { head, .. }
+                if head.starts_with("delay(") || head.starts_with("timeout(") =>
+            {
+                timed = true
+            }
+            ir::Kind::Builtin(b) if b.starts_with("sleep(") => timed = true,
+            _ => {}
+        }
+        stack.extend(n.children().iter().rev());
+    }
+    (used, timed)
+}

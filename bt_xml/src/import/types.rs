@@ -1,0 +1,202 @@
+//! The Rust types of ports and blackboard keys, inferred the way rustc will
+//! check them: a port and the key it is remapped to have one type; the
+//! model's `type` attributes fix types; scripts hint at the rest; anything
+//! still open is a `String`, as BT.CPP stores untyped ports.
+
+use crate::error::Pos;
+use std::collections::HashMap;
+
+/// A Rust type a port or key can have.
+#[derive(Clone, PartialEq, Eq, Debug)]
+pub enum Ty {
+    /// `i64`, for C++'s signed integers.
+    Int,
+    /// `u64`, for C++'s unsigned integers.
+    UInt,
+    /// `f64`, for `double` and `float`.
+    Double,
+    /// `bool`.
+    Bool,
+    /// `String` (a `&str` argument), for `std::string` and untyped ports.
+    Str,
+    /// A type the user defines, named by the last segment of the C++ type.
+    User(String),
+}
+
+impl Ty {
+    /// The Rust type of a C++ type as BT.CPP's model writes it; `None` for
+    /// what cannot be named in Rust (templates, pointers), treated as untyped.
+    pub fn from_cpp(text: &str) -> Option<Ty> {
+        let t = text.trim();
+        Some(match t {
+            "int" | "long" | "long long" | "short" | "int8_t" | "int16_t" | "int32_t"
+            | "int64_t" | "std::int32_t" | "std::int64_t" | "long int" => Ty::Int,
+            "unsigned" | "unsigned int" | "unsigned long" | "unsigned long long"
+            | "unsigned short" | "uint8_t" | "uint16_t" | "uint32_t" | "uint64_t" | "size_t"
+            | "std::size_t" | "std::uint32_t" | "std::uint64_t" | "unsigned long int" => Ty::UInt,
+            "double" | "float" => Ty::Double,
+            "bool" => Ty::Bool,
+            "std::string" | "string" | "std::string_view" | "BT::StringView" => Ty::Str,
+            _ if t.contains("basic_string<char") => Ty::Str,
+            _ => {
+                let last = t.rsplit("::").next()?;
+                let path_ok = t.split("::").all(crate::names::is_ident);
+                if !path_ok || crate::names::is_keyword(last) {
+                    return None;
+                }
+                Ty::User(last.to_owned())
+            }
+        })
+    }
+
+    /// The type of a field holding it.
+    pub fn field(&self) -> String {
+        match self {
+            Ty::Int => "i64".into(),
+            Ty::UInt => "u64".into(),
+            Ty::Double => "f64".into(),
+            Ty::Bool => "bool".into(),
+            Ty::Str => "String".into(),
+            Ty::User(t) => t.clone(),
+        }
+    }
+
+    /// The type of an input argument taking it.
+    pub fn param(&self) -> String {
+        match self {
+            Ty::Str => "&str".into(),
+            other => other.field(),
+        }
+    }
+
+    /// Whether a value is copied rather than cloned.
+    pub fn is_copy(&self) -> bool {
+        matches!(self, Ty::Int | Ty::UInt | Ty::Double | Ty::Bool)
+    }
+
+    /// Whether it is a number.
+    pub fn is_number(&self) -> bool {
+        matches!(self, Ty::Int | Ty::UInt | Ty::Double)
+    }
+
+    /// How messages name it.
+    pub fn describe(&self) -> String {
+        format!("`{}`", self.field())
+    }
+}
+
+/// What a type variable stands for.
+#[derive(Clone, PartialEq, Eq, Hash, Debug)]
+pub enum Var {
+    /// A leaf's port: `(ID, port)`.
+    Port(String, String),
+    /// A blackboard key, by its global field name.
+    Key(String),
+}
+
+impl Var {
+    fn describe(&self) -> String {
+        match self {
+            Var::Port(id, p) => format!("port `{p}` of `{id}`"),
+            Var::Key(k) => format!("key `{k}`"),
+        }
+    }
+}
+
+/// Union-find over type variables, each class with at most one type and
+/// where it came from.
+#[derive(Default)]
+pub struct Types {
+    index: HashMap<Var, usize>,
+    parent: Vec<usize>,
+    ty: Vec<Option<(Ty, String, Pos)>>,
+}
+
+impl Types {
+    fn var(&mut self, v: &Var) -> usize {
+        if let Some(&i) = self.index.get(v) {
+            return i;
+        }
+        let i = self.parent.len();
+        self.parent.push(i);
+        self.ty.push(None);
+        self.index.insert(v.clone(), i);
+        i
+    }
+
+    fn find(&mut self, mut i: usize) -> usize {
+        while self.parent[i] != i {
+            self.parent[i] = self.parent[self.parent[i]];
+            i = self.parent[i];
+        }
+        i
+    }
+
+    /// Fixes `v`'s type; an error if its class has another.
+    pub fn set(&mut self, v: &Var, ty: Ty, pos: Pos) -> Result<(), String> {
+        let i = self.var(v);
+        let r = self.find(i);
+        match &self.ty[r] {
+            None => {
+                self.ty[r] = Some((ty, v.describe(), pos));
+                Ok(())
+            }
+            Some((t, _, _)) if *t == ty => Ok(()),
+            Some((t, from, at)) => Err(format!(
+                "{} is {}, but {from} (line {}) makes it {}",
+                v.describe(),
+                ty.describe(),
+                at.line,
+                t.describe()
+            )),
+        }
+    }
+
+    /// Makes `a` and `b` one type; an error if they have different ones.
+    pub fn union(&mut self, a: &Var, b: &Var, pos: Pos) -> Result<(), String> {
+        let (i, j) = (self.var(a), self.var(b));
+        let (ri, rj) = (self.find(i), self.find(j));
+        if ri == rj {
+            return Ok(());
+        }
+        match (self.ty[ri].clone(), self.ty[rj].clone()) {
+            (Some((x, fx, px)), Some((y, fy, py))) if x != y => {
+                return Err(format!(
+                    "{} and {} must have one type, but {fx} (line {}) is {} and {fy} (line {}) is {}",
+                    a.describe(),
+                    b.describe(),
+                    px.line,
+                    x.describe(),
+                    py.line,
+                    y.describe()
+                ));
+            }
+            (None, Some(t)) => self.ty[ri] = Some(t),
+            _ => {}
+        }
+        let _ = pos;
+        self.parent[rj] = ri;
+        Ok(())
+    }
+
+    /// Gives `v` the type `ty` if its class has none yet; an integer hint
+    /// widens to `f64` when a float hint follows.
+    pub fn hint(&mut self, v: &Var, ty: Ty, pos: Pos) {
+        let i = self.var(v);
+        let r = self.find(i);
+        match &self.ty[r] {
+            None => self.ty[r] = Some((ty, format!("a script using {}", v.describe()), pos)),
+            Some((Ty::Int, from, _)) if ty == Ty::Double && from.starts_with("a script") => {
+                self.ty[r] = Some((ty, format!("a script using {}", v.describe()), pos));
+            }
+            _ => {}
+        }
+    }
+
+    /// `v`'s type: `String` where nothing decided.
+    pub fn get(&mut self, v: &Var) -> Ty {
+        let i = self.var(v);
+        let r = self.find(i);
+        self.ty[r].as_ref().map_or(Ty::Str, |(t, _, _)| t.clone())
+    }
+}

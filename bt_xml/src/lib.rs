@@ -1,0 +1,194 @@
+//! BehaviorTree.CPP v4 XML to and from the `bt` DSL, so trees can move
+//! between BT.CPP, Groot2 and compiled Rust.
+//!
+//! ```
+//! let xml = r#"
+//! <root BTCPP_format="4" main_tree_to_execute="MainTree">
+//!   <BehaviorTree ID="MainTree">
+//!     <Sequence name="root_sequence">
+//!       <CheckBattery/>
+//!       <SaySomething message="hello"/>
+//!     </Sequence>
+//!   </BehaviorTree>
+//!   <TreeNodesModel>
+//!     <Condition ID="CheckBattery"/>
+//!     <Action ID="SaySomething">
+//!       <input_port name="message" type="std::string"/>
+//!     </Action>
+//!   </TreeNodesModel>
+//! </root>"#;
+//! let imported = bt_xml::import(xml).unwrap();
+//! assert!(imported.bt.contains(r#""root_sequence": sequence {"#));
+//! assert!(imported.bt.contains("condition(ctx.check_battery())"));
+//! assert!(imported.bt.contains(r#"action(ctx.say_something(/* message: std::string */ "hello"))"#));
+//! assert!(imported.rust.contains("fn say_something(&mut self, message: &str) -> bt::Status;"));
+//!
+//! // The DSL text parses, and exports back to the same tree.
+//! let parsed = bt_grammar::parse(&imported.bt);
+//! assert!(parsed.errors.is_empty());
+//! let again = bt_xml::export(&parsed.file, &imported.bt).unwrap();
+//! assert!(again.contains(r#"<SaySomething name="ctx.say_something(&quot;hello&quot;)" message="hello"/>"#));
+//! ```
+//!
+//! # Import
+//!
+//! [`import`](fn@import) reads a `<root BTCPP_format="4">` document and writes two
+//! texts ([`Imported`]): a `.bt` file with one `pub tree` per
+//! `<BehaviorTree>` (the main tree first), and the Rust those trees need.
+//! The names are [`ImportOptions`]', by default: every tree binds the
+//! context as `ctx` and takes a context struct `Blackboard`, which has one
+//! field per blackboard key; a trait `Leaves` has one method per condition
+//! or action ID, its snake_case (`OpenDoor` → `open_door`, kept as written
+//! when the conversion would not give the ID back, as `HTTPGet`). Conditions
+//! return `bool` (and take `&self` unless they write a port), actions
+//! `bt::Status`. Implement `Leaves` for `Blackboard`, with whatever fields
+//! your leaves need added, and compile the trees with `bt::bt_file!`.
+//!
+//! Leaves become method calls with their ports as arguments, in the
+//! model's order, each after a comment that keeps the port's name and model
+//! type for export: `action(ctx.move_base(/* goal: Pose2D */ ctx.goal.clone()))`.
+//! A literal becomes a Rust literal of the port's type (`int` and the other
+//! integers → `i64` or `u64`, `double` → `f64`, `bool`, `std::string` and
+//! untyped → `&str`, any other type `T` → `"text".into()`, which needs
+//! `From<&str>` as BT.CPP needs `convertFromString`). A `{key}` is the
+//! field: `ctx.key` for numbers and booleans, `&ctx.key` or
+//! `&ctx.key.clone()` for strings, `ctx.key.clone()` for other types. Output
+//! ports cannot borrow a field while the method borrows the context, so they
+//! take an accessor, `|b| &mut b.key`, of type `Output<T>`
+//! (`fn(&mut Blackboard) -> &mut T`): the method writes `*key(self) = value`.
+//! Types come from `<TreeNodesModel>`; a key takes its port's type, scripts
+//! hint at the rest, and what stays open is a `String`. The comment is
+//! `/* name */` for an untyped port given a key, `/* name: _ */` for one
+//! given a literal (export would otherwise type it by the literal), and
+//! `/* name: inout T */` for an `<inout_port>`.
+//!
+//! | BT.CPP 4.10 | DSL |
+//! | --- | --- |
+//! | `Sequence`, `SequenceWithMemory`, `ReactiveSequence`, `Fallback`, `ReactiveFallback` | `sequence`, `sequence_with_memory`, `reactive_sequence`, `fallback`, `reactive_fallback` |
+//! | `Parallel success_count failure_count`, `ParallelAll max_failures` | `parallel(success = S, failure = F)`, `parallel_all(max_failures = M)` |
+//! | `IfThenElse`, `WhileDoElse` | `if_then_else`, `while_do_else` |
+//! | `Switch2` … `Switch6 variable="{k}" case_N` | `switch(ctx.k.as_str()) { "a" => .. _ => .. }` (integer patterns for an integer key) |
+//! | `Inverter`, `ForceSuccess`, `ForceFailure`, `KeepRunningUntilFailure` | `inverter`, `force_success`, `force_failure`, `keep_running_until_failure` |
+//! | `Repeat num_cycles`, `RetryUntilSuccessful num_attempts` (-1: forever) | `repeat(N)`, `retry(N)`, `repeat(forever)` |
+//! | `RunOnce then_skip`, `Delay delay_msec`, `Timeout msec` | `run_once(then_skip = ..)`, `delay(Nms)`, `timeout(Nms)` |
+//! | `AlwaysSuccess`, `AlwaysFailure`, `Sleep msec` | `always_success`, `always_failure`, `sleep(Nms)` |
+//! | `Script code`, `ScriptCondition code` | `action(ctx.a = 1)`, `condition(!ctx.a)` |
+//! | `<SubTree ID="S" port="{key}" _autoremap="true"/>` | `subtree(S /* port="{key}" _autoremap="true" */)` |
+//! | `name="x"` | `"x": node` |
+//! | `_failureIf`, `_successIf`, `_skipIf`, `_while` | `#[failure_if(..)]`, `#[success_if(..)]`, `#[skip_if(..)]`, `#[while_(..)]` |
+//! | `_onSuccess`, `_onFailure`, `_post`, `_onHalted` | `#[on_success(..)]`, `#[on_failure(..)]`, `#[post(..)]`, `#[on_halted(..)]` |
+//!
+//! Scripts map when they use keys (`door_open` or `{door_open}`), literals
+//! (`3`, `0.5`, `'text'`, `true`), `!`, `-`, `+ - * /`, comparisons, `&&`,
+//! `||` and parentheses, and, in hooks and `Script`, assignments (`:=`, `=`,
+//! `+=` ...; several separated by `;`). `_onHalted` differs in one case
+//! (SEMANTICS DIV-7): BT.CPP also runs it on a finished node when the whole
+//! tree is halted; `#[on_halted]` runs only when a running node is halted.
+//! A `SwitchN` on a string key matches the case texts exactly, where BT.CPP
+//! also compares them as numbers.
+//!
+//! The DSL's subtrees run on the caller's context, so remapping is done by
+//! naming: a subtree's remapped key is the caller's field (`target="{goal}"`
+//! makes the subtree's `target` the field `goal`), which works when every
+//! call of a subtree remaps the same way; the remapping is kept in a comment
+//! for export. An unremapped key of a subtree without `_autoremap` is a
+//! field of its own name, so it is private only while no other tree uses
+//! that name.
+//!
+//! Anything else is an error at its line and column, never a panic:
+//! malformed XML, unknown nodes (an ID that is neither built in nor in
+//! `<TreeNodesModel>` is taken as an action when it has no children, as
+//! BT.CPP's registered leaves are; with children it is an unknown control
+//! node), wrong child counts, missing ports, scripts outside the subset, and
+//! the nodes the DSL lacks (`Precondition`, `SetBlackboard`, the `Loop*`
+//! and queue nodes, custom controls, `<include>`).
+//!
+//! # Export
+//!
+//! [`export`](fn@export) writes a parsed `.bt` file as BT.CPP v4 XML, the first tree
+//! as `main_tree_to_execute`, with a `<TreeNodesModel>` of every leaf, so
+//! Groot2 opens it. Labels become `name`; an unlabelled leaf's `name` is its
+//! source text. A call `ctx.open_door(..)` becomes `<OpenDoor/>` with a port
+//! per argument (named by the import's comments, else after the key or
+//! `argN`; an argument that is other Rust, such as `Mode::Solo`, is kept as
+//! the text of an untyped port); a condition or action that is only keys,
+//! literals and operators becomes `ScriptCondition` or `Script`; a `task`
+//! is an `<Action>` named after its type; any other leaf gets an ID made
+//! from its first name (`ctx.battery() < 0.2` → `Battery`). Rust's own
+//! constructs get the closest node BT.CPP has, or an error: a `switch`
+//! over literal patterns with a final `_` is a `SwitchN`; hooks must be
+//! scripts; `subtree(Name, place)` has no equivalent. A `subtree(Name)`
+//! without a remapping comment shares the context, so it is written with
+//! `_autoremap="true"` when that tree uses any key.
+//!
+//! # Round trips
+//!
+//! Import then export gives the same trees, nodes, attributes and model
+//! ports and types, up to what BT.CPP itself treats alike: explicit
+//! `<Action ID="X"/>` is written compact, defaulted ports explicitly,
+//! scripts with `:=`, numbers and booleans in their usual spelling, and
+//! unused model entries and port defaults and descriptions are dropped.
+//! Export then import gives the same DSL trees for DSL written in the
+//! import's form (methods on the context with literal and key arguments,
+//! scripts over keys), with the options' binding and context type; a
+//! `task` comes back as an `action`, and Rust arguments as strings.
+
+#![forbid(unsafe_code)]
+
+mod error;
+mod export;
+mod expr;
+mod import;
+mod lex;
+mod names;
+mod remap;
+
+pub use error::XmlError;
+
+/// The two texts an import writes.
+#[derive(Clone, PartialEq, Eq, Debug, Default)]
+pub struct Imported {
+    /// The `.bt` file: one tree per `<BehaviorTree>`, the main one first.
+    pub bt: String,
+    /// The Rust the trees need: the context struct and the leaves' trait.
+    pub rust: String,
+}
+
+/// The names an import gives what BT.CPP leaves unnamed.
+#[derive(Clone, PartialEq, Eq, Debug)]
+pub struct ImportOptions {
+    /// The trees' binding for the context (`ctx`).
+    pub binding: String,
+    /// The context struct (`Blackboard`).
+    pub context: String,
+    /// The trait of the leaves' methods (`Leaves`).
+    pub trait_name: String,
+}
+
+impl Default for ImportOptions {
+    fn default() -> Self {
+        ImportOptions {
+            binding: "ctx".into(),
+            context: "Blackboard".into(),
+            trait_name: "Leaves".into(),
+        }
+    }
+}
+
+/// Converts BehaviorTree.CPP v4 XML to DSL text and Rust, with the default
+/// [`ImportOptions`]; every problem is an [`XmlError`] at its line and column.
+pub fn import(xml: &str) -> Result<Imported, Vec<XmlError>> {
+    import::import(xml, &ImportOptions::default())
+}
+
+/// [`import`](fn@import) with the names of `options`.
+pub fn import_with(xml: &str, options: &ImportOptions) -> Result<Imported, Vec<XmlError>> {
+    import::import(xml, options)
+}
+
+/// Converts a parsed `.bt` file to BehaviorTree.CPP v4 XML. `text` is the
+/// text `file` was parsed from (its spans index it); errors are at its lines
+/// and columns.
+pub fn export(file: &bt_grammar::File, text: &str) -> Result<String, Vec<XmlError>> {
+    export::export(file, text)
+}

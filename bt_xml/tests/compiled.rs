@@ -1,0 +1,297 @@
+//! The imported trees compile with `bt::bt_file!` against the generated
+//! Rust, and tick as BT.CPP's tutorials say they do.
+
+use bt::{Status, Tree};
+use std::cell::RefCell;
+
+thread_local! {
+    /// What the leaves did, in order.
+    static LOG: RefCell<Vec<String>> = const { RefCell::new(Vec::new()) };
+}
+
+fn log(entry: impl Into<String>) {
+    LOG.with(|l| l.borrow_mut().push(entry.into()));
+}
+
+fn take_log() -> Vec<String> {
+    LOG.with(|l| std::mem::take(&mut *l.borrow_mut()))
+}
+
+/// BT.CPP's tutorial type, converted from text as `convertFromString` does.
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct Pose2D {
+    /// x.
+    pub x: f64,
+    /// y.
+    pub y: f64,
+    /// Heading.
+    pub theta: f64,
+}
+
+impl From<&str> for Pose2D {
+    fn from(text: &str) -> Self {
+        let v: Vec<f64> = text
+            .split(';')
+            .map(|p| p.trim().parse().unwrap_or(0.0))
+            .collect();
+        Pose2D {
+            x: v[0],
+            y: v[1],
+            theta: v.get(2).copied().unwrap_or(0.0),
+        }
+    }
+}
+
+mod first_tree {
+    use super::*;
+    include!("generated/t01_first_tree.rs");
+    bt::bt_file!("tests/generated/t01_first_tree.bt");
+
+    impl Leaves for Blackboard {
+        fn check_battery(&self) -> bool {
+            log("battery ok");
+            true
+        }
+        fn open_gripper(&mut self) -> Status {
+            log("open");
+            Status::Success
+        }
+        fn approach_object(&mut self) -> Status {
+            log("approach");
+            Status::Success
+        }
+        fn close_gripper(&mut self) -> Status {
+            log("close");
+            Status::Success
+        }
+    }
+
+    #[test]
+    fn ticks_every_leaf_in_order() {
+        take_log();
+        let mut tree = MainTree::new();
+        assert_eq!(tree.tick(&mut Blackboard::default()), Status::Success);
+        assert_eq!(take_log(), ["battery ok", "open", "approach", "close"]);
+        let labels: Vec<&str> = MainTree::NODES.iter().map(|n| n.label).collect();
+        assert_eq!(
+            labels,
+            [
+                "root_sequence",
+                "check_battery",
+                "open_gripper",
+                "approach_object",
+                "close_gripper"
+            ]
+        );
+    }
+}
+
+mod ports {
+    use super::*;
+    include!("generated/t02_ports.rs");
+    bt::bt_file!("tests/generated/t02_ports.bt");
+
+    impl Leaves for Blackboard {
+        fn say_something(&mut self, message: &str) -> Status {
+            log(message);
+            Status::Success
+        }
+        fn think_what_to_say(&mut self, text: Output<String>) -> Status {
+            *text(self) = "The answer is 42".into();
+            Status::Success
+        }
+    }
+
+    #[test]
+    fn an_output_port_is_read_by_a_later_input() {
+        take_log();
+        let mut bb = Blackboard::default();
+        assert_eq!(MainTree::new().tick(&mut bb), Status::Success);
+        assert_eq!(take_log(), ["hello", "The answer is 42"]);
+        assert_eq!(bb.the_answer, "The answer is 42");
+    }
+}
+
+mod generic_ports {
+    use super::*;
+    /// The tutorial's other type.
+    pub type Position2D = Pose2D;
+    include!("generated/t03_generic_ports.rs");
+    bt::bt_file!("tests/generated/t03_generic_ports.bt");
+
+    impl Leaves for Blackboard {
+        fn calculate_goal(&mut self, goal: Output<Position2D>) -> Status {
+            *goal(self) = Pose2D {
+                x: 1.1,
+                y: 2.3,
+                theta: 0.0,
+            };
+            Status::Success
+        }
+        fn print_target(&mut self, target: Position2D) -> Status {
+            log(format!("{} {}", target.x, target.y));
+            Status::Success
+        }
+    }
+
+    #[test]
+    fn typed_keys_pass_between_leaves_and_scripts() {
+        take_log();
+        let mut bb = Blackboard {
+            GoalPosition: Pose2D::default(),
+            OtherGoal: Pose2D::default(),
+        };
+        assert_eq!(MainTree::new().tick(&mut bb), Status::Success);
+        assert_eq!(take_log(), ["1.1 2.3", "-1 3"]);
+    }
+}
+
+mod reactive {
+    use super::*;
+    include!("generated/t04_reactive.rs");
+    bt::bt_file!("tests/generated/t04_reactive.bt");
+
+    impl Leaves for Blackboard {
+        fn BatteryOK(&self) -> bool {
+            true
+        }
+        fn say_something(&mut self, message: &str) -> Status {
+            log(message);
+            Status::Success
+        }
+        fn move_base(&mut self, goal: Pose2D) -> Status {
+            log(format!("move to {}", goal.theta));
+            Status::Success
+        }
+    }
+
+    #[test]
+    fn the_mission_runs() {
+        take_log();
+        assert_eq!(MainTree::new().tick(&mut Blackboard {}), Status::Success);
+        assert_eq!(
+            take_log(),
+            ["mission started...", "move to 3", "mission completed!"]
+        );
+    }
+}
+
+mod subtrees {
+    use super::*;
+    include!("generated/t05_subtrees.rs");
+    bt::bt_file!("tests/generated/t05_subtrees.bt");
+
+    impl Leaves for Blackboard {
+        fn is_door_closed(&self) -> bool {
+            true
+        }
+        fn pass_through_door(&mut self) -> Status {
+            log("pass");
+            Status::Success
+        }
+        fn open_door(&mut self) -> Status {
+            log("open");
+            Status::Failure
+        }
+        fn pick_lock(&mut self) -> Status {
+            log("pick");
+            Status::Failure
+        }
+        fn smash_door(&mut self) -> Status {
+            log("smash");
+            Status::Success
+        }
+    }
+
+    #[test]
+    fn a_locked_door_is_picked_five_times_then_smashed() {
+        take_log();
+        assert_eq!(MainTree::new().tick(&mut Blackboard {}), Status::Success);
+        let mut expected = vec!["open"];
+        expected.extend(["pick"; 5]);
+        expected.extend(["smash", "pass"]);
+        assert_eq!(take_log(), expected);
+    }
+}
+
+mod remapping {
+    use super::*;
+    include!("generated/t06_remapping.rs");
+    bt::bt_file!("tests/generated/t06_remapping.bt");
+
+    impl Leaves for Blackboard {
+        fn say_something(&mut self, message: &str) -> Status {
+            log(message);
+            Status::Success
+        }
+        fn move_base(&mut self, goal: Pose2D) -> Status {
+            log(format!("move to {};{};{}", goal.x, goal.y, goal.theta));
+            Status::Success
+        }
+    }
+
+    #[test]
+    fn the_subtree_reads_and_writes_the_callers_keys() {
+        take_log();
+        let mut bb = Blackboard {
+            move_goal: Pose2D::default(),
+            move_result: String::new(),
+        };
+        assert_eq!(MainTree::new().tick(&mut bb), Status::Success);
+        assert_eq!(take_log(), ["move to 1;2;3", "goal reached"]);
+    }
+}
+
+mod every_node {
+    use super::*;
+    use std::time::Duration;
+    include!("generated/every_node.rs");
+    bt::bt_file!("tests/generated/every_node.bt");
+
+    thread_local! {
+        static NOW: std::cell::Cell<Duration> = const { std::cell::Cell::new(Duration::ZERO) };
+    }
+
+    impl bt::Clock for Blackboard {
+        fn now(&self) -> Duration {
+            NOW.with(|n| n.get())
+        }
+    }
+
+    impl Leaves for Blackboard {
+        fn charge(&mut self, level: i64) -> Status {
+            log(format!("charge {level}"));
+            Status::Success
+        }
+        fn is_safe(&self) -> bool {
+            true
+        }
+        fn patrol(&mut self, speed: f64, laps: u64) -> Status {
+            log(format!("patrol {speed} {laps}"));
+            Status::Success
+        }
+        fn log(&mut self, text: &str, done: Output<bool>) -> Status {
+            log(text);
+            *done(self) = true;
+            Status::Success
+        }
+    }
+
+    #[test]
+    fn compiles_and_ticks() {
+        take_log();
+        let mut bb = Blackboard {
+            armed: true,
+            battery: 50,
+            mode: "patrol".into(),
+            laps: 2,
+            speed: 2.5,
+            ..Blackboard::default()
+        };
+        let mut tree = Everything::new();
+        // PAR-2: with one child failed, "all three succeed" can no longer be reached.
+        assert_eq!(tree.tick(&mut bb), Status::Failure);
+        assert_eq!(take_log(), ["charge 50", "patrol 1.5 3", "patrol 2.5 2"]);
+        assert_eq!(Everything::NODES.len(), Everything::NODE_COUNT);
+    }
+}

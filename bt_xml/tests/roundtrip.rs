@@ -1,0 +1,162 @@
+//! Round trips: import then export gives the XML back (compared as trees),
+//! and export then import gives the DSL back (compared as syntax trees).
+
+mod common;
+
+use std::path::{Path, PathBuf};
+
+fn files(dir: &str, ext: &str) -> Vec<PathBuf> {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests")
+        .join(dir);
+    let mut out: Vec<PathBuf> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == ext))
+        .collect();
+    out.sort();
+    out
+}
+
+fn import(xml: &str, path: &Path) -> bt_xml::Imported {
+    bt_xml::import(xml).unwrap_or_else(|e| panic!("{}: {e:#?}", path.display()))
+}
+
+#[test]
+fn every_xml_fixture_imports_to_dsl_that_parses() {
+    for path in files("xml", "xml") {
+        let imported = import(&std::fs::read_to_string(&path).unwrap(), &path);
+        let parsed = bt_grammar::parse(&imported.bt);
+        assert!(
+            parsed.errors.is_empty(),
+            "{}\n{}\n{:?}",
+            path.display(),
+            imported.bt,
+            parsed.errors
+        );
+    }
+}
+
+#[test]
+fn import_then_export_gives_the_same_xml() {
+    for path in files("xml", "xml") {
+        let xml = std::fs::read_to_string(&path).unwrap();
+        let imported = import(&xml, &path);
+        let parsed = bt_grammar::parse(&imported.bt);
+        let exported = bt_xml::export(&parsed.file, &imported.bt)
+            .unwrap_or_else(|e| panic!("{}: {e:#?}\n{}", path.display(), imported.bt));
+        common::assert_equivalent(&xml, &exported);
+        // And the exported XML imports to the same DSL text: a fixed point.
+        let again = import(&exported, &path);
+        assert_eq!(again.bt, imported.bt, "{}", path.display());
+    }
+}
+
+/// The generated texts of each XML fixture are kept in `tests/generated/`,
+/// where `compiled.rs` compiles and ticks them; `BT_XML_BLESS=1` rewrites them.
+#[test]
+fn generated_fixtures_are_up_to_date() {
+    let out = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/generated");
+    let bless = std::env::var_os("BT_XML_BLESS").is_some();
+    for path in files("xml", "xml") {
+        let imported = import(&std::fs::read_to_string(&path).unwrap(), &path);
+        let stem = path.file_stem().unwrap().to_str().unwrap();
+        for (ext, text) in [("bt", &imported.bt), ("rs", &imported.rust)] {
+            let file = out.join(format!("{stem}.{ext}"));
+            if bless {
+                std::fs::create_dir_all(&out).unwrap();
+                std::fs::write(&file, text).unwrap();
+            } else {
+                let kept = std::fs::read_to_string(&file).unwrap_or_default();
+                assert_eq!(
+                    &kept,
+                    text,
+                    "{} is stale: run with BT_XML_BLESS=1 and read the diff",
+                    file.display()
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn export_then_import_gives_the_same_dsl() {
+    for path in files("bt", "bt") {
+        let text = std::fs::read_to_string(&path).unwrap();
+        let parsed = bt_grammar::parse(&text);
+        assert!(
+            parsed.errors.is_empty(),
+            "{}: {:?}",
+            path.display(),
+            parsed.errors
+        );
+        let xml = bt_xml::export(&parsed.file, &text)
+            .unwrap_or_else(|e| panic!("{}: {e:#?}", path.display()));
+        let tree = &parsed.file.trees[0];
+        let options = bt_xml::ImportOptions {
+            binding: tree.binding.text.clone(),
+            context: tree.context.text(&text).to_owned(),
+            ..bt_xml::ImportOptions::default()
+        };
+        let imported = bt_xml::import_with(&xml, &options)
+            .unwrap_or_else(|e| panic!("{}: {e:#?}\n{xml}", path.display()));
+        assert_eq!(
+            common::shape(&imported.bt),
+            common::shape(&text),
+            "{}\n{xml}\n{}",
+            path.display(),
+            imported.bt
+        );
+    }
+}
+
+const REPEAT: &str = r#"<root BTCPP_format="4"><BehaviorTree ID="A"><Repeat num_cycles="3"><Say message="hi"/></Repeat></BehaviorTree>
+<TreeNodesModel><Action ID="Say"><input_port name="message" type="std::string" default="hi"/></Action></TreeNodesModel></root>"#;
+
+#[test]
+#[should_panic(expected = "attributes at A/Repeat")]
+fn the_comparison_sees_a_changed_attribute() {
+    common::assert_equivalent(REPEAT, &REPEAT.replace("\"3\"", "\"4\""));
+}
+
+#[test]
+#[should_panic(expected = "model of `Say`")]
+fn the_comparison_sees_a_changed_model() {
+    common::assert_equivalent(REPEAT, &REPEAT.replace("std::string", "int"));
+}
+
+#[test]
+#[should_panic(expected = "at A/Repeat")]
+fn the_comparison_sees_a_changed_node() {
+    common::assert_equivalent(
+        REPEAT,
+        &REPEAT
+            .replace("Repeat num_cycles=\"3\"", "Inverter")
+            .replace("/Repeat", "/Inverter"),
+    );
+}
+
+#[test]
+fn the_comparison_reads_xml_as_bt_cpp_does() {
+    // Explicit form, a defaulted port, and a script in another spelling.
+    let other = REPEAT
+        .replace(
+            "<Say message=\"hi\"/>",
+            "<Action ID=\"Say\" _skipIf=\"{x} == 1.0\"/>",
+        )
+        .replace(
+            "<Repeat num_cycles=\"3\">",
+            "<Repeat num_cycles=\" 3\" name=\"r\">",
+        );
+    let input = REPEAT.replace(
+        "<Say message=\"hi\"/>",
+        "<Say _skipIf=\"x==1\" message=\"hi\"/>",
+    );
+    common::assert_equivalent(
+        &input.replace(
+            "<Repeat num_cycles=\"3\">",
+            "<Repeat num_cycles=\"3\" name=\"r\">",
+        ),
+        &other,
+    );
+}
