@@ -110,6 +110,15 @@ fn children(nodes: &[NodeInfo], id: NodeId) -> impl Iterator<Item = &NodeInfo> {
     nodes.iter().filter(move |n| n.parent == Some(id))
 }
 
+/// A compiled tree's `NODES` as BehaviorTree.CPP v4 XML, as BT.CPP's
+/// `WriteTreeToXML` writes a tree with metadata (`_uid`, `_fullpath`): the
+/// export of a `bt!` tree from its metadata alone, with the leaves' IDs taken
+/// from their labels. For the full export of a `.bt` file, parameters and
+/// ports included, use `btc export` (the `bt_xml` crate).
+pub fn xml(nodes: &[NodeInfo]) -> String {
+    tree_xml(nodes, &uids(nodes))
+}
+
 /// BT.CPP numbers nodes from 1 in pre-order, a subtree's nodes right after
 /// its `SubTree` node; here they follow the tree's own nodes.
 fn uids(nodes: &[NodeInfo]) -> Vec<u16> {
@@ -344,6 +353,16 @@ mod tests {
             tree: "Door",
         },
     ];
+
+    #[test]
+    fn metadata_exports_as_xml() {
+        let x = xml(NODES);
+        assert!(x.starts_with("<root BTCPP_format=\"4\">\n    <BehaviorTree ID=\"Main\" _fullpath=\"\">\n        <Sequence name=\"sequence\" _uid=\"1\">"), "{x}");
+        assert!(
+            x.contains("<PassThrough name=\"ctx.pass_through()\" _uid=\"4\"/>"),
+            "{x}"
+        );
+    }
 
     #[test]
     fn uids_follow_bt_cpp_preorder_through_subtrees() {
