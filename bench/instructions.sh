@@ -5,11 +5,22 @@
 # and input generation cancelling out.
 #   bash bench/instructions.sh            # every implementation
 #   bash bench/instructions.sh seed/bt    # some of them
+#   bash bench/instructions.sh expand     # instructions to expand 1,000 and 10,000 nodes
 set -euo pipefail
 cd "$(dirname "$0")/.."
 command -v valgrind >/dev/null || { echo "valgrind is needed: apt-get install valgrind"; exit 1; }
-cargo build -q --release -p bt_bench --bin instructions
+cargo build -q --release -p bt_bench --bin instructions --bin expand_once
 bin=target/release/instructions
+if [ "${1:-}" = expand ]; then
+  counts=()
+  for nodes in 1000 10000; do
+    c=$(valgrind --tool=callgrind --callgrind-out-file=/dev/null target/release/expand_once "$nodes" 2>&1 | sed -n 's/.*Collected : \([0-9]*\).*/\1/p')
+    counts+=("$c")
+    printf 'expand %6s nodes: %14s instructions\n' "$nodes" "$c"
+  done
+  awk -v a="${counts[0]}" -v b="${counts[1]}" 'BEGIN { printf "growth for 10x the nodes: %.1fx\n", b / a }'
+  exit 0
+fi
 n=200000
 count() { # implementation decisions -> instructions
   valgrind --tool=callgrind --callgrind-out-file=/dev/null "$bin" "$1" "$2" 2>&1 | sed -n 's/.*Collected : \([0-9]*\).*/\1/p'

@@ -18,7 +18,7 @@ impl Emitter<'_> {
         let on_failure = if children.len() == 3 {
             quote!(__bt_phase = 2)
         } else {
-            quote!(break #l <::bt::Status>::Failure)
+            quote!(break #l __BtFailure)
         };
         let branch = match children.get(2) {
             Some(&e) => {
@@ -35,14 +35,14 @@ impl Emitter<'_> {
                 let mut __bt_phase: u8 = #get;
                 if __bt_phase == 0 {
                     match #cond {
-                        ::bt::Status::Running => break #l <::bt::Status>::Running,
-                        ::bt::Status::Success => __bt_phase = 1,
-                        ::bt::Status::Failure => #on_failure,
-                        ::bt::Status::Skipped => break #l <::bt::Status>::Skipped,
+                        __BtRunning => break #l __BtRunning,
+                        __BtSuccess => __bt_phase = 1,
+                        __BtFailure => #on_failure,
+                        __BtSkipped => break #l __BtSkipped,
                     }
                 }
                 let __bt_b: ::bt::Status = #branch;
-                if ::core::matches!(__bt_b, ::bt::Status::Running) {
+                if ::core::matches!(__bt_b, __BtRunning) {
                     #keep
                 } else {
                     #reset
@@ -78,7 +78,7 @@ impl Emitter<'_> {
             None => quote! {{
                 if __bt_branch == 1 { #halt_do }
                 #reset
-                break #l <::bt::Status>::Failure;
+                break #l __BtFailure;
             }},
         };
         let get = Self::get_slot(&f, &ty);
@@ -88,26 +88,26 @@ impl Emitter<'_> {
             #l: {
                 let __bt_branch: u8 = #get & 3;
                 let (__bt_which, __bt_b): (u8, ::bt::Status) = match #cond {
-                    ::bt::Status::Running => {
+                    __BtRunning => {
                         #mark_cond
-                        break #l <::bt::Status>::Running;
+                        break #l __BtRunning;
                     }
-                    ::bt::Status::Skipped => {
+                    __BtSkipped => {
                         match __bt_branch {
                             1 => { #halt_do }
                             2 => { #halt_else }
                             _ => {}
                         }
                         #reset
-                        break #l <::bt::Status>::Skipped;
+                        break #l __BtSkipped;
                     }
-                    ::bt::Status::Success => {
+                    __BtSuccess => {
                         if __bt_branch == 2 { #halt_else }
                         (1u8, #body)
                     }
-                    ::bt::Status::Failure => #on_failure,
+                    __BtFailure => #on_failure,
                 };
-                if ::core::matches!(__bt_b, ::bt::Status::Running) {
+                if ::core::matches!(__bt_b, __BtRunning) {
                     #keep
                 } else {
                     #reset
@@ -153,7 +153,7 @@ impl Emitter<'_> {
             let (__bt_arm, __bt_b) = match #expr {
                 #(#arms)*
             };
-            if ::core::matches!(__bt_b, ::bt::Status::Running) {
+            if ::core::matches!(__bt_b, __BtRunning) {
                 #keep
             } else {
                 #reset

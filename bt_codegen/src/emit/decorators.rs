@@ -1,6 +1,6 @@
 //! Decorators: INV, FORCE, REP, RETRY, KRUF, ONCE, DELAY, TIMEOUT.
 
-use super::{Emitter, label, status, value};
+use super::{Emitter, label, status};
 use bt_grammar::{Count, Decorator};
 use proc_macro2::TokenStream;
 use quote::quote;
@@ -13,8 +13,8 @@ impl Emitter<'_> {
                 let c = self.tick(child);
                 quote! {
                     match #c {
-                        ::bt::Status::Success => ::bt::Status::Failure,
-                        ::bt::Status::Failure => ::bt::Status::Success,
+                        __BtSuccess => __BtFailure,
+                        __BtFailure => __BtSuccess,
                         __bt_other => __bt_other,
                     }
                 }
@@ -24,13 +24,13 @@ impl Emitter<'_> {
                 let forced = status(d == Decorator::ForceSuccess);
                 quote! {
                     match #c {
-                        ::bt::Status::Success | ::bt::Status::Failure => #forced,
+                        __BtSuccess | __BtFailure => #forced,
                         __bt_other => __bt_other,
                     }
                 }
             }
-            Decorator::Repeat(Count::Times(0)) => quote!(::bt::Status::Success),
-            Decorator::Retry(Count::Times(0)) => quote!(::bt::Status::Failure),
+            Decorator::Repeat(Count::Times(0)) => quote!(__BtSuccess),
+            Decorator::Retry(Count::Times(0)) => quote!(__BtFailure),
             Decorator::Repeat(count) => self.repeat(id, count, true),
             Decorator::Retry(count) => self.repeat(id, count, false),
             Decorator::KeepRunningUntilFailure => self.keep_running_until_failure(id),
@@ -49,7 +49,7 @@ impl Emitter<'_> {
         let c = self.tick(node.children[0]);
         let yields = crate::lower::yields(node);
         let (counted, other) = (status(repeat), status(!repeat));
-        let (counted_value, other_value) = (value(repeat), value(!repeat));
+        let (counted_value, other_value) = (status(repeat), status(!repeat));
         let flag = self.field_of(id, "child_running");
         let set_flag = |v: bool| yields.then(|| Self::set_slot(&flag, &quote!(bool), quote!(#v)));
         let f = self.field(id);
@@ -95,7 +95,7 @@ impl Emitter<'_> {
                     #write
                     #clear_flag
                     *__bt_wake = true;
-                    break #l <::bt::Status>::Running;
+                    break #l __BtRunning;
                 }
                 __bt_resumed = false;
             }
@@ -120,15 +120,15 @@ impl Emitter<'_> {
                             #on_stop
                             break #l #other_value;
                         }
-                        ::bt::Status::Running => {
+                        __BtRunning => {
                             #write
                             #on_running
-                            break #l <::bt::Status>::Running;
+                            break #l __BtRunning;
                         }
-                        ::bt::Status::Skipped => {
+                        __BtSkipped => {
                             #write
                             #on_stop
-                            break #l <::bt::Status>::Skipped;
+                            break #l __BtSkipped;
                         }
                     }
                 }
@@ -143,14 +143,14 @@ impl Emitter<'_> {
         let set = Self::set_slot(
             &flag,
             &quote!(bool),
-            quote!(::core::matches!(__bt_c, ::bt::Status::Running)),
+            quote!(::core::matches!(__bt_c, __BtRunning)),
         );
         quote! {{
             let __bt_c = #c;
             #set
             match __bt_c {
-                ::bt::Status::Failure => ::bt::Status::Failure,
-                _ => ::bt::Status::Running,
+                __BtFailure => __BtFailure,
+                _ => __BtRunning,
             }
         }}
     }
@@ -161,17 +161,17 @@ impl Emitter<'_> {
         let c = self.tick(self.node(id).children[0]);
         let f = self.field(id);
         let (after_success, after_failure) = if then_skip {
-            (quote!(::bt::Status::Skipped), quote!(::bt::Status::Skipped))
+            (quote!(__BtSkipped), quote!(__BtSkipped))
         } else {
-            (quote!(::bt::Status::Success), quote!(::bt::Status::Failure))
+            (quote!(__BtSuccess), quote!(__BtFailure))
         };
         quote! {
             match self.#f {
                 0 => {
                     let __bt_c = #c;
                     match __bt_c {
-                        ::bt::Status::Success => self.#f = 1,
-                        ::bt::Status::Failure => self.#f = 2,
+                        __BtSuccess => self.#f = 1,
+                        __BtFailure => self.#f = 2,
                         _ => {}
                     }
                     __bt_c
@@ -195,17 +195,17 @@ impl Emitter<'_> {
                 match self.#f.start {
                     ::core::option::Option::None => {
                         self.#f.start = ::core::option::Option::Some(__bt_now);
-                        break #l <::bt::Status>::Running;
+                        break #l __BtRunning;
                     }
                     ::core::option::Option::Some(__bt_start)
                         if __bt_now.saturating_sub(__bt_start) < ::core::time::Duration::from_millis(#ms) =>
                     {
-                        break #l <::bt::Status>::Running;
+                        break #l __BtRunning;
                     }
                     ::core::option::Option::Some(_) => {}
                 }
                 let __bt_c = #c;
-                self.#f.child_running = ::core::matches!(__bt_c, ::bt::Status::Running);
+                self.#f.child_running = ::core::matches!(__bt_c, __BtRunning);
                 if !self.#f.child_running {
                     self.#f.start = ::core::option::Option::None;
                 }
@@ -236,12 +236,12 @@ impl Emitter<'_> {
                         if __bt_now.saturating_sub(__bt_start) >= ::core::time::Duration::from_millis(#ms) {
                             #halt
                             #reset
-                            break #l <::bt::Status>::Failure;
+                            break #l __BtFailure;
                         }
                     }
                 }
                 let __bt_c = #c;
-                if !::core::matches!(__bt_c, ::bt::Status::Running) {
+                if !::core::matches!(__bt_c, __BtRunning) {
                     #reset
                 }
                 __bt_c

@@ -35,22 +35,14 @@ pub(crate) struct Emitter<'a> {
     tree: &'a Tree,
 }
 
-/// A completed status as tokens.
+/// A completed status as tokens: the pass's short name for it, which is
+/// also a safe `break` value (syn, so prettyplease and cargo-expand, misreads
+/// `break 'label ::path` as a labelled expression).
 fn status(success: bool) -> TokenStream {
     if success {
-        quote!(::bt::Status::Success)
+        quote!(__BtSuccess)
     } else {
-        quote!(::bt::Status::Failure)
-    }
-}
-
-/// A completed status as a `break` value: syn (so prettyplease and
-/// cargo-expand) misreads `break 'label ::path` as a labelled expression.
-fn value(success: bool) -> TokenStream {
-    if success {
-        quote!(<::bt::Status>::Success)
-    } else {
-        quote!(<::bt::Status>::Failure)
+        quote!(__BtFailure)
     }
 }
 
@@ -357,6 +349,12 @@ impl Emitter<'_> {
                     __bt_obs: &mut O,
                     __bt_wake: &mut bool,
                 ) -> ::bt::Status {
+                    // Short names for the statuses the pass returns and matches
+                    // on: each would otherwise be written out many times a node.
+                    #[allow(unused_imports)]
+                    use ::bt::Status::{
+                        Failure as __BtFailure, Running as __BtRunning, Skipped as __BtSkipped, Success as __BtSuccess,
+                    };
                     let __bt_s = #root;
                     #record
                     __bt_s

@@ -45,17 +45,17 @@ impl Emitter<'_> {
                     let __bt_bit: #bits = (1 as #bits) << #bit;
                     if __bt_m.done & __bt_bit == 0 {
                         match #child {
-                            ::bt::Status::Success => {
+                            __BtSuccess => {
                                 __bt_m.done |= __bt_bit;
                                 __bt_m.ok |= __bt_bit;
                                 __bt_m.running &= !__bt_bit;
                             }
-                            ::bt::Status::Failure => {
+                            __BtFailure => {
                                 __bt_m.done |= __bt_bit;
                                 __bt_m.running &= !__bt_bit;
                             }
-                            ::bt::Status::Running => __bt_m.running |= __bt_bit,
-                            ::bt::Status::Skipped => {
+                            __BtRunning => __bt_m.running |= __bt_bit,
+                            __BtSkipped => {
                                 __bt_m.running &= !__bt_bit;
                                 __bt_skipped += 1;
                             }
@@ -84,10 +84,7 @@ impl Emitter<'_> {
             let clear = Self::set_slot(&f, &ty, quote!(::bt::__private::Zero::ZERO));
             quote!({ #halt #clear break #l #result; })
         };
-        let (succeed, fail) = (
-            finish(quote!(<::bt::Status>::Success)),
-            finish(quote!(<::bt::Status>::Failure)),
-        );
+        let (succeed, fail) = (finish(quote!(__BtSuccess)), finish(quote!(__BtFailure)));
         // BT.CPP counts skipped children toward a threshold written negative;
         // here only once some child has done something, so that a node whose
         // children all skip returns skipped (DIV-2).
@@ -116,11 +113,11 @@ impl Emitter<'_> {
                 let mut __bt_skipped: usize = 0;
                 #children
                 if __bt_skipped == #n {
-                    break #l <::bt::Status>::Skipped;
+                    break #l __BtSkipped;
                 }
                 #unreachable
                 #store
-                ::bt::Status::Running
+                __BtRunning
             }
         }
     }
@@ -141,15 +138,15 @@ impl Emitter<'_> {
                 let mut __bt_skipped: usize = 0;
                 #children
                 if __bt_skipped == #n {
-                    break #l <::bt::Status>::Skipped;
+                    break #l __BtSkipped;
                 }
                 if __bt_skipped + __bt_m.done.count_ones() as usize >= #n {
                     let __bt_failures = (__bt_m.done & !__bt_m.ok).count_ones() as usize;
                     #clear
-                    break #l if __bt_failures >= #max_failures { ::bt::Status::Failure } else { ::bt::Status::Success };
+                    break #l if __bt_failures >= #max_failures { __BtFailure } else { __BtSuccess };
                 }
                 #store
-                ::bt::Status::Running
+                __BtRunning
             }
         }
     }

@@ -40,9 +40,9 @@ impl Emitter<'_> {
             let mark = self.index(id, i + 1);
             let running = if cursor && self.node(c).runs != Runs::Never {
                 let set = self.set(id, mark.clone());
-                quote!(::bt::Status::Running => { #set break #l __bt_c; })
+                quote!(__BtRunning => { #set break #l __bt_c; })
             } else {
-                quote!(::bt::Status::Running => break #l __bt_c,)
+                quote!(__BtRunning => break #l __bt_c,)
             };
             let reset = cursor.then(|| self.set(id, quote!(0)));
             let arm = quote! {
@@ -51,7 +51,7 @@ impl Emitter<'_> {
                     #running
                     #stop => { #reset break #l __bt_c; }
                     #go => __bt_skipped = false,
-                    ::bt::Status::Skipped => {}
+                    __BtSkipped => {}
                 }
             };
             if cursor {
@@ -75,7 +75,7 @@ impl Emitter<'_> {
                 let mut __bt_skipped = #skipped;
                 #(#children)*
                 #done
-                if __bt_skipped { ::bt::Status::Skipped } else { #go }
+                if __bt_skipped { __BtSkipped } else { #go }
             }
         }
     }
@@ -113,7 +113,7 @@ impl Emitter<'_> {
                         self.#f = #next;
                         #idle
                         *__bt_wake = true;
-                        break #l <::bt::Status>::Running;
+                        break #l __BtRunning;
                     }
                 }
             });
@@ -121,21 +121,21 @@ impl Emitter<'_> {
                 if __bt_from <= #idx {
                     let __bt_c = #child;
                     match __bt_c {
-                        ::bt::Status::Running => {
+                        __BtRunning => {
                             self.#f = #idx;
                             #on_running
                             break #l __bt_c;
                         }
-                        ::bt::Status::Failure => {
+                        __BtFailure => {
                             self.#f = #idx;
                             #on_stop
                             break #l __bt_c;
                         }
-                        ::bt::Status::Success => {
+                        __BtSuccess => {
                             __bt_skipped = false;
                             #on_success
                         }
-                        ::bt::Status::Skipped => {}
+                        __BtSkipped => {}
                     }
                 }
             }
@@ -155,7 +155,7 @@ impl Emitter<'_> {
                 #(#children)*
                 self.#f = 0;
                 #idle
-                if __bt_skipped { ::bt::Status::Skipped } else { ::bt::Status::Success }
+                if __bt_skipped { __BtSkipped } else { __BtSuccess }
             }
         }
     }
@@ -186,7 +186,7 @@ impl Emitter<'_> {
             quote! {
                 let __bt_c = #child;
                 match __bt_c {
-                    ::bt::Status::Running => {
+                    __BtRunning => {
                         #halt_later
                         #set_running
                         break #l __bt_c;
@@ -200,7 +200,7 @@ impl Emitter<'_> {
                         #finished
                         __bt_skipped = false;
                     }
-                    ::bt::Status::Skipped => {
+                    __BtSkipped => {
                         #finished
                     }
                 }
@@ -221,7 +221,7 @@ impl Emitter<'_> {
                 let mut __bt_skipped = true;
                 #(#children)*
                 #done
-                if __bt_skipped { ::bt::Status::Skipped } else { #go }
+                if __bt_skipped { __BtSkipped } else { #go }
             }
         }
     }

@@ -27,7 +27,7 @@ impl Emitter<'_> {
         let ctx = self.ctx();
         match &node.kind {
             Kind::Condition(expr) => quote! {
-                if #expr { ::bt::Status::Success } else { ::bt::Status::Failure }
+                if #expr { __BtSuccess } else { __BtFailure }
             },
             Kind::Action { expr, inline: true } => {
                 quote_spanned!(crate::lower::first_span(expr)=> ::bt::IntoStatus::into_status(#expr))
@@ -38,9 +38,9 @@ impl Emitter<'_> {
                 quote!(::bt::IntoStatus::into_status(#name::#f(#ctx)))
             }
             Kind::Task { expr, .. } => self.run_task(id, expr, false),
-            Kind::Builtin(Builtin::AlwaysSuccess) => quote!(::bt::Status::Success),
-            Kind::Builtin(Builtin::AlwaysFailure) => quote!(::bt::Status::Failure),
-            Kind::Builtin(Builtin::Sleep(0)) => quote!(::bt::Status::Success),
+            Kind::Builtin(Builtin::AlwaysSuccess) => quote!(__BtSuccess),
+            Kind::Builtin(Builtin::AlwaysFailure) => quote!(__BtFailure),
+            Kind::Builtin(Builtin::Sleep(0)) => quote!(__BtSuccess),
             Kind::Builtin(Builtin::Sleep(ms)) => self.sleep(id, *ms),
             Kind::Subtree { tree, place } => {
                 let field = self.field(id);
@@ -112,15 +112,15 @@ impl Emitter<'_> {
             match self.#f {
                 ::core::option::Option::None => {
                     self.#f = ::core::option::Option::Some(__bt_now);
-                    ::bt::Status::Running
+                    __BtRunning
                 }
                 ::core::option::Option::Some(__bt_start)
                     if __bt_now.saturating_sub(__bt_start) >= ::core::time::Duration::from_millis(#ms) =>
                 {
                     self.#f = ::core::option::Option::None;
-                    ::bt::Status::Success
+                    __BtSuccess
                 }
-                ::core::option::Option::Some(_) => ::bt::Status::Running,
+                ::core::option::Option::Some(_) => __BtRunning,
             }
         }}
     }
@@ -139,19 +139,19 @@ impl Emitter<'_> {
             let failure_if = h
                 .failure_if
                 .as_ref()
-                .map(|e| quote!(if #e { break #l <::bt::Status>::Failure; }));
+                .map(|e| quote!(if #e { break #l __BtFailure; }));
             let success_if = h
                 .success_if
                 .as_ref()
-                .map(|e| quote!(if #e { break #l <::bt::Status>::Success; }));
+                .map(|e| quote!(if #e { break #l __BtSuccess; }));
             let skip_if = h
                 .skip_if
                 .as_ref()
-                .map(|e| quote!(if #e { break #l <::bt::Status>::Skipped; }));
+                .map(|e| quote!(if #e { break #l __BtSkipped; }));
             let while_idle = h
                 .while_
                 .as_ref()
-                .map(|e| quote!(if !#e { break #l <::bt::Status>::Skipped; }));
+                .map(|e| quote!(if !#e { break #l __BtSkipped; }));
             let idle = quote!(#failure_if #success_if #skip_if #while_idle);
             if !runs {
                 return idle;
@@ -164,7 +164,7 @@ impl Emitter<'_> {
                 quote! {
                     else if !#e {
                         self.#halt(#ctx, __bt_obs);
-                        break #l <::bt::Status>::Skipped;
+                        break #l __BtSkipped;
                     }
                 }
             });
@@ -176,7 +176,7 @@ impl Emitter<'_> {
             Self::set_slot(
                 &flag,
                 &quote!(bool),
-                quote!(::core::matches!(__bt_g, ::bt::Status::Running)),
+                quote!(::core::matches!(__bt_g, __BtRunning)),
             )
         });
         let on_success = h.on_success.as_ref().map(|e| quote!(#e;));
@@ -185,8 +185,8 @@ impl Emitter<'_> {
         let hooks = h.has_completion_hooks().then(|| {
             quote! {
                 match __bt_g {
-                    ::bt::Status::Success => { #on_success #post }
-                    ::bt::Status::Failure => { #on_failure #post }
+                    __BtSuccess => { #on_success #post }
+                    __BtFailure => { #on_failure #post }
                     _ => {}
                 }
             }
