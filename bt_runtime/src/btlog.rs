@@ -106,10 +106,6 @@ impl<W: Write> Observer for BtLog<W> {
     }
 }
 
-fn children(nodes: &[NodeInfo], id: NodeId) -> impl Iterator<Item = &NodeInfo> {
-    nodes.iter().filter(move |n| n.parent == Some(id))
-}
-
 /// A compiled tree's `NODES` as BehaviorTree.CPP v4 XML, as BT.CPP's
 /// `WriteTreeToXML` writes a tree with metadata (`_uid`, `_fullpath`): the
 /// export of a `bt!` tree from its metadata alone, with the leaves' IDs taken
@@ -133,7 +129,7 @@ fn uids(nodes: &[NodeInfo]) -> Vec<u16> {
     while let Some(id) = stack.pop() {
         uids[id] = next;
         next = next.saturating_add(1);
-        let kids: Vec<NodeId> = children(nodes, id).map(|n| n.id).collect();
+        let kids: Vec<NodeId> = NodeInfo::children(nodes, id).map(|n| n.id).collect();
         stack.extend(kids.into_iter().rev());
     }
     uids
@@ -254,7 +250,7 @@ fn tree_xml(nodes: &[NodeInfo], uids: &[u16]) -> String {
             let el = element(n);
             let pad = "    ".repeat(depth);
             if n.kind == NodeKind::Subtree {
-                let sub = children(nodes, id).next();
+                let sub = NodeInfo::children(nodes, id).next();
                 let sub_name = sub.map_or(n.label, |s| s.tree);
                 let full = format!("{sub_name}::{}", uids[id]);
                 let _ = writeln!(
@@ -269,7 +265,7 @@ fn tree_xml(nodes: &[NodeInfo], uids: &[u16]) -> String {
                 }
                 continue;
             }
-            let kids: Vec<NodeId> = children(nodes, id).map(|c| c.id).collect();
+            let kids: Vec<NodeId> = NodeInfo::children(nodes, id).map(|c| c.id).collect();
             let attrs = format!("name=\"{}\" _uid=\"{}\"", escape(n.label), uids[id]);
             if kids.is_empty() {
                 let _ = writeln!(xml, "{pad}<{el} {attrs}/>");

@@ -136,6 +136,17 @@ impl NodeInfo {
         nodes.iter().filter(move |n| n.parent == Some(id))
     }
 
+    /// Whether `id` lies below `ancestor` (not counting `id` itself).
+    pub fn is_below(nodes: &[NodeInfo], mut id: NodeId, ancestor: NodeId) -> bool {
+        while let Some(p) = nodes[id].parent {
+            if p == ancestor {
+                return true;
+            }
+            id = p;
+        }
+        false
+    }
+
     /// How many ancestors the node has (0 for the root).
     pub fn depth(nodes: &[NodeInfo], id: NodeId) -> usize {
         let mut depth = 0;

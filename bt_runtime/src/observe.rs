@@ -63,16 +63,6 @@ impl<const N: usize> Observer for Recorder<N> {
     }
 }
 
-fn is_below(nodes: &[NodeInfo], mut id: NodeId, ancestor: NodeId) -> bool {
-    while let Some(p) = nodes[id].parent {
-        if p == ancestor {
-            return true;
-        }
-        id = p;
-    }
-    false
-}
-
 /// Writes one line per status change, as BehaviorTree.CPP's console logger
 /// does: `[time]: label  OLD -> NEW`.
 ///
@@ -185,7 +175,10 @@ pub(crate) fn transitions(
         }
         Event::Result(node, status) => {
             if status.is_completed() {
-                for d in nodes.iter().filter(|n| is_below(nodes, n.id, node)) {
+                for d in nodes
+                    .iter()
+                    .filter(|n| NodeInfo::is_below(nodes, n.id, node))
+                {
                     change(d.id, IDLE_WIRE_CODE);
                 }
             }

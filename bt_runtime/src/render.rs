@@ -79,10 +79,6 @@ pub fn mark(status: Option<Status>) -> char {
     }
 }
 
-fn children(nodes: &[NodeInfo], id: NodeId) -> impl Iterator<Item = &NodeInfo> {
-    nodes.iter().filter(move |n| n.parent == Some(id))
-}
-
 fn is_last_child(nodes: &[NodeInfo], id: NodeId) -> bool {
     let parent = nodes[id].parent;
     !nodes.iter().any(|n| n.parent == parent && n.id > id)
@@ -144,7 +140,7 @@ impl Text<'_> {
             write!(f, "{} ", mark(status))?;
         }
         writeln!(f, "{}", Title(&self.nodes[id]))?;
-        for c in children(self.nodes, id) {
+        for c in NodeInfo::children(self.nodes, id) {
             self.line(f, c.id, depth + 1)?;
         }
         Ok(())

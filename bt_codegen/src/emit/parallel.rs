@@ -98,8 +98,6 @@ impl Emitter<'_> {
             if __bt_failures >= #failure || #n - __bt_failures < #success #fail
         };
         let children = self.parallel_children(id, &check);
-        let get = Self::get_slot(&f, &ty);
-        let store = Self::set_slot(&f, &ty, quote!(__bt_m));
         // DIV-3: with a positive threshold, skipped children count as
         // neither; fail once even every running child succeeding is not enough.
         let unreachable = (!relative).then(|| {
@@ -107,6 +105,18 @@ impl Emitter<'_> {
                 if (__bt_m.ok.count_ones() + __bt_m.running.count_ones()) < #success as u32 #fail
             }
         });
+        self.masks_block(id, children, unreachable.unwrap_or_default())
+    }
+
+    /// The block both parallel nodes share: read the masks, tick the
+    /// children, skip when every child skipped, then `finish` (which may
+    /// break out with a result), else store the masks and run.
+    fn masks_block(&self, id: usize, children: TokenStream, finish: TokenStream) -> TokenStream {
+        let l = label("", id);
+        let n = self.node(id).children.len();
+        let (f, ty) = self.masks_field(id);
+        let get = Self::get_slot(&f, &ty);
+        let store = Self::set_slot(&f, &ty, quote!(__bt_m));
         quote! {
             #l: {
                 let mut __bt_m = #get;
@@ -115,7 +125,7 @@ impl Emitter<'_> {
                 if __bt_skipped == #n {
                     break #l __BtSkipped;
                 }
-                #unreachable
+                #finish
                 #store
                 __BtRunning
             }
@@ -129,25 +139,14 @@ impl Emitter<'_> {
         let n = self.node(id).children.len();
         let (f, ty) = self.masks_field(id);
         let children = self.parallel_children(id, &TokenStream::new());
-        let get = Self::get_slot(&f, &ty);
-        let store = Self::set_slot(&f, &ty, quote!(__bt_m));
         let clear = Self::set_slot(&f, &ty, quote!(::bt::__private::Zero::ZERO));
-        quote! {
-            #l: {
-                let mut __bt_m = #get;
-                let mut __bt_skipped: usize = 0;
-                #children
-                if __bt_skipped == #n {
-                    break #l __BtSkipped;
-                }
-                if __bt_skipped + __bt_m.done.count_ones() as usize >= #n {
-                    let __bt_failures = (__bt_m.done & !__bt_m.ok).count_ones() as usize;
-                    #clear
-                    break #l if __bt_failures >= #max_failures { __BtFailure } else { __BtSuccess };
-                }
-                #store
-                __BtRunning
+        let finish = quote! {
+            if __bt_skipped + __bt_m.done.count_ones() as usize >= #n {
+                let __bt_failures = (__bt_m.done & !__bt_m.ok).count_ones() as usize;
+                #clear
+                break #l if __bt_failures >= #max_failures { __BtFailure } else { __BtSuccess };
             }
-        }
+        };
+        self.masks_block(id, children, finish)
     }
 }
