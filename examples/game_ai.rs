@@ -213,7 +213,7 @@ impl Fight {
 }
 
 // On the frame a retreat begins, the reactive fallback ticks `retreat`
-// first and halts `attack` after it (SEMANTICS RFB-1), so the timeline
+// first and halts `attack` after it (semantics RFB-1), so the timeline
 // shows the enemy's first step back before the cancelled swing.
 bt! {
     /// Retreat preempts attack, which preempts patrol: a reactive fallback

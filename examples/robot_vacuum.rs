@@ -225,7 +225,7 @@ impl Task<Vacuum> for Navigate {
 
     /// The motors are switched here, not in `on_start`: a reactive fallback
     /// ticks the branch that preempts before it halts the one preempted
-    /// (SEMANTICS RFB-1), so the old route's `on_halted` runs after the new
+    /// (semantics RFB-1), so the old route's `on_halted` runs after the new
     /// route's `on_start`, and would stop motors the new route had started.
     fn on_running(&mut self, v: &mut Vacuum) -> Status {
         let Some(next) = self.route.pop() else {

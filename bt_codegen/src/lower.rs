@@ -34,7 +34,7 @@ pub struct Node {
     pub runs: Runs,
 }
 
-/// The expressions of a node's attributes (SEMANTICS section 7).
+/// The expressions of a node's attributes (docs/semantics.md section 7).
 #[derive(Default)]
 pub struct Hooks {
     pub failure_if: Option<TokenStream>,

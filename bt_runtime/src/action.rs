@@ -1,6 +1,6 @@
 use crate::Status;
 
-/// Converts the value of an `action(...)` into a [`Status`] (SEMANTICS LEAF-2).
+/// Converts the value of an `action(...)` into a [`Status`] (semantics LEAF-2).
 ///
 /// `Status` passes through, `bool` is Success or Failure, and `()` is Success,
 /// so a plain method that returns nothing is an action that always succeeds.

@@ -6,7 +6,7 @@ use core::fmt;
 use core::time::Duration;
 
 /// The status every node returned in the latest pass, as wire codes
-/// (SEMANTICS STATUS-2): what the renderings show with `with_statuses`.
+/// (semantics STATUS-2): what the renderings show with `with_statuses`.
 ///
 /// Each pass from the root starts with every node idle, so a rendering shows
 /// the path the last tick took; a halted node is idle.

@@ -1,6 +1,6 @@
 use core::fmt;
 
-/// The result of ticking a node (SEMANTICS STATUS-1).
+/// The result of ticking a node (semantics STATUS-1).
 ///
 /// `Skipped` is returned to the parent but never stored: a skipped node
 /// stays idle.
@@ -16,12 +16,12 @@ pub enum Status {
     Skipped,
 }
 
-/// The wire code of a node that is idle (SEMANTICS STATUS-2).
+/// The wire code of a node that is idle (semantics STATUS-2).
 pub const IDLE_WIRE_CODE: u8 = 0;
 
 impl Status {
     /// BehaviorTree.CPP's numeric code, used by its logs and tools
-    /// (SEMANTICS STATUS-2): idle 0, running 1, success 2, failure 3, skipped 4.
+    /// (semantics STATUS-2): idle 0, running 1, success 2, failure 3, skipped 4.
     #[inline]
     pub const fn wire_code(self) -> u8 {
         match self {

@@ -2,7 +2,7 @@ use crate::{Clock, Status};
 use core::time::Duration;
 
 /// A stateful action, stored inline in the tree (`task(EXPR)`), with
-/// BehaviorTree.CPP's StatefulActionNode lifecycle (SEMANTICS LEAF-3).
+/// BehaviorTree.CPP's StatefulActionNode lifecycle (semantics LEAF-3).
 ///
 /// While the task is idle a tick calls [`on_start`](Task::on_start); while it
 /// is running, [`on_running`](Task::on_running); and

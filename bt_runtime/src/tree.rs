@@ -12,7 +12,7 @@ pub trait Tree {
     /// Static metadata for every node, indexed by node id.
     const NODES: &'static [NodeInfo];
 
-    /// Ticks the tree (BT.CPP `tickOnce`, SEMANTICS TICK-2).
+    /// Ticks the tree (BT.CPP `tickOnce`, semantics TICK-2).
     #[inline]
     fn tick(&mut self, ctx: &mut Self::Context) -> Status {
         self.tick_with(ctx, &mut NoObserver)
@@ -21,13 +21,15 @@ pub trait Tree {
     /// Ticks the tree, reporting every node's events to `observer`.
     fn tick_with<O: Observer>(&mut self, ctx: &mut Self::Context, observer: &mut O) -> Status;
 
-    /// Exactly one pass from the root (BT.CPP `tickExactlyOnce`, SEMANTICS TICK-1).
+    /// Exactly one pass from the root (BT.CPP `tickExactlyOnce`, semantics TICK-1).
     #[inline]
     fn tick_exactly_once(&mut self, ctx: &mut Self::Context) -> Status {
         self.__pass(ctx, &mut NoObserver, &mut false)
     }
 
-    /// Halts every running node, top-down (SEMANTICS TICK-4, HALT-1).
+    /// Halts every running node, top-down, then resets the idle ones, so the
+    /// tree is as a fresh one apart from what a halt keeps (semantics TICK-4,
+    /// HALT-1).
     #[inline]
     fn halt(&mut self, ctx: &mut Self::Context) {
         self.halt_with(ctx, &mut NoObserver)
@@ -40,7 +42,7 @@ pub trait Tree {
     #[doc(hidden)]
     const __CAN_RUN: bool;
 
-    /// Whether some node of the tree can yield (SEMANTICS TICK-2).
+    /// Whether some node of the tree can yield (semantics TICK-2).
     #[doc(hidden)]
     const __YIELDS: bool;
 

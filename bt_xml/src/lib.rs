@@ -82,7 +82,7 @@
 //! (`3`, `0.5`, `'text'`, `true`), `!`, `-`, `+ - * /`, comparisons, `&&`,
 //! `||` and parentheses, and, in hooks and `Script`, assignments (`:=`, `=`,
 //! `+=` ...; several separated by `;`). `_onHalted` differs in one case
-//! (SEMANTICS DIV-7): BT.CPP also runs it on a finished node when the whole
+//! (semantics DIV-7): BT.CPP also runs it on a finished node when the whole
 //! tree is halted; `#[on_halted]` runs only when a running node is halted.
 //! A `SwitchN` on a string key matches the case texts exactly, where BT.CPP
 //! also compares them as numbers.

@@ -100,7 +100,7 @@ pub struct Fragment {
     pub outer: Span,
 }
 
-/// A hook attribute on a node (SEMANTICS section 7).
+/// A hook attribute on a node (semantics section 7).
 #[derive(Clone, PartialEq, Debug)]
 pub struct Hook {
     /// Which hook.
@@ -111,7 +111,7 @@ pub struct Hook {
     pub span: Span,
 }
 
-/// The hooks the DSL knows (SEMANTICS section 7).
+/// The hooks the DSL knows (semantics section 7).
 #[derive(Clone, Copy, PartialEq, Eq, Hash, Debug)]
 pub enum HookKind {
     /// `#[failure_if(EXPR)]`: while idle, true returns Failure without ticking (GUARD-1).

@@ -474,14 +474,14 @@ fn control_with_params(raw: RawNode, errors: &mut Vec<Error>) -> Option<NodeKind
             let success = params.integer(errors, "success", -1)?;
             let failure = params.integer(errors, "failure", 1)?;
             Control::Parallel {
-                success: threshold(
+                success: parallel_threshold(
                     success,
                     n,
                     "success",
                     params.span_of("success").unwrap_or(keyword),
                     errors,
                 )?,
-                failure: threshold(
+                failure: parallel_threshold(
                     failure,
                     n,
                     "failure",
@@ -561,6 +561,47 @@ fn threshold(t: i64, n: usize, name: &str, at: Span, errors: &mut Vec<Error>) ->
         return None;
     }
     Some(resolved as usize)
+}
+
+/// PAR-1: a `parallel` threshold that resolves to zero is refused, since
+/// BT.CPP gives it a meaning nobody writes on purpose: it checks the
+/// thresholds after each child and compares failures with `==`, so a zero
+/// failure threshold fails the node after its first child unless that child
+/// failed, and a zero success threshold succeeds after the first child
+/// whatever it returned.
+fn parallel_threshold(
+    t: i64,
+    n: usize,
+    name: &str,
+    at: Span,
+    errors: &mut Vec<Error>,
+) -> Option<usize> {
+    let resolved = threshold(t, n, name, at, errors)?;
+    if resolved > 0 {
+        return Some(resolved);
+    }
+    let written = if t == 0 {
+        format!("`{name} = 0`")
+    } else {
+        format!("`{name} = {t}` resolves to 0 and")
+    };
+    let (message, help) = if name == "failure" {
+        (
+            format!(
+                "{written} would make the parallel fail as soon as it has ticked a child while no child has failed (BehaviorTree.CPP compares the failure count with `==`)"
+            ),
+            "to fail only when every child failed or success can no longer be reached, write `failure = -1`",
+        )
+    } else {
+        (
+            format!(
+                "{written} would make the parallel succeed after ticking its first child, whatever that child returned (as BehaviorTree.CPP does)"
+            ),
+            "write `success = 1` to succeed once any child succeeds",
+        )
+    };
+    errors.push(Error::new(at, message).with_help(help));
+    None
 }
 
 fn decorator_node(d: Decorator, raw: RawNode, errors: &mut Vec<Error>) -> Option<NodeKind> {

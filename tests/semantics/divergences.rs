@@ -1,4 +1,5 @@
-//! Deliberate divergences from BT.CPP 4.10: DIV-1 to DIV-7.
+//! Deliberate divergences from BT.CPP 4.10: DIV-1 to DIV-7 (DIV-6's second
+//! case, DIV-8 and DIV-9 are in `conformance.rs`).
 
 use crate::calls;
 use crate::script::*;
@@ -158,28 +159,28 @@ fn div_2_all_skipped_with_a_positive_threshold() {
     s.assert_plans_used();
 }
 
-// DIV-2: with success = -2 (two of three), BT.CPP counts the two skipped
-// children as enough and returns S before `c`; here every child is ticked
-// and all skipped is K.
+// PAR-2 and DIV-2: with success = -2 (two of three), the two skipped
+// children are enough, so the node succeeds before `c`, as in BT.CPP; DIV-2
+// applies only when every child was seen skipped.
 #[test]
-fn div_2_all_skipped_with_a_negative_threshold() {
+fn div_2_skipped_children_meet_a_negative_threshold_before_the_last() {
     let (mut t, mut s) = (ParMinusTwo::new(), Script::new());
-    s.plan("a", &[K, S]).plan("b", &[K, S]).plan("c", &[K]);
-    assert_eq!(t.tick(&mut s), K);
-    calls!(s, ["a", "b", "c"]);
+    s.plan("a", &[K, S]).plan("b", &[K, S]);
+    assert_eq!(t.tick(&mut s), S);
+    calls!(s, ["a", "b"]);
     assert_eq!(t.tick(&mut s), S);
     calls!(s, ["a", "b"]);
     s.assert_plans_used();
 }
 
-// DIV-2: the same with guards: every child of the parallel is skipped by its
-// `#[skip_if]`, so the parallel returns K, whatever its threshold.
+// PAR-2 and DIV-2: the same with guards: the first two guards skip their
+// children, which meets the threshold, so the third guard is not evaluated.
 #[test]
-fn div_2_all_skipped_by_guards_with_a_negative_threshold() {
+fn div_2_skipped_by_guards_meet_a_negative_threshold() {
     let (mut t, mut s) = (ParMinusTwoGuarded::new(), Script::new());
-    s.plan("ga", &[S]).plan("gb", &[S]).plan("gc", &[S]);
-    assert_eq!(t.tick(&mut s), K);
-    calls!(s, ["ga?", "gb?", "gc?"]);
+    s.plan("ga", &[S]).plan("gb", &[S]);
+    assert_eq!(t.tick(&mut s), S);
+    calls!(s, ["ga?", "gb?"]);
     s.assert_plans_used();
 }
 

@@ -1,9 +1,10 @@
-//! Tick-by-tick tests of every node against SEMANTICS.md. Each test names
+//! Tick-by-tick tests of every node against docs/semantics.md. Each test names
 //! the row it checks; leaves are scripted (see `script.rs`).
 
 mod script;
 
 mod conditional;
+mod conformance;
 mod control;
 mod decorators;
 mod decorators_more;

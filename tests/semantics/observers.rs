@@ -1,4 +1,4 @@
-//! Observer events in SEMANTICS order, and the runtime's observers.
+//! Observer events in the order docs/semantics.md gives, and the runtime's observers.
 
 use crate::script::*;
 use bt::{Both, NodeStats, Observer, Stats, Status, TransitionLogger, Tree, bt};

@@ -18,6 +18,8 @@ pub struct Script {
     pub arm: Arm,
     /// The time timed nodes read; tests move it with `advance_ms`.
     pub clock: ManualClock,
+    /// Booleans that guards read, set by the test before each step.
+    pub g: [bool; 4],
 }
 
 impl Clock for Script {

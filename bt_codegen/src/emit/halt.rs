@@ -1,4 +1,4 @@
-//! Halting (SEMANTICS HALT-1): a method per node that can run, which halts
+//! Halting (docs/semantics.md HALT-1): a method per node that can run, which halts
 //! the node's running children top-down, resets its own state as its row
 //! says, then runs its `#[on_halted]` hook and reports the halt. Only
 //! running nodes are halted: callers know which child is running.
@@ -68,14 +68,7 @@ impl Emitter<'_> {
                 let run = self.run_task(id, expr, true);
                 quote!(#run;)
             }
-            Kind::Subtree { tree, place } => {
-                let on = self.subtree_context(tree, place, crate::lower::first_span(tree));
-                let base = format_ident!("__BT_BASE_{}", id);
-                let name = &self.tree.name;
-                quote! {
-                    <#tree as ::bt::Tree>::halt_with(&mut self.#f, #on, &mut ::bt::Offset::new(__bt_obs, #name::#base));
-                }
-            }
+            Kind::Subtree { .. } => self.halt_subtree(id),
             Kind::Control(Control::Sequence | Control::Fallback) => {
                 let running = self.halt_running_child(id, 1, self.get(id), None);
                 let reset = self.set(id, quote!(0));
@@ -179,6 +172,36 @@ impl Emitter<'_> {
                 }
             },
         }
+    }
+
+    /// Halts subtree node `id` through its own tree, which also resets it.
+    fn halt_subtree(&self, id: usize) -> TokenStream {
+        let Kind::Subtree { tree, place } = &self.node(id).kind else {
+            return TokenStream::new();
+        };
+        let f = self.field(id);
+        let on = self.subtree_context(tree, place, crate::lower::first_span(tree));
+        let base = format_ident!("__BT_BASE_{}", id);
+        let name = &self.tree.name;
+        quote! {
+            <#tree as ::bt::Tree>::halt_with(&mut self.#f, #on, &mut ::bt::Offset::new(__bt_obs, #name::#base));
+        }
+    }
+
+    /// TICK-4: after the running nodes are halted, the idle ones are reset
+    /// too, as BT.CPP's `haltTree` halts every node. Only a few fields can
+    /// hold state while their node is idle; subtrees reset their own.
+    pub(super) fn reset_idle(&self) -> TokenStream {
+        let fields = self
+            .fields()
+            .into_iter()
+            .filter(|f| f.held_while_idle)
+            .map(|f| {
+                let (name, init) = (f.name, f.init);
+                quote!(self.#name = #init;)
+            });
+        let subtrees = self.tree.subtrees().map(|s| self.halt_subtree(s.id));
+        quote!(#(#fields)* #(#subtrees)*)
     }
 
     /// Halts the running child that `slot` names: child `i` is named by

@@ -230,7 +230,7 @@ impl Emitter<'_> {
                 }
 
                 /// Ticks the tree from the root and returns the root's status
-                /// (SEMANTICS TICK-2: passes again while a yielding node asks to be woken).
+                /// (passes again while a yielding node asks to be woken: TICK-2 of bt's semantics).
                 #[inline]
                 pub fn tick(&mut self, #ctx: &mut #ty) -> ::bt::Status {
                     <Self as ::bt::Tree>::tick(self, #ctx)
@@ -242,13 +242,14 @@ impl Emitter<'_> {
                     <Self as ::bt::Tree>::tick_with(self, #ctx, observer)
                 }
 
-                /// Exactly one pass from the root (SEMANTICS TICK-1).
+                /// Exactly one pass from the root (TICK-1 of bt's semantics).
                 #[inline]
                 pub fn tick_exactly_once(&mut self, #ctx: &mut #ty) -> ::bt::Status {
                     <Self as ::bt::Tree>::tick_exactly_once(self, #ctx)
                 }
 
-                /// Halts every running node, so that no action is left running.
+                /// Halts every running node, so that no action is left running, then
+                /// resets every other node as a halt does (TICK-4).
                 #[inline]
                 pub fn halt(&mut self, #ctx: &mut #ty) {
                     <Self as ::bt::Tree>::halt(self, #ctx)
@@ -306,8 +307,12 @@ impl Emitter<'_> {
                     }
                 },
             ),
-            (false, _) => (TokenStream::new(), quote!(let _ = (#ctx, __bt_obs);)),
+            (false, _) => (
+                TokenStream::new(),
+                quote!(let _ = (&mut *#ctx, &mut *__bt_obs);),
+            ),
         };
+        let reset = self.reset_idle();
         let can_run = self.gate(0);
         let yields = self.yields();
         // A private context type in a `pub tree` is reported at the type.
@@ -339,6 +344,7 @@ impl Emitter<'_> {
 
                 fn halt_with<O: ::bt::Observer>(&mut self, #ctx: &mut #ty, __bt_obs: &mut O) {
                     #halt
+                    #reset
                 }
 
                 #[inline]

@@ -31,8 +31,8 @@ impl Emitter<'_> {
     }
 
     /// Ticks each child not yet completed, updating `__bt_m` and `__bt_skipped`;
-    /// `check` follows each child.
-    fn parallel_children(&self, id: usize, check: &TokenStream) -> TokenStream {
+    /// `check(i)` follows child `i`.
+    fn parallel_children(&self, id: usize, check: impl Fn(usize) -> TokenStream) -> TokenStream {
         let bits = mask_type(self.node(id).children.len());
         self.node(id)
             .children
@@ -41,6 +41,7 @@ impl Emitter<'_> {
             .map(|(i, &c)| {
                 let child = self.tick(c);
                 let bit = Literal::usize_unsuffixed(i);
+                let check_i = check(i);
                 quote! {
                     let __bt_bit: #bits = (1 as #bits) << #bit;
                     if __bt_m.done & __bt_bit == 0 {
@@ -61,7 +62,7 @@ impl Emitter<'_> {
                             }
                         }
                     }
-                    #check
+                    #check_i
                 }
             })
             .collect()
@@ -85,19 +86,24 @@ impl Emitter<'_> {
             quote!({ #halt #clear break #l #result; })
         };
         let (succeed, fail) = (finish(quote!(__BtSuccess)), finish(quote!(__BtFailure)));
-        // BT.CPP counts skipped children toward a threshold written negative;
-        // here only once some child has done something, so that a node whose
-        // children all skip returns skipped (DIV-2).
-        let skipped_succeed = relative.then(|| {
-            quote!(|| ((__bt_m.done | __bt_m.running) != 0 && __bt_skipped + __bt_successes >= #success))
-        });
-        let check = quote! {
-            let __bt_successes = __bt_m.ok.count_ones() as usize;
-            let __bt_failures = (__bt_m.done & !__bt_m.ok).count_ones() as usize;
-            if __bt_successes >= #success #skipped_succeed #succeed
-            if __bt_failures >= #failure || #n - __bt_failures < #success #fail
+        // As in BT.CPP, a threshold written negative counts the children
+        // skipped in this tick toward success as soon as they are seen, so
+        // the node never starts a child it would halt in the same pass. Only
+        // after the last child can every child have been skipped; then the
+        // node returns skipped instead (DIV-2).
+        let check = |i: usize| {
+            let skipped_succeed = relative.then(|| {
+                let not_all = (i + 1 == n).then(|| quote!(__bt_skipped < #n &&));
+                quote!(|| (#not_all __bt_skipped + __bt_successes >= #success))
+            });
+            quote! {
+                let __bt_successes = __bt_m.ok.count_ones() as usize;
+                let __bt_failures = (__bt_m.done & !__bt_m.ok).count_ones() as usize;
+                if __bt_successes >= #success #skipped_succeed #succeed
+                if __bt_failures >= #failure || #n - __bt_failures < #success #fail
+            }
         };
-        let children = self.parallel_children(id, &check);
+        let children = self.parallel_children(id, check);
         // DIV-3: with a positive threshold, skipped children count as
         // neither; fail once even every running child succeeding is not enough.
         let unreachable = (!relative).then(|| {
@@ -138,7 +144,7 @@ impl Emitter<'_> {
         let l = label("", id);
         let n = self.node(id).children.len();
         let (f, ty) = self.masks_field(id);
-        let children = self.parallel_children(id, &TokenStream::new());
+        let children = self.parallel_children(id, |_| TokenStream::new());
         let clear = Self::set_slot(&f, &ty, quote!(::bt::__private::Zero::ZERO));
         let finish = quote! {
             if __bt_skipped + __bt_m.done.count_ones() as usize >= #n {

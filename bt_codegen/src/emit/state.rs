@@ -12,6 +12,10 @@ pub(super) struct Field {
     pub name: Ident,
     pub ty: TokenStream,
     pub init: TokenStream,
+    /// Whether the field can hold state while its node is idle and a halt
+    /// clears it, so halting the tree resets it even when the node is not
+    /// running (TICK-4): a `repeat` or `retry` count kept since a skip.
+    pub held_while_idle: bool,
 }
 
 impl Field {
@@ -21,11 +25,24 @@ impl Field {
             name,
             ty: quote!(::bt::__private::Slot<#int, { #gate }>),
             init: quote!(::bt::__private::idle::<#int, _>()),
+            held_while_idle: false,
         }
     }
 
     fn plain(name: Ident, ty: TokenStream, init: TokenStream) -> Field {
-        Field { name, ty, init }
+        Field {
+            name,
+            ty,
+            init,
+            held_while_idle: false,
+        }
+    }
+
+    fn held_while_idle(self) -> Field {
+        Field {
+            held_while_idle: true,
+            ..self
+        }
     }
 }
 
@@ -116,7 +133,9 @@ impl Emitter<'_> {
                     if let Count::Times(n) = c
                         && *n > 1
                     {
-                        out.push(Field::plain(field, count_type(*n), quote!(0)));
+                        out.push(
+                            Field::plain(field, count_type(*n), quote!(0)).held_while_idle(),
+                        );
                     }
                     if crate::lower::yields(node) {
                         out.push(Field::slot(
