@@ -67,6 +67,18 @@ pub fn export(text: &str, path: &str) -> Result<String, Errors> {
         .map_err(|errors| Errors(errors.iter().map(|e| format!("{path}:{e}")).collect()))
 }
 
+/// The names of the file's trees, in source order.
+pub fn tree_names(text: &str, path: &str) -> Result<Vec<String>, Errors> {
+    check(text, path)?;
+    let parsed = bt_grammar::parse(text);
+    Ok(parsed
+        .file
+        .trees
+        .iter()
+        .map(|t| t.name.text.clone())
+        .collect())
+}
+
 /// How `render` draws a tree.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Format {

@@ -149,15 +149,25 @@ fn run(command: Command) -> Result<ExitCode, Failure> {
         }
         Command::Render { file, format, tree } => {
             let shown = file.display().to_string();
+            let text = read(&file)?;
+            if let Some(name) = &tree {
+                let names = btc::tree_names(&text, &shown)?;
+                if !names.iter().any(|n| n == name) {
+                    let candidates: Vec<&str> = names.iter().map(String::as_str).collect();
+                    let hint = bt_grammar::suggest(name, &candidates)
+                        .map(|n| format!("; did you mean `{n}`?"))
+                        .unwrap_or_default();
+                    return Err(Failure::Use(format!(
+                        "{shown} has no tree named `{name}`{hint}"
+                    )));
+                }
+            }
             let format = match format {
                 RenderFormat::Text => btc::Format::Text,
                 RenderFormat::Dot => btc::Format::Dot,
                 RenderFormat::Mermaid => btc::Format::Mermaid,
             };
-            print!(
-                "{}",
-                btc::render(&read(&file)?, &shown, format, tree.as_deref())?
-            );
+            print!("{}", btc::render(&text, &shown, format, tree.as_deref())?);
         }
         Command::Expand { file } => {
             let shown = file.display().to_string();

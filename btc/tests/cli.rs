@@ -93,6 +93,16 @@ fn fmt_check_and_rewrite() {
 }
 
 #[test]
+fn fmt_keeps_an_end_of_line_comment_once() {
+    let text = "pub tree T(c: Ctx) {\n    sequence {\n        action(c.a()) // first\n        action(c.b())\n    }\n}\n";
+    let file = Temp::new("commented.bt", text);
+    let o = btc(&["fmt", "--check", file.path()]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert_eq!(btc(&["fmt", file.path()]).status.code(), Some(0));
+    assert_eq!(std::fs::read_to_string(&file.0).unwrap(), text);
+}
+
+#[test]
 fn render_in_each_format() {
     let good = Temp::new("render.bt", GOOD);
     let text = stdout(&btc(&["render", good.path(), "--tree", "Guard"]));
@@ -117,11 +127,13 @@ fn render_in_each_format() {
         mermaid.starts_with("flowchart TD") && mermaid.contains("n0 --> n1"),
         "{mermaid}"
     );
-    assert_eq!(
-        btc(&["render", good.path(), "--tree", "Nope"])
-            .status
-            .code(),
-        Some(1)
+    // A tree the file does not have is a command-line mistake.
+    let o = btc(&["render", good.path(), "--tree", "Gaurd"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("has no tree named `Gaurd`; did you mean `Guard`?"),
+        "{}",
+        stderr(&o)
     );
 }
 

@@ -1,7 +1,9 @@
 //! The canonical layout of DSL text, for `btc fmt`: four spaces per level,
 //! one node per line, hooks on their own lines above their node, children
-//! in braces. Rust fragments keep their text; comments are kept, each
-//! before the node or closing brace that follows it.
+//! in braces. Rust fragments keep their text. Every comment is written
+//! exactly once, where it was: one that ends a line stays at the end of that
+//! line, one on its own line stays on its own line before what followed it,
+//! one between the tokens of a node's head stays inside the head.
 
 use crate::{Error, Node, NodeKind, Span, Tree, parse};
 
@@ -11,11 +13,12 @@ pub fn format(text: &str) -> Result<String, Vec<Error>> {
     if !parsed.errors.is_empty() {
         return Err(parsed.errors);
     }
+    let comments = comments(text);
     let mut f = Formatter {
         text,
         out: String::new(),
-        comments: comments(text),
-        next: 0,
+        used: vec![false; comments.len()],
+        comments,
     };
     for (i, tree) in parsed.file.trees.iter().enumerate() {
         if i > 0 {
@@ -23,7 +26,7 @@ pub fn format(text: &str) -> Result<String, Vec<Error>> {
         }
         f.tree(tree);
     }
-    f.comments_before(text.len(), 0);
+    f.own_lines_before(text.len(), 0);
     Ok(f.out)
 }
 
@@ -32,34 +35,123 @@ struct Formatter<'a> {
     out: String,
     /// Every comment, in order.
     comments: Vec<Span>,
-    /// The first comment not yet written.
-    next: usize,
+    /// Which comments are already written.
+    used: Vec<bool>,
 }
 
 impl Formatter<'_> {
     fn line(&mut self, depth: usize, s: &str) {
-        for _ in 0..depth {
-            self.out.push_str("    ");
-        }
+        self.out.push_str(&indent(depth));
         self.out.push_str(s);
         self.out.push('\n');
     }
 
-    /// Writes the comments that start before `at`.
-    fn comments_before(&mut self, at: usize, depth: usize) {
-        while let Some(c) = self.comments.get(self.next).copied() {
-            if c.start >= at {
+    fn comment(&self, i: usize) -> &str {
+        self.comments[i].text(self.text).trim_end()
+    }
+
+    /// Writes each comment not yet written that starts before `at` on a
+    /// line of its own.
+    fn own_lines_before(&mut self, at: usize, depth: usize) {
+        for i in 0..self.comments.len() {
+            if self.comments[i].start >= at {
                 break;
             }
-            self.next += 1;
-            let text = self.text[c.start..c.end].trim_end().to_owned();
-            self.line(depth, &text);
+            if !self.used[i] {
+                self.used[i] = true;
+                let text = self.comment(i).to_owned();
+                self.line(depth, &text);
+            }
         }
     }
 
+    /// Appends to the line just written the comments that follow `end` on
+    /// the same source line.
+    fn trailing(&mut self, mut end: usize) {
+        let first = self.comments.partition_point(|c| c.start < end);
+        for i in first..self.comments.len() {
+            let c = self.comments[i];
+            let gap = &self.text[end..c.start];
+            if self.used[i] || gap.contains('\n') || !gap.trim().is_empty() {
+                break;
+            }
+            self.used[i] = true;
+            self.out.pop();
+            self.out.push(' ');
+            let text = self.comment(i).to_owned();
+            self.out.push_str(&text);
+            self.out.push('\n');
+            if text.starts_with("//") {
+                break;
+            }
+            end = c.end;
+        }
+    }
+
+    /// `start..end` moved back over trailing whitespace and comments: the
+    /// end of the last token.
+    fn token_end(&self, start: usize, mut end: usize) -> usize {
+        loop {
+            end = start + self.text[start..end].trim_end().len();
+            match self.comments.binary_search_by_key(&end, |c| c.end) {
+                Ok(i) if self.comments[i].start >= start => end = self.comments[i].start,
+                _ => return end,
+            }
+        }
+    }
+
+    /// The text `start..end` with its whitespace collapsed and the comments
+    /// inside it kept (and marked written); a `//` comment ends its line,
+    /// which continues one level deeper.
+    fn inline(&mut self, start: usize, end: usize, depth: usize) -> String {
+        let mut out = String::new();
+        let mut at = start;
+        let first = self.comments.partition_point(|c| c.start < start);
+        for i in first..self.comments.len() {
+            let c = self.comments[i];
+            if c.start >= end {
+                break;
+            }
+            self.used[i] = true;
+            push_collapsed(&mut out, &collapse(&self.text[at..c.start]));
+            if !out.is_empty() && !out.ends_with(['\n', ' ', '(', '[']) {
+                out.push(' ');
+            }
+            out.push_str(self.comment(i));
+            if self.text[c.start..].starts_with("//") {
+                out.push('\n');
+                out.push_str(&indent(depth + 1));
+            } else {
+                out.push(' ');
+            }
+            at = c.end;
+        }
+        push_collapsed(&mut out, &collapse(&self.text[at..end]));
+        // After a `//` comment the indentation of the next line stays.
+        let trimmed = out.trim_end_matches(' ');
+        if trimmed.ends_with('\n') {
+            out
+        } else {
+            trimmed.to_owned()
+        }
+    }
+
+    /// Whether a comment starts inside `start..end`.
+    fn has_comment(&self, start: usize, end: usize) -> bool {
+        let i = self.comments.partition_point(|c| c.start < start);
+        self.comments.get(i).is_some_and(|c| c.start < end)
+    }
+
+    /// The position of the `{` that opens a block whose first item starts
+    /// at `first` (or whose closing brace is at `first`).
+    fn open_brace(&self, from: usize, first: usize) -> usize {
+        self.token_end(from, first) - 1
+    }
+
     fn tree(&mut self, tree: &Tree) {
-        self.comments_before(tree.span.start, 0);
+        self.own_lines_before(tree.span.start, 0);
         for doc in &tree.docs {
+            self.own_lines_before(doc.span.start, 0);
             let text = doc.text.trim_end();
             let line = if text.is_empty() {
                 "///".to_owned()
@@ -68,67 +160,99 @@ impl Formatter<'_> {
             };
             self.line(0, &line);
         }
-        let vis = tree
-            .vis
-            .map(|v| format!("{} ", collapse(v.text(self.text))))
-            .unwrap_or_default();
-        let header = format!(
-            "{vis}tree {}({}: {}) {{",
-            tree.name.text,
-            tree.binding.text,
-            collapse(tree.context.text(self.text))
-        );
-        self.line(0, &header);
+        let head_start = match tree.vis {
+            Some(v) => v.start,
+            None => self.text[..tree.name.span.start]
+                .rfind("tree")
+                .unwrap_or(tree.name.span.start),
+        };
+        self.own_lines_before(head_start, 0);
+        let close = self.token_end(tree.span.start, tree.span.end) - 1;
+        let body = tree.root.as_ref().map_or(close, node_start);
+        let open = self.open_brace(tree.context.end, body);
+        let header = if self.has_comment(head_start, open) {
+            self.inline(head_start, open, 0)
+        } else {
+            let vis = tree
+                .vis
+                .map(|v| format!("{} ", collapse(v.text(self.text))))
+                .unwrap_or_default();
+            format!(
+                "{vis}tree {}({}: {})",
+                tree.name.text,
+                tree.binding.text,
+                collapse(tree.context.text(self.text))
+            )
+        };
+        let space = if header.ends_with(' ') { "" } else { " " };
+        self.line(0, &format!("{header}{space}{{"));
+        self.trailing(open + 1);
         if let Some(root) = &tree.root {
             self.node(root, 1, "");
         }
-        self.comments_before(tree.span.end, 1);
+        self.own_lines_before(close, 1);
         self.line(0, "}");
+        self.trailing(close + 1);
     }
 
     fn node(&mut self, node: &Node, depth: usize, prefix: &str) {
-        let start = node
-            .hooks
-            .first()
-            .map_or(node.span.start, |h| h.span.start.min(node.span.start));
-        let start = node
-            .label
-            .as_ref()
-            .map_or(start, |l| l.span.start.min(start));
-        self.comments_before(start, depth);
+        self.own_lines_before(node_start(node), depth);
+        // In a `switch` arm the hooks follow the pattern on its line: above
+        // it, they would be read as part of the pattern.
+        let mut head = prefix.to_owned();
         for hook in &node.hooks {
-            let line = format!(
-                "#[{}({})]",
-                hook.kind.name(),
-                collapse(hook.expr.inner.text(self.text))
-            );
-            self.line(depth, &line);
+            let expr = self.inline(hook.expr.inner.start, hook.expr.inner.end, depth);
+            let attribute = format!("#[{}({expr})]", hook.kind.name());
+            if prefix.is_empty() {
+                self.own_lines_before(hook.span.start, depth);
+                self.line(depth, &attribute);
+                self.trailing(hook.span.end);
+            } else {
+                head.push_str(&attribute);
+                head.push(' ');
+            }
         }
-        let label = node
+        let body = node
             .label
             .as_ref()
-            .map(|l| format!("{}: ", l.span.text(self.text)))
-            .unwrap_or_default();
-        let children = node.child_nodes();
-        // The keyword and its parameters or Rust fragment, as written.
-        let head_end = match &node.kind {
-            NodeKind::Switch { expr, .. } => expr.outer.end,
-            _ => children.first().map_or(node.span.end, |c| {
-                let before = &self.text[node.keyword.start..c.span.start];
-                node.keyword.start + before.rfind('{').unwrap_or(before.len())
-            }),
-        };
-        let head = collapse(&self.text[node.keyword.start..head_end]);
-        if children.is_empty() {
-            self.line(depth, &format!("{prefix}{label}{head}"));
-            return;
+            .map_or(node.keyword.start, |l| l.span.start);
+        self.own_lines_before(body, depth);
+        if let Some(label) = &node.label {
+            let colon = self.inline(label.span.end, node.keyword.start, depth);
+            head.push_str(label.span.text(self.text));
+            head.push_str(&colon);
+            if !colon.ends_with(' ') {
+                head.push(' ');
+            }
         }
-        self.line(depth, &format!("{prefix}{label}{head} {{"));
+        let children = node.child_nodes();
+        let end = self.token_end(node.keyword.start, node.span.end);
+        let Some(&first) = children.first() else {
+            head.push_str(&self.inline(node.keyword.start, end, depth));
+            self.line(depth, &head);
+            self.trailing(end);
+            return;
+        };
+        let first_start = match &node.kind {
+            NodeKind::Switch { arms, .. } => arms[0].pattern.start,
+            _ => node_start(first),
+        };
+        let open = self.open_brace(node.keyword.start, first_start);
+        let head_end = self.token_end(node.keyword.start, open);
+        head.push_str(&self.inline(node.keyword.start, head_end, depth));
+        let space = if head.ends_with(' ') { "" } else { " " };
+        self.line(depth, &format!("{head}{space}{{"));
+        self.trailing(open + 1);
         match &node.kind {
             NodeKind::Switch { arms, .. } => {
                 for arm in arms {
-                    let pattern = format!("{} => ", collapse(arm.pattern.text(self.text)));
-                    self.node(&arm.node, depth + 1, &pattern);
+                    self.own_lines_before(arm.pattern.start, depth + 1);
+                    let mut arrow =
+                        self.inline(arm.pattern.start, node_start(&arm.node), depth + 1);
+                    if !arrow.ends_with(' ') {
+                        arrow.push(' ');
+                    }
+                    self.node(&arm.node, depth + 1, &arrow);
                 }
             }
             _ => {
@@ -137,9 +261,38 @@ impl Formatter<'_> {
                 }
             }
         }
-        self.comments_before(node.span.end, depth + 1);
+        let close = end - 1;
+        self.own_lines_before(close, depth + 1);
         self.line(depth, "}");
+        self.trailing(close + 1);
     }
+}
+
+/// Where a node's text starts: its first hook, its label or its keyword.
+fn node_start(node: &Node) -> usize {
+    let start = node
+        .hooks
+        .first()
+        .map_or(node.span.start, |h| h.span.start.min(node.span.start));
+    node.label
+        .as_ref()
+        .map_or(start, |l| l.span.start.min(start))
+}
+
+fn indent(depth: usize) -> String {
+    "    ".repeat(depth)
+}
+
+/// Appends collapsed text, with one space where a word would otherwise
+/// join the one before it.
+fn push_collapsed(out: &mut String, text: &str) {
+    if text.is_empty() {
+        return;
+    }
+    if out.ends_with(' ') && text.starts_with([')', ']', ',']) {
+        out.pop();
+    }
+    out.push_str(text);
 }
 
 /// Runs of whitespace as one space, outside string and char literals;
@@ -219,7 +372,7 @@ mod tests {
     #[test]
     fn lays_out_canonically_and_keeps_comments() {
         let text = "// The agent.\npub   tree A(c:   Ctx) { fallback{ // first\n \"x\":sequence{condition( c.ok )\n#[on_halted(c.stop())] action(c.go( 1,2 ))} repeat( 3 ){always_success} } }";
-        let expected = "// The agent.\npub tree A(c: Ctx) {\n    fallback {\n        // first\n        \"x\": sequence {\n            condition(c.ok)\n            #[on_halted(c.stop())]\n            action(c.go(1,2))\n        }\n        repeat(3) {\n            always_success\n        }\n    }\n}\n";
+        let expected = "// The agent.\npub tree A(c: Ctx) {\n    fallback { // first\n        \"x\": sequence {\n            condition(c.ok)\n            #[on_halted(c.stop())]\n            action(c.go(1,2))\n        }\n        repeat(3) {\n            always_success\n        }\n    }\n}\n";
         assert_eq!(format(text).unwrap(), expected);
         // Formatting is idempotent.
         assert_eq!(format(expected).unwrap(), expected);
@@ -231,6 +384,35 @@ mod tests {
         let expected = "/// Docs.\ntree S(c: C) {\n    switch(c.m) {\n        M::A => always_success\n        M::B | M::C => sequence {\n            always_failure\n        }\n    }\n}\n";
         assert_eq!(format(text).unwrap(), expected);
         assert_eq!(format(expected).unwrap(), expected);
+    }
+
+    /// Formats, checks the result is a fixed point, and returns it.
+    fn fixed(text: &str) -> String {
+        let once = format(text).unwrap();
+        assert_eq!(format(&once).unwrap(), once, "not idempotent on:\n{text}");
+        once
+    }
+
+    #[test]
+    fn an_end_of_line_comment_stays_at_the_end_of_its_line() {
+        let text = "pub tree T(c: Ctx) {\n    sequence {\n        action(c.a()) // first\n        action(c.b())\n    }\n}\n";
+        assert_eq!(fixed(text), text);
+    }
+
+    #[test]
+    fn comments_in_every_position_are_kept_once_where_they_were() {
+        let text = "// file\ntree T(c: Ctx) { // header\n    // before the root\n    sequence { /* open */\n        #[skip_if(c.x /* why */)] // after a hook\n        // between hook and node\n        repeat( /* n */ 3 ) { always_success } // after a close\n        action(c.go(1, // one\n            2))\n        switch(c.m) {\n            M::A /* arm */ => #[skip_if(c.y)] always_success\n            // before an arm\n            _ => always_failure\n        }\n        // before a close\n    }\n} // end\n// last\n";
+        let expected = "// file\ntree T(c: Ctx) { // header\n    // before the root\n    sequence { /* open */\n        #[skip_if(c.x /* why */)] // after a hook\n        // between hook and node\n        repeat(/* n */ 3) {\n            always_success\n        } // after a close\n        action(c.go(1, // one\n            2))\n        switch(c.m) {\n            M::A /* arm */ => #[skip_if(c.y)] always_success\n            // before an arm\n            _ => always_failure\n        }\n        // before a close\n    }\n} // end\n// last\n";
+        assert_eq!(fixed(text), expected);
+    }
+
+    #[test]
+    fn a_comment_inside_the_header_stays_there() {
+        let text = "tree T(c: /* the context */ Ctx) { always_success }";
+        assert_eq!(
+            fixed(text),
+            "tree T(c: /* the context */ Ctx) {\n    always_success\n}\n"
+        );
     }
 
     #[test]
