@@ -9,7 +9,7 @@
 //! reproducible. `cargo run --example drone` prints the mission's timeline;
 //! `tests/drone.rs` flies the same simulation and checks each claim.
 
-use bt::{Clock, ManualClock, Observer, Status, Task, Tree, bt};
+use bt::{Clock, ManualClock, Observer, Status, Task, bt};
 use std::time::Duration;
 
 /// Simulated time between two ticks.

@@ -5,7 +5,7 @@
 //! run in BehaviorTree.CPP's replay format, which Groot2 opens.
 
 use bt::btlog::BtLog;
-use bt::{Both, Status, TransitionLogger, Tree, bt, render};
+use bt::{Both, Status, TransitionLogger, bt, render};
 use std::time::Duration;
 
 /// The courier's world: a battery, and how far the current leg has got.

@@ -1,6 +1,6 @@
 //! `bt_file!` compiles a `.bt` file exactly as `bt!` compiles its tokens.
 
-use bt::{Status, Tree, bt_file};
+use bt::{Status, bt_file};
 
 /// The patrol tree's context.
 #[derive(Default)]

@@ -6,7 +6,7 @@
 #[path = "../examples/drone.rs"]
 mod drone;
 
-use bt::{NoObserver, Stats, Tree};
+use bt::{NoObserver, Stats};
 use drone::{Cell, Entry, Event, MISSION, Mission, SURVEY_WORK, Scenario, TICK, fly};
 use std::time::Duration;
 

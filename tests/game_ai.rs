@@ -6,7 +6,7 @@
 #[path = "../examples/game_ai.rs"]
 mod game_ai;
 
-use bt::{Status, Tree};
+use bt::Status;
 use game_ai::{Enemy, Event, FLEE_BELOW, FRAMES, Fight, Note, PATROL, REACH};
 
 fn node(label: &str) -> usize {

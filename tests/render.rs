@@ -8,7 +8,7 @@ mod explorer;
 #[path = "../examples/every_node.rs"]
 mod every_node;
 
-use bt::{ManualClock, Tree, render};
+use bt::{ManualClock, render};
 use explorer::{Agent, ExplorerWithResources};
 
 #[test]

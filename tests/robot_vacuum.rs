@@ -6,7 +6,7 @@
 #[path = "../examples/robot_vacuum.rs"]
 mod robot_vacuum;
 
-use bt::{Both, Stats, Status, Tree};
+use bt::{Both, Stats, Status};
 use robot_vacuum::{CHARGER, Event, FLAT, FULL, Goal, H, LOW, Robot, Vacuum, W};
 
 const NODES: usize = Robot::NODE_COUNT;

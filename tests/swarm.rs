@@ -5,7 +5,7 @@
 #[path = "../examples/swarm.rs"]
 mod swarm;
 
-use bt::{NodeKind, Stats, Status, Tree};
+use bt::{NodeKind, Stats, Status};
 use swarm::{Role, Swarmer, World, frame, frame_parallel, run, spawn, tick_one};
 
 const AGENTS: usize = 2_000;

@@ -99,8 +99,9 @@ impl Header {
     }
 }
 
-/// The tree's struct and API with bodies that do nothing, for a tree whose
-/// body had errors: code that uses the tree then still type-checks.
+/// The tree's struct and the whole API a compiled tree has (the same
+/// inherent items, and a `bt::Tree` impl whose methods do nothing), for a tree whose body had errors: code that uses the tree then
+/// still type-checks.
 pub fn stub(header: &Header) -> TokenStream {
     let Header {
         vis,
@@ -108,25 +109,16 @@ pub fn stub(header: &Header) -> TokenStream {
         binding: ctx,
         context: ty,
     } = header;
+    let surface = crate::emit::Surface {
+        name,
+        binding: ctx,
+        context: ty,
+    };
+    let api = surface.inherent(true, TokenStream::new());
     quote! {
         #vis struct #name {}
 
-        #[allow(dead_code, unused_variables)]
-        impl #name {
-            pub const NODE_COUNT: usize = 0;
-            pub const fn new() -> Self { Self {} }
-            pub fn tick(&mut self, #ctx: &mut #ty) -> ::bt::Status { ::bt::Status::Failure }
-            pub fn tick_with<O: ::bt::Observer>(&mut self, #ctx: &mut #ty, observer: &mut O) -> ::bt::Status {
-                ::bt::Status::Failure
-            }
-            pub fn tick_exactly_once(&mut self, #ctx: &mut #ty) -> ::bt::Status { ::bt::Status::Failure }
-            pub fn halt(&mut self, #ctx: &mut #ty) {}
-            pub fn halt_with<O: ::bt::Observer>(&mut self, #ctx: &mut #ty, observer: &mut O) {}
-        }
-
-        impl ::core::default::Default for #name {
-            fn default() -> Self { Self::new() }
-        }
+        #api
 
         #[allow(unused_variables)]
         impl ::bt::Tree for #name {

@@ -16,6 +16,10 @@ pub struct FileSource {
     text: String,
     /// The `bt_file!` argument: every error and fragment points here.
     span: Span,
+    /// Whether fragments are wrapped so that rustc's errors name their
+    /// place: for `bt_file!`, not for text expanded outside a macro, whose
+    /// output is read or written to a file where the fragment stands whole.
+    locate_fragments: bool,
 }
 
 impl FileSource {
@@ -26,6 +30,7 @@ impl FileSource {
             path: PathBuf::from(shown),
             text: text.to_owned(),
             span: Span::call_site(),
+            locate_fragments: false,
         }
     }
 
@@ -50,6 +55,7 @@ impl FileSource {
             path,
             text,
             span: lit.span(),
+            locate_fragments: true,
         };
         Ok(file)
     }
@@ -60,6 +66,14 @@ impl FileSource {
         quote_spanned!(self.span=> const _: &str = ::core::include_str!(#path);)
     }
 
+    /// The line and column of byte `offset`, both 1-based.
+    fn line_col(&self, offset: usize) -> (usize, usize) {
+        let start = offset.min(self.text.len());
+        let line_start = self.text[..start].rfind('\n').map_or(0, |i| i + 1);
+        let line = self.text[..start].matches('\n').count() + 1;
+        (line, self.text[line_start..start].chars().count() + 1)
+    }
+
     /// `path:line:col`, the line, and a caret under the range.
     fn locate(&self, range: Range) -> String {
         let start = range.start.min(self.text.len());
@@ -67,8 +81,7 @@ impl FileSource {
         let line_end = self.text[start..]
             .find('\n')
             .map_or(self.text.len(), |i| start + i);
-        let line = self.text[..start].matches('\n').count() + 1;
-        let col = self.text[line_start..start].chars().count() + 1;
+        let (line, col) = self.line_col(start);
         let source_line = &self.text[line_start..line_end];
         let width = self.text[start..range.end.clamp(start, line_end)]
             .chars()
@@ -93,6 +106,35 @@ impl FileSource {
 impl Source for FileSource {
     fn text(&self) -> &str {
         &self.text
+    }
+
+    /// Every token of a file's fragment has the `bt_file!` argument's span
+    /// (stable Rust cannot point into another file), so the fragment is
+    /// expanded through a local macro named after its place: rustc's
+    /// "this error originates in the macro `trees_npc_bt_line_12_col_9`"
+    /// then says where to look.
+    fn located(&self, range: Range, tokens: TokenStream) -> TokenStream {
+        if !self.locate_fragments {
+            return tokens;
+        }
+        let (line, col) = self.line_col(range.start);
+        let place: String = self
+            .shown
+            .chars()
+            .map(|c| if c.is_ascii_alphanumeric() { c } else { '_' })
+            .collect();
+        let name = format!("{}_line_{line}_col_{col}", place.trim_matches('_'));
+        let name = match name.chars().next() {
+            Some(c) if c.is_ascii_alphabetic() => name,
+            _ => format!("bt_{name}"),
+        };
+        let name = proc_macro2::Ident::new(&name, self.span);
+        quote_spanned! {self.span=>
+            {
+                macro_rules! #name { () => { #tokens } }
+                #name!()
+            }
+        }
     }
 
     fn tokens(&self, range: Range) -> TokenStream {
@@ -130,7 +172,7 @@ impl Source for FileSource {
 
 /// Gives lexed tokens the macro call's span: tokens lexed from a string
 /// would otherwise point nowhere the user can see.
-fn respan(tokens: TokenStream, span: Span) -> TokenStream {
+pub(crate) fn respan(tokens: TokenStream, span: Span) -> TokenStream {
     tokens
         .into_iter()
         .map(|mut t| {

@@ -215,13 +215,13 @@ impl Lowering<'_> {
                 expr: self.expr(*expr),
                 patterns: arms.iter().map(|a| self.pattern(a.pattern)).collect(),
             },
-            ast::NodeKind::Condition(f) => Kind::Condition(self.expr(*f)),
+            ast::NodeKind::Condition(f) => Kind::Condition(self.value(*f)),
             ast::NodeKind::Action(f) => Kind::Action {
-                expr: self.expr(*f),
+                expr: self.value(*f),
                 inline: in_switch,
             },
             ast::NodeKind::Task(f) => {
-                let expr = self.expr(*f);
+                let expr = self.value(*f);
                 let ty = self.task_type(*f);
                 Kind::Task { expr, ty }
             }
@@ -233,7 +233,7 @@ impl Lowering<'_> {
         };
         let mut hooks = Hooks::default();
         for h in &node.hooks {
-            let e = Some(self.expr(h.expr));
+            let e = Some(self.value(h.expr));
             match h.kind {
                 ast::HookKind::FailureIf => hooks.failure_if = e,
                 ast::HookKind::SuccessIf => hooks.success_if = e,
@@ -246,14 +246,17 @@ impl Lowering<'_> {
             }
         }
         let text = self.map.text();
-        let label = match (&node.label, &kind) {
+        let label = match (&node.label, &node.kind) {
             (Some(l), _) => l.text.clone(),
+            // The fragments' own tokens, not what `located` wraps them in.
             (
                 None,
-                Kind::Condition(t) | Kind::Action { expr: t, .. } | Kind::Task { expr: t, .. },
-            ) => tidy(t),
-            (None, Kind::Subtree { tree, .. }) => tidy(tree),
-            (None, Kind::Switch { expr, .. }) => format!("switch({})", tidy(expr)),
+                ast::NodeKind::Condition(f) | ast::NodeKind::Action(f) | ast::NodeKind::Task(f),
+            ) => tidy(&self.map.tokens(f.inner)),
+            (None, ast::NodeKind::Subtree { tree, .. }) => tidy(&self.map.tokens(tree.span)),
+            (None, ast::NodeKind::Switch { expr, .. }) => {
+                format!("switch({})", tidy(&self.map.tokens(expr.inner)))
+            }
             (None, _) => {
                 // The keyword with its parameters, as written: `repeat(3)`, `timeout(2s)`.
                 let kw = node.keyword.start;
@@ -317,6 +320,13 @@ impl Lowering<'_> {
             self.error(e);
         }
         TokenTree::Group(Group::new(Delimiter::None, tokens)).into_token_stream()
+    }
+
+    /// An expression used by value (a condition, an action, a guard, a hook,
+    /// a task): as `expr`, and located for errors rustc finds inside it.
+    fn value(&mut self, f: ast::Fragment) -> TokenStream {
+        let tokens = self.expr(f);
+        self.map.located(f.inner, tokens)
     }
 
     /// A `match` arm's pattern, with its `if` guard, checked by syn.

@@ -22,6 +22,12 @@ pub trait Source {
     /// syn's error about the Rust fragment at `range`, where the user will
     /// find it.
     fn fragment_error(&self, range: Range, e: syn::Error) -> syn::Error;
+    /// The tokens of the value expression at `range`, made so that rustc's
+    /// errors inside it say where it is, when the spans cannot.
+    fn located(&self, range: Range, tokens: TokenStream) -> TokenStream {
+        let _ = range;
+        tokens
+    }
 }
 
 impl Source for SourceMap {

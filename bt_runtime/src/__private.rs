@@ -1,22 +1,9 @@
 //! Support for generated code. Not a public API: it may change in any release.
 
-use crate::{Clock, IntoStatus, Status, Task};
+use crate::{IntoStatus, Status, Task};
 use core::time::Duration;
 
 pub use core;
-
-/// The context a subtree runs on, checked once against the subtree's type:
-/// ticking and halting both go through here, so a wrong context is one error.
-#[inline(always)]
-pub fn context_of<T: crate::Tree>(ctx: &mut T::Context) -> &mut T::Context {
-    ctx
-}
-
-/// The context's time, for a timed node.
-#[inline(always)]
-pub fn now<C: Clock + ?Sized>(ctx: &C) -> Duration {
-    ctx.now()
-}
 
 /// A task stored in the tree, with whether it is running.
 #[derive(Debug)]

@@ -21,6 +21,9 @@ pub trait IntoStatus {
     fn into_status(self) -> Status;
 }
 
+// Impls marked `do_not_recommend` are not listed when a type lacks the
+// trait: the trait's own message says what to do.
+#[diagnostic::do_not_recommend]
 impl IntoStatus for Status {
     const CAN_RUN: bool = true;
     #[inline(always)]
@@ -29,6 +32,7 @@ impl IntoStatus for Status {
     }
 }
 
+#[diagnostic::do_not_recommend]
 impl IntoStatus for bool {
     const CAN_RUN: bool = false;
     #[inline(always)]
@@ -41,6 +45,7 @@ impl IntoStatus for bool {
     }
 }
 
+#[diagnostic::do_not_recommend]
 impl IntoStatus for () {
     const CAN_RUN: bool = false;
     #[inline(always)]

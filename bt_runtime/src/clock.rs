@@ -15,6 +15,9 @@ pub trait Clock {
     fn now(&self) -> Duration;
 }
 
+// Impls marked `do_not_recommend` are not listed when a type lacks the
+// trait: the trait's own message says what to do.
+#[diagnostic::do_not_recommend]
 impl<C: Clock + ?Sized> Clock for &C {
     #[inline]
     fn now(&self) -> Duration {
@@ -22,6 +25,7 @@ impl<C: Clock + ?Sized> Clock for &C {
     }
 }
 
+#[diagnostic::do_not_recommend]
 impl<C: Clock + ?Sized> Clock for &mut C {
     #[inline]
     fn now(&self) -> Duration {
@@ -74,6 +78,7 @@ impl ManualClock {
     }
 }
 
+#[diagnostic::do_not_recommend]
 impl Clock for ManualClock {
     #[inline]
     fn now(&self) -> Duration {

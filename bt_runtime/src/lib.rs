@@ -38,4 +38,4 @@ pub use observe::{Both, NodeStats, Recorder, Stats, TransitionLogger};
 pub use observer::{NoObserver, Observer, Offset};
 pub use status::{IDLE_WIRE_CODE, Status};
 pub use task::{Task, Ticks, Wait};
-pub use tree::Tree;
+pub use tree::{SubtreeContext, Tree};

@@ -5,11 +5,14 @@ use crate::{IDLE_WIRE_CODE, NodeId, NodeInfo, Observer, Status};
 use core::fmt;
 use core::time::Duration;
 
-/// The status every node returned in the latest pass, as wire codes
-/// (semantics STATUS-2): what the renderings show with `with_statuses`.
+/// The status every node returned in the latest `tick_with` call, as wire
+/// codes (semantics STATUS-2): what the renderings show with
+/// `with_statuses`.
 ///
-/// Each pass from the root starts with every node idle, so a rendering shows
-/// the path the last tick took; a halted node is idle.
+/// Each call starts with every node idle, so a rendering shows the path the
+/// last tick took. A tick that makes several passes (a node yielded,
+/// TICK-2) is recorded whole: each node shows the last status it returned
+/// in any of them. A halted node is idle.
 #[derive(Clone, Debug)]
 pub struct Recorder<const N: usize> {
     nodes: &'static [NodeInfo],
@@ -48,10 +51,10 @@ impl<const N: usize> Recorder<N> {
 }
 
 impl<const N: usize> Observer for Recorder<N> {
-    fn on_enter(&mut self, node: NodeId) {
-        if node == 0 {
-            self.clear();
-        }
+    /// The record is of one whole `tick()`: a node that finished in an
+    /// earlier pass of the same call keeps its status.
+    fn on_tick(&mut self) {
+        self.clear();
     }
 
     fn on_result(&mut self, node: NodeId, status: Status) {
@@ -268,6 +271,11 @@ impl<const N: usize> Observer for Stats<N> {
 pub struct Both<A, B>(pub A, pub B);
 
 impl<A: Observer, B: Observer> Observer for Both<A, B> {
+    #[inline(always)]
+    fn on_tick(&mut self) {
+        self.0.on_tick();
+        self.1.on_tick();
+    }
     #[inline(always)]
     fn on_enter(&mut self, node: NodeId) {
         self.0.on_enter(node);

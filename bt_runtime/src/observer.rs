@@ -6,6 +6,11 @@ use crate::{NodeId, Status};
 /// bt::Observer for Nothing {}` is a valid observer. The observer is a generic
 /// parameter of the generated code, so [`NoObserver`] compiles to nothing.
 pub trait Observer {
+    /// A call of `tick` or `tick_with` begins: one or more passes from the
+    /// root follow (a subtree's passes are part of its parent's tick).
+    #[inline(always)]
+    fn on_tick(&mut self) {}
+
     /// Node `node` is about to be ticked.
     #[inline(always)]
     fn on_enter(&mut self, node: NodeId) {
@@ -32,6 +37,11 @@ pub struct NoObserver;
 impl Observer for NoObserver {}
 
 impl<O: Observer + ?Sized> Observer for &mut O {
+    #[inline(always)]
+    fn on_tick(&mut self) {
+        (**self).on_tick();
+    }
+
     #[inline(always)]
     fn on_enter(&mut self, node: NodeId) {
         (**self).on_enter(node);

@@ -83,6 +83,9 @@ impl Ticks {
     }
 }
 
+// Impls marked `do_not_recommend` are not listed when a type lacks the
+// trait: the trait's own message says what to do.
+#[diagnostic::do_not_recommend]
 impl<C: ?Sized> Task<C> for Ticks {
     fn on_start(&mut self, _: &mut C) -> Status {
         self.left = self.total.saturating_sub(1);

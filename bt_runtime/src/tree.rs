@@ -56,3 +56,25 @@ pub trait Tree {
         wake: &mut bool,
     ) -> Status;
 }
+
+/// What a subtree `T` whose context type is `C` can run on: `C` itself.
+///
+/// A tree reaches its subtrees' contexts through this trait, so a subtree
+/// given another context is one error that says what to write.
+#[diagnostic::on_unimplemented(
+    message = "`{T}` runs on `{C}`, not on `{Self}`",
+    label = "the subtree `{T}` needs a `{C}`",
+    note = "pass the subtree the `{C}` it runs on: `subtree({T}, place)`, where `place` is the `{C}` inside `{Self}`"
+)]
+pub trait SubtreeContext<T: ?Sized, C: ?Sized> {
+    /// The context itself.
+    fn context(&mut self) -> &mut C;
+}
+
+#[diagnostic::do_not_recommend]
+impl<T: ?Sized, C: ?Sized> SubtreeContext<T, C> for C {
+    #[inline(always)]
+    fn context(&mut self) -> &mut C {
+        self
+    }
+}

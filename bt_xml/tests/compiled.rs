@@ -1,7 +1,7 @@
 //! The imported trees compile with `bt::bt_file!` against the generated
 //! Rust, and tick as BT.CPP's tutorials say they do.
 
-use bt::{Status, Tree};
+use bt::Status;
 use std::cell::RefCell;
 
 thread_local! {

@@ -1,7 +1,7 @@
 //! Observer events in the order docs/semantics.md gives, and the runtime's observers.
 
 use crate::script::*;
-use bt::{Both, NodeStats, Observer, Stats, Status, TransitionLogger, Tree, bt};
+use bt::{Both, NodeStats, Observer, Stats, Status, TransitionLogger, bt};
 
 bt! {
     tree Rseq(s: Script) {
@@ -146,6 +146,22 @@ fn recorder_shows_the_last_pass() {
         (rec.status(0), rec.status(1), rec.status(2)),
         (Some(F), Some(F), None)
     );
+}
+
+// TICK-2: one `tick()` of two passes (the memory sequence yields after `a`)
+// is recorded whole: `a`, ticked only in the first pass, shows its success.
+#[test]
+fn recorder_records_every_pass_of_one_tick() {
+    let (mut t, mut s) = (Yielding::new(), Script::new());
+    let mut rec = Yielding::recorder();
+    s.plan("a", &[S]).plan("b", &[S]);
+    assert_eq!(t.tick_with(&mut s, &mut rec), S);
+    crate::calls!(s, ["a", "b"]);
+    assert_eq!(rec.codes(), [2, 2, 2]);
+    // The next tick starts the record afresh.
+    s.plan("a", &[R]);
+    assert_eq!(t.tick_with(&mut s, &mut rec), R);
+    assert_eq!(rec.codes(), [1, 1, 0]);
 }
 
 // The transition logger writes BT.CPP's console lines, idle included.

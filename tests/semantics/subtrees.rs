@@ -2,7 +2,7 @@
 
 use crate::calls;
 use crate::script::*;
-use bt::{NodeKind, Observer, Status, Tree, bt};
+use bt::{NodeKind, Observer, Status, bt};
 
 bt! {
     tree Child(s: Script) {

@@ -176,11 +176,11 @@ impl Emitter<'_> {
 
     /// Halts subtree node `id` through its own tree, which also resets it.
     fn halt_subtree(&self, id: usize) -> TokenStream {
-        let Kind::Subtree { tree, place } = &self.node(id).kind else {
+        let Kind::Subtree { tree, .. } = &self.node(id).kind else {
             return TokenStream::new();
         };
         let f = self.field(id);
-        let on = self.subtree_context(tree, place, crate::lower::first_span(tree));
+        let on = self.subtree_context(id);
         let base = format_ident!("__BT_BASE_{}", id);
         let name = &self.tree.name;
         quote! {

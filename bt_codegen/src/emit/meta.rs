@@ -47,7 +47,7 @@ impl Emitter<'_> {
             let infos = self.own_infos();
             quote!(const NODES: &'static [::bt::NodeInfo] = &[#(#infos),*];)
         } else {
-            quote!(const NODES: &'static [::bt::NodeInfo] = &#name::__BT_NODES;)
+            quote!(const NODES: &'static [::bt::NodeInfo] = &#name::__BT_SPLICED;)
         }
     }
 
@@ -75,7 +75,7 @@ impl Emitter<'_> {
         quote! {
             const __BT_OWN: [::bt::NodeInfo; #own] = [#(#infos),*];
             const __BT_LEN: usize = #own #(+ #lens)*;
-            const __BT_NODES: [::bt::NodeInfo; #name::__BT_LEN] =
+            const __BT_SPLICED: [::bt::NodeInfo; #name::__BT_LEN] =
                 ::bt::__private::Nodes::<{ #name::__BT_LEN }>::new().own(&#name::__BT_OWN) #(#splices)* .finish();
         }
     }

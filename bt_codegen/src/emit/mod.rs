@@ -1,6 +1,7 @@
 //! Emission: the tree's struct, its public API, its `bt::Tree` impl and the
 //! hidden items its pass uses. Output order is deterministic.
 
+mod api;
 mod branching;
 mod decorators;
 mod halt;
@@ -14,6 +15,7 @@ use crate::lower::{Kind, Node, Runs, Tree};
 use proc_macro2::{Ident, TokenStream};
 use quote::{format_ident, quote, quote_spanned};
 
+pub(crate) use api::Surface;
 pub use meta::kind_name;
 
 /// Emits one lowered tree.
@@ -198,82 +200,24 @@ impl Emitter<'_> {
         self.tree.subtrees().next().is_none() && self.tree.tasks().next().is_none()
     }
 
-    /// The inherent API, so calling it needs no trait in scope.
+    /// The inherent API, shared with the stub.
     fn api(&self) -> TokenStream {
         let Tree {
             name,
-            binding: ctx,
-            context: ty,
+            binding,
+            context,
             ..
         } = self.tree;
         let inits = self.fields().into_iter().map(|f| {
             let (name, init) = (f.name, f.init);
             quote!(#name: #init,)
         });
-        let constness = self.const_new().then(|| quote!(const));
-        quote! {
-            #[allow(dead_code)]
-            impl #name {
-                /// How many nodes the tree has, subtrees included: the size
-                /// of `bt::Recorder`, `bt::Stats` and other observers.
-                pub const NODE_COUNT: usize = <Self as ::bt::Tree>::NODES.len();
-
-                /// A `bt::Recorder` of this tree's node statuses, for renderings.
-                pub const fn recorder() -> ::bt::Recorder<{ #name::NODE_COUNT }> {
-                    ::bt::Recorder::new(<Self as ::bt::Tree>::NODES)
-                }
-
-                /// A tree with every node idle.
-                #[must_use]
-                pub #constness fn new() -> Self {
-                    Self { #(#inits)* }
-                }
-
-                /// Ticks the tree from the root and returns the root's status
-                /// (passes again while a yielding node asks to be woken: TICK-2 of bt's semantics).
-                #[inline]
-                pub fn tick(&mut self, #ctx: &mut #ty) -> ::bt::Status {
-                    <Self as ::bt::Tree>::tick(self, #ctx)
-                }
-
-                /// Ticks the tree, reporting each node's events to `observer`.
-                #[inline]
-                pub fn tick_with<O: ::bt::Observer>(&mut self, #ctx: &mut #ty, observer: &mut O) -> ::bt::Status {
-                    <Self as ::bt::Tree>::tick_with(self, #ctx, observer)
-                }
-
-                /// Exactly one pass from the root (TICK-1 of bt's semantics).
-                #[inline]
-                pub fn tick_exactly_once(&mut self, #ctx: &mut #ty) -> ::bt::Status {
-                    <Self as ::bt::Tree>::tick_exactly_once(self, #ctx)
-                }
-
-                /// Halts every running node, so that no action is left running, then
-                /// resets every other node as a halt does (TICK-4).
-                #[inline]
-                pub fn halt(&mut self, #ctx: &mut #ty) {
-                    <Self as ::bt::Tree>::halt(self, #ctx)
-                }
-
-                /// Halts every running node, reporting each halt to `observer`.
-                #[inline]
-                pub fn halt_with<O: ::bt::Observer>(&mut self, #ctx: &mut #ty, observer: &mut O) {
-                    <Self as ::bt::Tree>::halt_with(self, #ctx, observer)
-                }
-            }
-
-            impl ::core::default::Default for #name {
-                fn default() -> Self {
-                    Self::new()
-                }
-            }
-
-            impl ::core::fmt::Debug for #name {
-                fn fmt(&self, f: &mut ::core::fmt::Formatter<'_>) -> ::core::fmt::Result {
-                    f.debug_struct(::core::stringify!(#name)).finish_non_exhaustive()
-                }
-            }
-        }
+        let surface = api::Surface {
+            name,
+            binding,
+            context,
+        };
+        surface.inherent(self.const_new(), quote!(#(#inits)*))
     }
 
     fn tree_impl(&self) -> TokenStream {
@@ -339,6 +283,7 @@ impl Emitter<'_> {
 
                 #[inline]
                 fn tick_with<O: ::bt::Observer>(&mut self, #ctx: &mut #ty, observer: &mut O) -> ::bt::Status {
+                    ::bt::Observer::on_tick(observer);
                     #tick
                 }
 
@@ -412,6 +357,10 @@ impl Emitter<'_> {
             }
         }
         let bases = self.subtree_bases();
+        let contexts = self
+            .tree
+            .subtrees()
+            .map(|s| self.subtree_context_method(s.id));
         let halts = self.halt_methods();
         let meta = self.nodes_tables();
         quote! {
@@ -419,6 +368,7 @@ impl Emitter<'_> {
             #[allow(dead_code, unused_variables, non_upper_case_globals, clippy::all)]
             impl #name {
                 #(#items)*
+                #(#contexts)*
                 #bases
                 #meta
                 #halts

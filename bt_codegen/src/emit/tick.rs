@@ -42,9 +42,9 @@ impl Emitter<'_> {
             Kind::Builtin(Builtin::AlwaysFailure) => quote!(__BtFailure),
             Kind::Builtin(Builtin::Sleep(0)) => quote!(__BtSuccess),
             Kind::Builtin(Builtin::Sleep(ms)) => self.sleep(id, *ms),
-            Kind::Subtree { tree, place } => {
+            Kind::Subtree { tree, .. } => {
                 let field = self.field(id);
-                let on = self.subtree_context(tree, place, crate::lower::first_span(tree));
+                let on = self.subtree_context(id);
                 let base = format_ident!("__BT_BASE_{}", id);
                 let name = &self.tree.name;
                 quote_spanned! {crate::lower::first_span(tree)=>
@@ -62,24 +62,44 @@ impl Emitter<'_> {
         }
     }
 
-    /// What a subtree runs on: the same context, or `&mut PLACE`.
-    /// What subtree `tree` runs on, the same context or `&mut PLACE`, checked
-    /// against the subtree's context type at `at`, the subtree's name.
-    pub(super) fn subtree_context(
-        &self,
-        tree: &TokenStream,
-        place: &Option<TokenStream>,
-        at: proc_macro2::Span,
-    ) -> TokenStream {
+    /// The context subtree node `id` runs on, through its one conversion
+    /// method, so that a wrong context is one error wherever it is used.
+    pub(super) fn subtree_context(&self, id: usize) -> TokenStream {
+        let (name, ctx) = (&self.tree.name, self.ctx());
+        let f = format_ident!("__bt_context_{}", id);
+        quote!(#name::#f(#ctx))
+    }
+
+    /// The conversion method of subtree node `id`: the same context, or
+    /// `&mut PLACE`, checked by the subtree's context trait at the
+    /// subtree's name.
+    pub(super) fn subtree_context_method(&self, id: usize) -> TokenStream {
+        let Kind::Subtree { tree, place } = &self.node(id).kind else {
+            return TokenStream::new();
+        };
+        let at = crate::lower::first_span(tree);
+        let (ctx, ty) = (self.ctx(), &self.tree.context);
         let on = match place {
             Some(p) => quote_spanned!(crate::lower::first_span(p)=> &mut #p),
             None => {
-                let mut ctx = self.ctx().clone();
+                let mut ctx = ctx.clone();
                 ctx.set_span(at);
                 quote!(#ctx)
             }
         };
-        quote_spanned!(at=> ::bt::__private::context_of::<#tree>(#on))
+        let f = format_ident!("__bt_context_{}", id);
+        // A trait method called directly: a wrong context is one error in
+        // the runtime's words, with no note about a private bound; through
+        // qualified paths, an unknown subtree stays rustc's one error.
+        let get = quote_spanned! {at=>
+            <_ as ::bt::SubtreeContext<#tree, <#tree as ::bt::Tree>::Context>>::context(#on)
+        };
+        quote! {
+            #[inline(always)]
+            fn #f(#ctx: &mut #ty) -> &mut <#tree as ::bt::Tree>::Context {
+                #get
+            }
+        }
     }
 
     /// The context's time, read where a timed node is written so that a
@@ -88,7 +108,9 @@ impl Emitter<'_> {
         let span = self.node(id).keyword;
         let mut ctx = self.ctx().clone();
         ctx.set_span(span);
-        quote_spanned!(span=> ::bt::__private::now(&*#ctx))
+        // The type is respanned too: rustc reports the missing impl at it.
+        let ty = crate::file_source::respan(self.tree.context.clone(), span);
+        quote_spanned!(span=> <#ty as ::bt::Clock>::now(&*#ctx))
     }
 
     /// Ticks or halts a task; both calls carry the task expression's span,

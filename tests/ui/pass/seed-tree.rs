@@ -57,4 +57,7 @@ fn main() {
     // ... until it is halted.
     tree.halt(&mut agent);
     assert_eq!(tree.tick(&mut agent), Status::Success);
+    // The metadata needs no trait in scope.
+    assert_eq!(Explorer::NODES.len(), Explorer::NODE_COUNT);
+    assert_eq!(Explorer::NODES[1].label, "unknown area");
 }

@@ -1,0 +1,94 @@
+//! What code outside the tree sees: the inherent API, so calling it needs
+//! no trait in scope. A tree with errors gets the same through its stub, so
+//! one mistake in a tree is one error however much code uses it.
+
+use proc_macro2::{Ident, TokenStream};
+use quote::quote;
+
+/// A tree's header: all the public API depends on.
+pub(crate) struct Surface<'a> {
+    pub name: &'a Ident,
+    pub binding: &'a Ident,
+    pub context: &'a TokenStream,
+}
+
+impl Surface<'_> {
+    /// The inherent constants and methods, and `Default` and `Debug`.
+    /// `inits` are the state fields' idle values.
+    pub(crate) fn inherent(&self, constant: bool, inits: TokenStream) -> TokenStream {
+        let Surface {
+            name,
+            binding: ctx,
+            context: ty,
+            ..
+        } = self;
+        let constness = constant.then(|| quote!(const));
+        quote! {
+            #[allow(dead_code)]
+            impl #name {
+                /// How many nodes the tree has, subtrees included: the size
+                /// of `bt::Recorder`, `bt::Stats` and other observers.
+                pub const NODE_COUNT: usize = <Self as ::bt::Tree>::NODES.len();
+
+                /// Every node's metadata, numbered in pre-order with subtrees
+                /// spliced in (the same table as `bt::Tree::NODES`).
+                pub const NODES: &'static [::bt::NodeInfo] = <Self as ::bt::Tree>::NODES;
+
+                /// A `bt::Recorder` of this tree's node statuses, for renderings.
+                pub const fn recorder() -> ::bt::Recorder<{ #name::NODE_COUNT }> {
+                    ::bt::Recorder::new(<Self as ::bt::Tree>::NODES)
+                }
+
+                /// A tree with every node idle.
+                #[must_use]
+                pub #constness fn new() -> Self {
+                    Self { #inits }
+                }
+
+                /// Ticks the tree from the root and returns the root's status
+                /// (passes again while a yielding node asks to be woken: TICK-2 of bt's semantics).
+                #[inline]
+                pub fn tick(&mut self, #ctx: &mut #ty) -> ::bt::Status {
+                    <Self as ::bt::Tree>::tick(self, #ctx)
+                }
+
+                /// Ticks the tree, reporting each node's events to `observer`.
+                #[inline]
+                pub fn tick_with<O: ::bt::Observer>(&mut self, #ctx: &mut #ty, observer: &mut O) -> ::bt::Status {
+                    <Self as ::bt::Tree>::tick_with(self, #ctx, observer)
+                }
+
+                /// Exactly one pass from the root (TICK-1 of bt's semantics).
+                #[inline]
+                pub fn tick_exactly_once(&mut self, #ctx: &mut #ty) -> ::bt::Status {
+                    <Self as ::bt::Tree>::tick_exactly_once(self, #ctx)
+                }
+
+                /// Halts every running node, so that no action is left running, then
+                /// resets every other node as a halt does (TICK-4).
+                #[inline]
+                pub fn halt(&mut self, #ctx: &mut #ty) {
+                    <Self as ::bt::Tree>::halt(self, #ctx)
+                }
+
+                /// Halts every running node, reporting each halt to `observer`.
+                #[inline]
+                pub fn halt_with<O: ::bt::Observer>(&mut self, #ctx: &mut #ty, observer: &mut O) {
+                    <Self as ::bt::Tree>::halt_with(self, #ctx, observer)
+                }
+            }
+
+            impl ::core::default::Default for #name {
+                fn default() -> Self {
+                    Self::new()
+                }
+            }
+
+            impl ::core::fmt::Debug for #name {
+                fn fmt(&self, f: &mut ::core::fmt::Formatter<'_>) -> ::core::fmt::Result {
+                    f.debug_struct(::core::stringify!(#name)).finish_non_exhaustive()
+                }
+            }
+        }
+    }
+}
