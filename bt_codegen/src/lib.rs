@@ -102,8 +102,12 @@ pub struct NodeDescription {
     pub labelled: bool,
     /// The parent's index.
     pub parent: Option<usize>,
+    /// For a `switch` arm's node, the arm's pattern with its guard.
+    pub arm: Option<String>,
     /// The 1-based source line.
     pub line: u32,
+    /// The name of the tree whose source defines the node.
+    pub tree: String,
 }
 
 /// The nodes of every tree in a `.bt` file's `text`, numbered as the
@@ -152,7 +156,9 @@ fn splice(
             label: n.label.clone(),
             labelled: n.labelled,
             parent: n.parent.map(|p| p + base).or(parent),
+            arm: n.arm.clone(),
             line: n.line,
+            tree: name.to_owned(),
         });
     }
     // Cycles are errors before this point; the depth bound is a backstop.

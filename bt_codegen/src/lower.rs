@@ -27,6 +27,9 @@ pub struct Node {
     pub label: String,
     /// Whether the label is the user's.
     pub labelled: bool,
+    /// For the node of a `switch` arm, the arm's pattern (with its guard),
+    /// tidied as labels are.
+    pub arm: Option<String>,
     pub line: u32,
     /// The node's keyword, where errors about the node as a whole point.
     pub keyword: Span,
@@ -198,6 +201,7 @@ impl Lowering<'_> {
                     .map(|c| (c, Some(id), in_switch || arms)),
             );
         }
+        self.name_arms();
         self.decide_runs();
     }
 
@@ -271,10 +275,30 @@ impl Lowering<'_> {
             children: Vec::new(),
             label,
             labelled: node.label.is_some(),
+            arm: None,
             line,
             keyword,
             hooks,
             runs: Runs::Never,
+        }
+    }
+
+    /// Gives each `switch` arm's node its pattern; the children are the
+    /// arms' nodes, in order.
+    fn name_arms(&mut self) {
+        for i in 0..self.nodes.len() {
+            let Kind::Switch { patterns, .. } = &self.nodes[i].kind else {
+                continue;
+            };
+            let arms: Vec<(usize, String)> = self.nodes[i]
+                .children
+                .iter()
+                .zip(patterns)
+                .map(|(&c, p)| (c, tidy(p)))
+                .collect();
+            for (c, pattern) in arms {
+                self.nodes[c].arm = Some(pattern);
+            }
         }
     }
 
@@ -407,21 +431,28 @@ fn tidy_into(tokens: TokenStream, out: &mut String) {
     let mut glue = true;
     let mut path_sep = false;
     let mut joined = false;
+    // The operator being written starts with `.`: a range (`..`, `..=`)
+    // binds tightly to what follows, as in `1..=3`.
+    let mut range = false;
     for token in tokens {
         let (space, next_glue, next_prev) = match &token {
             TokenTree::Punct(p) => {
                 let c = p.as_char();
                 let joint = p.spacing() == proc_macro2::Spacing::Joint;
+                if !joined {
+                    range = c == '.';
+                }
                 if joined && c != ':' {
                     // The rest of a multi-character operator such as `&&`.
-                    (false, joint, Prev::Op)
+                    (false, joint || range, Prev::Op)
                 } else if c == ':' && (joint || path_sep) {
                     let second = path_sep;
                     path_sep = joint;
                     (false, second || joint, Prev::Op)
                 } else if matches!(c, '.' | ',' | ';' | '?' | ':') {
                     (
-                        false,
+                        // Only a rest pattern after a comma: `[a, ..]`.
+                        c == '.' && !glue && prev == Prev::Op,
                         c == '.',
                         if c == '?' { Prev::Word } else { Prev::Op },
                     )
@@ -490,5 +521,29 @@ mod tests {
         assert_eq!(tidy(&quote!(!a.ready && b[0])), "!a.ready && b[0]");
         assert_eq!(tidy(&quote!(a.go(1, &x))), "a.go(1, &x)");
         assert_eq!(tidy(&quote!(a.b()?.c)), "a.b()?.c");
+    }
+
+    #[test]
+    fn patterns_read_like_source() {
+        for (pattern, text) in [
+            (quote!(Mood::Angry), "Mood::Angry"),
+            (quote!(Mood::Angry | Mood::Calm), "Mood::Angry | Mood::Calm"),
+            (
+                quote!(Mode::Rescue { urgent } if urgent),
+                "Mode::Rescue { urgent } if urgent",
+            ),
+            (quote!(Some(n) if n > 3), "Some(n) if n > 3"),
+            (quote!(1..=3), "1..=3"),
+            (quote!((0, _)), "(0, _)"),
+            (quote!(x @ 1..=5), "x @ 1..=5"),
+            (quote!(-1), "-1"),
+            (quote!(&[a, ..]), "&[a, ..]"),
+            (quote!(Point { x, .. }), "Point { x, .. }"),
+            (quote!(a..b), "a..b"),
+            (quote!("go"), "\"go\""),
+            (quote!(_), "_"),
+        ] {
+            assert_eq!(tidy(&pattern), text);
+        }
     }
 }

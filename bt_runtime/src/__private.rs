@@ -204,6 +204,7 @@ const PLACEHOLDER: crate::NodeInfo = crate::NodeInfo {
     label: "",
     labelled: false,
     parent: None,
+    arm: None,
     line: 0,
     tree: "",
 };

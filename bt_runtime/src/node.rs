@@ -124,6 +124,10 @@ pub struct NodeInfo {
     pub labelled: bool,
     /// The parent's index, `None` for the root.
     pub parent: Option<NodeId>,
+    /// For a `switch` arm's node, the arm's pattern with its `if` guard, as
+    /// the node's label shows source (`Mode::Rescue { urgent } if urgent`);
+    /// `None` for every other node.
+    pub arm: Option<&'static str>,
     /// The 1-based source line of the node, 0 where unknown.
     pub line: u32,
     /// The name of the tree whose source defines this node.

@@ -5,9 +5,9 @@
 //! ```
 //! use bt_runtime::{NodeInfo, NodeKind, render};
 //! const NODES: &[NodeInfo] = &[
-//!     NodeInfo { id: 0, kind: NodeKind::Fallback, label: "fallback", labelled: false, parent: None, line: 1, tree: "T" },
-//!     NodeInfo { id: 1, kind: NodeKind::Condition, label: "ctx.safe", labelled: false, parent: Some(0), line: 2, tree: "T" },
-//!     NodeInfo { id: 2, kind: NodeKind::Action, label: "hide", labelled: true, parent: Some(0), line: 3, tree: "T" },
+//!     NodeInfo { id: 0, kind: NodeKind::Fallback, label: "fallback", labelled: false, parent: None, arm: None, line: 1, tree: "T" },
+//!     NodeInfo { id: 1, kind: NodeKind::Condition, label: "ctx.safe", labelled: false, parent: Some(0), arm: None, line: 2, tree: "T" },
+//!     NodeInfo { id: 2, kind: NodeKind::Action, label: "hide", labelled: true, parent: Some(0), arm: None, line: 3, tree: "T" },
 //! ];
 //! assert_eq!(render::text(NODES).to_string(), "fallback\n├─ ctx.safe\n└─ hide\n");
 //! ```

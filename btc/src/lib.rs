@@ -105,7 +105,7 @@ pub fn render(
             continue;
         }
         found = true;
-        let infos = infos(name, nodes);
+        let infos = infos(nodes);
         if format == Format::Text && only.is_none() {
             out.push_str(&format!("{name}:\n"));
         }
@@ -123,19 +123,20 @@ pub fn render(
 
 /// The runtime's metadata for described nodes. The renderers take static
 /// labels, as compiled trees have; a command that runs once may leak them.
-fn infos(tree: &str, nodes: &[bt_codegen::NodeDescription]) -> Vec<NodeInfo> {
-    let tree: &'static str = Box::leak(tree.to_owned().into_boxed_str());
+fn infos(nodes: &[bt_codegen::NodeDescription]) -> Vec<NodeInfo> {
+    let leak = |s: &str| -> &'static str { Box::leak(s.to_owned().into_boxed_str()) };
     nodes
         .iter()
         .enumerate()
         .map(|(id, n)| NodeInfo {
             id,
             kind: kind(n.kind),
-            label: Box::leak(n.label.clone().into_boxed_str()),
+            label: leak(&n.label),
             labelled: n.labelled,
             parent: n.parent,
+            arm: n.arm.as_deref().map(leak),
             line: n.line,
-            tree,
+            tree: leak(&n.tree),
         })
         .collect()
 }

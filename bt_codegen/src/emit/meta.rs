@@ -23,6 +23,10 @@ impl Emitter<'_> {
                     }
                     None => quote!(::core::option::Option::None),
                 };
+                let arm = match &n.arm {
+                    Some(pattern) => quote!(::core::option::Option::Some(#pattern)),
+                    None => quote!(::core::option::Option::None),
+                };
                 let (label, labelled) = (&n.label, n.labelled);
                 let line = Literal::u32_unsuffixed(n.line);
                 quote! {
@@ -32,6 +36,7 @@ impl Emitter<'_> {
                         label: #label,
                         labelled: #labelled,
                         parent: #parent,
+                        arm: #arm,
                         line: #line,
                         tree: #tree_name,
                     }
