@@ -1,5 +1,6 @@
 //! Renderings of the seed tree and of a tree with every node kind, as
-//! text, Graphviz and Mermaid, with and without recorded statuses.
+//! text, Graphviz and Mermaid, with and without recorded statuses, and of
+//! a file's two trees as one drawing.
 
 #[path = "../examples/explorer.rs"]
 #[allow(dead_code)]
@@ -78,10 +79,34 @@ fn every_node_with_statuses_after_three_ticks() {
     );
 }
 
-/// Graphviz accepts the DOT rendering, where it is installed (`.ci/run`
-/// installs it from Debian's `graphviz` package).
+/// The file of `every_node`: `Every` and the `Leaf` it uses, each drawn
+/// once, `subtree(Leaf)` pointing at `Leaf`.
+#[test]
+fn every_node_file_as_text_dot_and_mermaid() {
+    let file: &[&[bt::NodeInfo]] = &[every_node::Every::NODES, every_node::Leaf::NODES];
+    insta::assert_snapshot!("file_text", render::text_file(file).to_string());
+    insta::assert_snapshot!("file_dot", render::dot_file(file).to_string());
+    insta::assert_snapshot!("file_mermaid", render::mermaid_file(file).to_string());
+}
+
+/// Graphviz accepts the DOT renderings, of one tree and of a file, where it
+/// is installed (`.ci/run` installs it from Debian's `graphviz` package).
 #[test]
 fn graphviz_accepts_the_dot_rendering() {
+    let file: &[&[bt::NodeInfo]] = &[every_node::Every::NODES, every_node::Leaf::NODES];
+    for text in [
+        render::dot(every_node::Every::NODES).to_string(),
+        render::dot_file(file).to_string(),
+    ] {
+        if !graphviz_accepts(&text) {
+            return;
+        }
+    }
+}
+
+/// Whether `dot -Tsvg` draws `text` (panicking if it refuses); false when
+/// Graphviz is not installed.
+fn graphviz_accepts(text: &str) -> bool {
     use std::io::Write;
     use std::process::{Command, Stdio};
     let Ok(mut dot) = Command::new("dot")
@@ -92,9 +117,8 @@ fn graphviz_accepts_the_dot_rendering() {
         .spawn()
     else {
         eprintln!("skipped: Graphviz `dot` is not installed");
-        return;
+        return false;
     };
-    let text = render::dot(every_node::Every::NODES).to_string();
     dot.stdin
         .take()
         .unwrap()
@@ -107,4 +131,5 @@ fn graphviz_accepts_the_dot_rendering() {
         String::from_utf8_lossy(&out.stderr)
     );
     assert!(String::from_utf8_lossy(&out.stdout).contains("<svg"));
+    true
 }

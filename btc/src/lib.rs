@@ -90,35 +90,36 @@ pub enum Format {
     Mermaid,
 }
 
-/// Every tree of the file drawn in `format`; `only` picks one by name.
+/// The file's trees drawn in `format`: all of them as one drawing, each
+/// tree once and a `subtree` of another tree of the file as a reference to
+/// it; or, with `only`, the tree of that name alone, its subtrees drawn
+/// inside it.
 pub fn render(
     text: &str,
     path: &str,
     format: Format,
     only: Option<&str>,
 ) -> Result<String, Errors> {
+    use bt_runtime::render;
     let trees = bt_codegen::describe(text, path).map_err(Errors)?;
-    let mut out = String::new();
-    let mut found = false;
-    for (name, nodes) in &trees {
-        if only.is_some_and(|o| o != name) {
-            continue;
-        }
-        found = true;
+    if let Some(name) = only {
+        let Some((_, nodes)) = trees.iter().find(|(n, _)| n == name) else {
+            return Err(Errors(vec![format!("{path} has no tree named `{name}`")]));
+        };
         let infos = infos(nodes);
-        if format == Format::Text && only.is_none() {
-            out.push_str(&format!("{name}:\n"));
-        }
-        out.push_str(&match format {
-            Format::Text => bt_runtime::render::text(&infos).to_string(),
-            Format::Dot => bt_runtime::render::dot(&infos).to_string(),
-            Format::Mermaid => bt_runtime::render::mermaid(&infos).to_string(),
+        return Ok(match format {
+            Format::Text => render::text(&infos).to_string(),
+            Format::Dot => render::dot(&infos).to_string(),
+            Format::Mermaid => render::mermaid(&infos).to_string(),
         });
     }
-    match (found, only) {
-        (false, Some(name)) => Err(Errors(vec![format!("{path} has no tree named `{name}`")])),
-        _ => Ok(out),
-    }
+    let infos: Vec<Vec<NodeInfo>> = trees.iter().map(|(_, nodes)| infos(nodes)).collect();
+    let all: Vec<&[NodeInfo]> = infos.iter().map(Vec::as_slice).collect();
+    Ok(match format {
+        Format::Text => render::text_file(&all).to_string(),
+        Format::Dot => render::dot_file(&all).to_string(),
+        Format::Mermaid => render::mermaid_file(&all).to_string(),
+    })
 }
 
 /// The runtime's metadata for described nodes. The renderers take static

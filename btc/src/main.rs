@@ -37,14 +37,15 @@ enum Command {
         #[arg(long, conflicts_with = "check")]
         stdout: bool,
     },
-    /// Draw the trees of a .bt file: an indented tree, Graphviz DOT or Mermaid.
+    /// Draw the trees of a .bt file as one diagram, each tree once: an
+    /// indented tree, Graphviz DOT or Mermaid.
     Render {
         /// The .bt file.
         file: PathBuf,
         /// The drawing.
         #[arg(long, value_enum, default_value_t = RenderFormat::Text)]
         format: RenderFormat,
-        /// Only the tree of this name.
+        /// Only the tree of this name, with its subtrees drawn inside it.
         #[arg(long)]
         tree: Option<String>,
     },

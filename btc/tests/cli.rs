@@ -122,9 +122,16 @@ fn render_in_each_format() {
         dot.starts_with("digraph \"Guard\" {") && dot.contains("n4 -> n5;"),
         "{dot}"
     );
-    let mermaid = stdout(&btc(&["render", good.path(), "--format", "mermaid"]));
+    let mermaid = stdout(&btc(&[
+        "render",
+        good.path(),
+        "--format",
+        "mermaid",
+        "--tree",
+        "Guard",
+    ]));
     assert!(
-        mermaid.starts_with("flowchart TD") && mermaid.contains("n0 --> n1"),
+        mermaid.starts_with("flowchart TD") && mermaid.contains("n4 --> n5"),
         "{mermaid}"
     );
     // A tree the file does not have is a command-line mistake.
@@ -134,6 +141,68 @@ fn render_in_each_format() {
         stderr(&o).contains("has no tree named `Gaurd`; did you mean `Guard`?"),
         "{}",
         stderr(&o)
+    );
+}
+
+/// Two trees, one using the other in a `switch` arm.
+const MOODS: &str = "tree Npc(n: N) {\n    switch(n.mood) {\n        Mood::Angry => subtree(Shout)\n        Mood::Calm | Mood::Sad if n.awake => sequence {\n            action(n.nod())\n            action(n.smile())\n        }\n        _ => always_success\n    }\n}\n\ntree Shout(n: N) {\n    action(n.shout())\n}\n";
+
+#[test]
+fn render_draws_a_file_as_one_diagram_with_each_tree_once() {
+    let file = Temp::new("moods.bt", MOODS);
+    let o = btc(&["render", file.path(), "--format", "mermaid"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let mermaid = stdout(&o);
+    assert_eq!(mermaid.matches("flowchart TD").count(), 1, "{mermaid}");
+    assert!(mermaid.starts_with("flowchart TD\n"), "{mermaid}");
+    assert!(mermaid.contains("  subgraph t0 [\"Npc\"]\n"), "{mermaid}");
+    assert!(mermaid.contains("  subgraph t1 [\"Shout\"]\n"), "{mermaid}");
+    // Every node is declared once, under an id no other node has.
+    let ids: Vec<&str> = mermaid
+        .lines()
+        .map(str::trim)
+        .filter(|l| l.starts_with('t') && !l.contains("--") && !l.contains(".->"))
+        .map(|l| l.split(['[', '(', '{']).next().unwrap())
+        .collect();
+    let unique: std::collections::HashSet<&str> = ids.iter().copied().collect();
+    assert_eq!(ids.len(), unique.len(), "{mermaid}");
+    // `Shout` is drawn once, in its own subgraph; `Npc` points at it.
+    assert_eq!(mermaid.matches("n.shout()").count(), 1, "{mermaid}");
+    assert!(mermaid.contains("    t1n0(\"n.shout()\")\n"), "{mermaid}");
+    assert!(mermaid.contains("  t0n1 -.-> t1n0\n"), "{mermaid}");
+    // Each arm's edge carries its pattern; `|` is an entity there.
+    assert!(
+        mermaid.contains("    t0n0 -->|\"Mood::Angry\"| t0n1\n"),
+        "{mermaid}"
+    );
+    assert!(
+        mermaid.contains("    t0n0 -->|\"Mood::Calm #124; Mood::Sad if n.awake\"| t0n2\n"),
+        "{mermaid}"
+    );
+    assert!(mermaid.contains("    t0n0 -->|\"_\"| t0n5\n"), "{mermaid}");
+
+    // The text rendering names the subtree instead of repeating it, and
+    // shows each arm's pattern before its node.
+    let text = stdout(&btc(&["render", file.path()]));
+    assert_eq!(
+        text,
+        "Npc:\nswitch(n.mood)\n├─ Mood::Angry => subtree(Shout)\n├─ Mood::Calm | Mood::Sad if n.awake => sequence\n│  ├─ n.nod()\n│  └─ n.smile()\n└─ _ => always_success\n\nShout:\nn.shout()\n"
+    );
+    // One tree alone has its subtrees inside it.
+    let text = stdout(&btc(&["render", file.path(), "--tree", "Npc"]));
+    assert!(
+        text.starts_with("switch(n.mood)\n├─ Mood::Angry => Shout\n│  └─ n.shout()\n"),
+        "{text}"
+    );
+    let dot = stdout(&btc(&["render", file.path(), "--format", "dot"]));
+    assert_eq!(dot.matches("digraph").count(), 1, "{dot}");
+    assert!(
+        dot.contains("subgraph cluster_1 {") && dot.contains("  t0n1 -> t1n0 [style=dashed];"),
+        "{dot}"
+    );
+    assert!(
+        dot.contains("t0n0 -> t0n1 [label=\"Mood::Angry\"];"),
+        "{dot}"
     );
 }
 
