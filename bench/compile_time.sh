@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# What the 1,015-node benchmark tree costs at compile time: lines of
+# `btc expand` output per node, and the time rustc takes to build a crate
+# holding only that tree (its context type, `bt_file!` and one function
+# that ticks and halts it), in debug and in
+# release, after the crate's dependencies are built. Each time is the best of
+# three builds after touching the crate's source.
+#   bash bench/compile_time.sh
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=$(pwd)
+work=target/compile_time
+mkdir -p "$work/src"
+cargo build -q --release -p btc
+lines=$(target/release/btc expand bench/trees/generated.bt | wc -l)
+nodes=$(grep -cE '^\s*(sequence|fallback|reactive_sequence|reactive_fallback|sequence_with_memory|parallel|parallel_all|if_then_else|while_do_else|inverter|force_success|force_failure|retry|run_once|condition|action)\b' bench/trees/generated.bt)
+cp bench/trees/generated.bt "$work/generated.bt"
+cat > "$work/Cargo.toml" <<TOML
+[package]
+name = "bt_compile_time"
+version = "0.0.0"
+edition = "2024"
+publish = false
+
+[dependencies]
+bt = { path = "$root" }
+
+[workspace]
+TOML
+{
+  echo '//! Only the generated benchmark tree and its context.'
+  sed -n '/^\/\/\/ The generated tree.s context/,/^bt::bt_file!/p' bench/src/generated.rs \
+    | sed 's|bt::bt_file!("trees/generated.bt");|bt::bt_file!("generated.bt");|'
+  # A caller, so that the tree's generic code is compiled in this crate.
+  echo '/// One decision and a halt: what a game or robot calls.'
+  echo 'pub fn decide(tree: &mut Generated, g: &mut Gen) -> bt::Status { let s = tree.tick(g); tree.halt(g); s }'
+} > "$work/src/lib.rs"
+best() { # profile flag... -> seconds
+  local best=
+  (cd "$work" && CARGO_TARGET_DIR=target cargo build -q "$@")
+  for _ in 1 2 3; do
+    touch "$work/src/lib.rs"
+    local start end t
+    start=$(date +%s.%N)
+    (cd "$work" && CARGO_TARGET_DIR=target cargo build -q "$@")
+    end=$(date +%s.%N)
+    t=$(awk -v a="$start" -v b="$end" 'BEGIN { printf "%.2f", b - a }')
+    if [ -z "$best" ] || awk -v t="$t" -v b="$best" 'BEGIN { exit !(t < b) }'; then best=$t; fi
+  done
+  echo "$best"
+}
+debug=$(best)
+release=$(best --release)
+awk -v l="$lines" -v n="$nodes" 'BEGIN { printf "btc expand: %d lines for %d nodes, %.1f lines per node\n", l, n, l / n }'
+echo "build of a crate holding only that tree: debug ${debug} s, release ${release} s"
