@@ -35,6 +35,9 @@ pub struct Node {
     pub keyword: Span,
     pub hooks: Hooks,
     pub runs: Runs,
+    /// Whether the node lies in a `switch` arm, where the arm's pattern
+    /// bindings are in scope: its code stays inside the arm's `match`.
+    pub in_arm: bool,
 }
 
 /// The expressions of a node's attributes (docs/semantics.md section 7).
@@ -283,6 +286,7 @@ impl Lowering<'_> {
             keyword,
             hooks,
             runs: Runs::Never,
+            in_arm: in_switch,
         }
     }
 

@@ -20,7 +20,10 @@ pub use meta::kind_name;
 
 /// Emits one lowered tree.
 pub fn tree(tree: &Tree) -> TokenStream {
-    let e = Emitter { tree };
+    let e = Emitter {
+        tree,
+        methods: Default::default(),
+    };
     let state = e.state_struct();
     let api = e.api();
     let imp = e.tree_impl();
@@ -35,6 +38,9 @@ pub fn tree(tree: &Tree) -> TokenStream {
 
 pub(crate) struct Emitter<'a> {
     tree: &'a Tree,
+    /// The tick method of each node that has one, by node id, collected
+    /// while the pass is emitted.
+    methods: std::cell::RefCell<std::collections::BTreeMap<usize, TokenStream>>,
 }
 
 /// A completed status as tokens: the pass's short name for it, which is
@@ -363,16 +369,28 @@ impl Emitter<'_> {
             .map(|s| self.subtree_context_method(s.id));
         let halts = self.halt_methods();
         let meta = self.nodes_tables();
+        let ticks = self.methods.borrow();
+        let ticks = ticks.values();
+        // In an anonymous const, so that the short names of the statuses
+        // are in scope for every method without reaching the user's module.
         quote! {
-            #[doc(hidden)]
-            #[allow(dead_code, unused_variables, non_upper_case_globals, clippy::all)]
-            impl #name {
-                #(#items)*
-                #(#contexts)*
-                #bases
-                #meta
-                #halts
-            }
+            const _: () = {
+                #[allow(unused_imports)]
+                use ::bt::Status::{
+                    Failure as __BtFailure, Running as __BtRunning, Skipped as __BtSkipped, Success as __BtSuccess,
+                };
+
+                #[doc(hidden)]
+                #[allow(dead_code, unused_variables, unused_mut, unused_assignments, unreachable_code, non_upper_case_globals, clippy::all)]
+                impl #name {
+                    #(#items)*
+                    #(#contexts)*
+                    #bases
+                    #meta
+                    #halts
+                    #(#ticks)*
+                }
+            };
         }
     }
 }

@@ -8,17 +8,50 @@ use bt_grammar::Builtin;
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote, quote_spanned};
 
+/// The smallest subtree (in nodes) whose tick gets a method of its own.
+const METHOD_MIN_NODES: usize = 8;
+
 impl Emitter<'_> {
-    /// The expression that ticks node `id` and evaluates to its status.
+    /// How many nodes the subtree at `id` has, itself included.
+    fn subtree_size(&self, id: usize) -> usize {
+        1 + self
+            .node(id)
+            .children
+            .iter()
+            .map(|&c| self.subtree_size(c))
+            .sum::<usize>()
+    }
+
+    /// The expression that ticks node `id` and evaluates to its status: a
+    /// call of the node's own method, or for a plain leaf (and inside a
+    /// `switch` arm, whose bindings only the arm's code sees) the code itself.
     pub(super) fn tick(&self, id: usize) -> TokenStream {
+        let node = self.node(id);
         let body = self.guarded(id, self.body(id));
         let n = Literal::usize_unsuffixed(id);
-        quote! {{
+        let code = quote! {
             ::bt::Observer::on_enter(__bt_obs, #n);
             let __bt_s: ::bt::Status = #body;
             ::bt::Observer::on_result(__bt_obs, #n, __bt_s);
             __bt_s
-        }}
+        };
+        // Small subtrees stay inline in their parent: their code is short,
+        // and the optimiser then sees exactly the branches it saw before.
+        if node.in_arm || self.subtree_size(id) < METHOD_MIN_NODES {
+            return quote!({ #code });
+        }
+        let (ctx, ty) = (self.ctx(), &self.tree.context);
+        let f = format_ident!("__bt_tick_{}", id);
+        self.methods.borrow_mut().insert(
+            id,
+            quote! {
+                #[inline]
+                fn #f<O: ::bt::Observer>(&mut self, #ctx: &mut #ty, __bt_obs: &mut O, __bt_wake: &mut bool) -> ::bt::Status {
+                    #code
+                }
+            },
+        );
+        quote!(self.#f(#ctx, __bt_obs, __bt_wake))
     }
 
     /// What the node itself does, without guards or hooks.
