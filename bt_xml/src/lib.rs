@@ -99,9 +99,10 @@
 //! malformed XML, unknown nodes (an ID that is neither built in nor in
 //! `<TreeNodesModel>` is taken as an action when it has no children, as
 //! BT.CPP's registered leaves are; with children it is an unknown control
-//! node), wrong child counts, missing ports, scripts outside the subset, and
-//! the nodes the DSL lacks (`Precondition`, `SetBlackboard`, the `Loop*`
-//! and queue nodes, custom controls, `<include>`).
+//! node), wrong child counts, missing ports, scripts outside the subset, a
+//! `Parallel` threshold of 0 (which the DSL refuses), and the nodes the DSL
+//! lacks (`Precondition`, `SetBlackboard`, the `Loop*` and queue nodes,
+//! custom controls, `<include>`).
 //!
 //! # Export
 //!

@@ -134,6 +134,18 @@ fn parameters_are_checked_as_bt_cpp_checks_them() {
         "does not fit 2 children",
     );
     one(
+        &tree("<Parallel success_count=\"0\"><AlwaysSuccess/><AlwaysSuccess/></Parallel>"),
+        3,
+        11,
+        "the DSL refuses it: write 1",
+    );
+    one(
+        &tree("<Parallel failure_count=\"-3\"><AlwaysSuccess/><AlwaysSuccess/></Parallel>"),
+        3,
+        11,
+        "the DSL refuses it: write -1",
+    );
+    one(
         &tree("<Repeat><AlwaysSuccess/></Repeat>"),
         3,
         1,

@@ -316,10 +316,19 @@ impl Reader<'_> {
     }
 
     /// PAR-1: a threshold counts back from the children when negative and
-    /// cannot exceed their number.
+    /// cannot exceed their number; `Parallel`'s cannot be 0, which the DSL
+    /// refuses (semantics section 10).
     fn threshold(&mut self, e: X<'_, '_>, attr: &str, v: i64, n: usize) -> Option<()> {
         let n_i = n as i64;
         let resolved = if v < 0 { n_i + v + 1 } else { v };
+        if resolved == 0 && attr != "max_failures" {
+            let instead = if attr == "success_count" { "1" } else { "-1" };
+            self.error(
+                self.attr_at(e, attr),
+                format!("`{attr}=\"{v}\"` is 0, which makes BT.CPP's Parallel decide after its first child whatever it returned; the DSL refuses it: write {instead}"),
+            );
+            return None;
+        }
         if (0..=n_i).contains(&resolved) {
             return Some(());
         }
