@@ -27,7 +27,8 @@
 //! let parsed = bt_grammar::parse(&imported.bt);
 //! assert!(parsed.errors.is_empty());
 //! let again = bt_xml::export(&parsed.file, &imported.bt).unwrap();
-//! assert!(again.contains(r#"<SaySomething name="ctx.say_something(&quot;hello&quot;)" message="hello"/>"#));
+//! assert!(again.contains(r#"<Sequence name="root_sequence">"#));
+//! assert!(again.contains(r#"<SaySomething message="hello"/>"#));
 //! ```
 //!
 //! # Import
@@ -74,7 +75,7 @@
 //! | `AlwaysSuccess`, `AlwaysFailure`, `Sleep msec` | `always_success`, `always_failure`, `sleep(Nms)` |
 //! | `Script code`, `ScriptCondition code` | `action(ctx.a = 1)`, `condition(!ctx.a)` |
 //! | `<SubTree ID="S" port="{key}" _autoremap="true"/>` | `subtree(S /* port="{key}" _autoremap="true" */)` |
-//! | `name="x"` | `"x": node` |
+//! | `name="x"` | `"x": node` (always: export writes no `name` for an unlabelled node) |
 //! | `_failureIf`, `_successIf`, `_skipIf`, `_while` | `#[failure_if(..)]`, `#[success_if(..)]`, `#[skip_if(..)]`, `#[while_(..)]` |
 //! | `_onSuccess`, `_onFailure`, `_post`, `_onHalted` | `#[on_success(..)]`, `#[on_failure(..)]`, `#[post(..)]`, `#[on_halted(..)]` |
 //!
@@ -108,8 +109,10 @@
 //!
 //! [`export`](fn@export) writes a parsed `.bt` file as BT.CPP v4 XML, the first tree
 //! as `main_tree_to_execute`, with a `<TreeNodesModel>` of every leaf, so
-//! Groot2 opens it. Labels become `name`; an unlabelled leaf's `name` is its
-//! source text. A call `ctx.open_door(..)` becomes `<OpenDoor/>` with a port
+//! Groot2 opens it. Labels become `name`; an unlabelled node has none
+//! (Groot2 shows its ID), and where the element does not say all the Rust
+//! says (a Rust argument, a leaf named after its first name, a `task`), an
+//! XML comment before it holds the Rust. A call `ctx.open_door(..)` becomes `<OpenDoor/>` with a port
 //! per argument (named by the import's comments, else after the key or
 //! `argN`; an argument that is other Rust, such as `Mode::Solo`, is kept as
 //! the text of an untyped port); a condition or action that is only keys,
@@ -131,8 +134,9 @@
 //! unused model entries and port defaults and descriptions are dropped.
 //! Export then import gives the same DSL trees for DSL written in the
 //! import's form (methods on the context with literal and key arguments,
-//! scripts over keys), with the options' binding and context type; a
-//! `task` comes back as an `action`, and Rust arguments as strings.
+//! scripts over keys), with the options' binding and context type, and
+//! labels exactly where they were; a `task` comes back as an `action`, and
+//! Rust arguments as strings.
 
 #![forbid(unsafe_code)]
 

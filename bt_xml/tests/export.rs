@@ -50,21 +50,25 @@ fn a_hook_that_calls_rust_has_no_script_equivalent() {
 }
 
 #[test]
-fn the_seed_tree_exports_with_its_rust_arguments_as_text() {
+fn the_seed_tree_exports_with_its_rust_in_comments() {
     let text = EXPLORER.replace("#[on_halted(agent.stop())]", "");
     let out = xml(&text);
     for expected in [
         r#"<root BTCPP_format="4" main_tree_to_execute="Explorer">"#,
         "<!-- The seed's exploration agent. -->",
         r#"<Sequence name="unknown area">"#,
-        r#"<ScriptCondition name="agent.unknown_area_detected" code="unknown_area_detected"/>"#,
-        r#"<ScriptCondition name="agent.model_confidence &gt; 0.7" code="model_confidence &gt; 0.7"/>"#,
-        r#"<Explore name="agent.explore(Mode::Solo)" arg0="Mode::Solo"/>"#,
-        r#"<Patrol name="agent.patrol()"/>"#,
+        // Scripts say all the Rust says: no name, no comment.
+        "<Sequence>\n            <ScriptCondition code=\"teammate_nearby\"/>",
+        r#"<ScriptCondition code="model_confidence &gt; 0.7"/>"#,
+        // A Rust argument is kept as text, and the Rust in a comment.
+        "<!-- agent.explore(Mode::Solo) -->\n          <Explore arg0=\"Mode::Solo\"/>",
         "<Action ID=\"Explore\">\n      <input_port name=\"arg0\"/>\n    </Action>",
+        "      <Patrol/>\n",
     ] {
         assert!(out.contains(expected), "no {expected}\n{out}");
     }
+    // An unlabelled node gets no `name`.
+    assert!(!out.contains("name=\"agent."), "{out}");
     // Groot2 and BT.CPP read XML: it parses.
     roxmltree::Document::parse(&out).unwrap();
 }
@@ -76,12 +80,12 @@ fn other_leaves_get_ids_from_their_names() {
          task(robot::Charge::new(3)) action(ctx.log(ctx.x + 1)) condition(ctx.sequence()) } }",
     );
     for expected in [
-        r#"<Battery name="ctx.battery() &lt; 0.2"/>"#,
-        r#"<Battery2 name="ctx.battery() &gt; 0.9"/>"#,
-        r#"<Charge name="robot::Charge::new(3)"/>"#,
-        r#"<Log name="ctx.log(ctx.x + 1)" arg0="ctx.x + 1"/>"#,
-        // A builtin's name is not taken.
-        r#"<Sequence2 name="ctx.sequence()"/>"#,
+        "<!-- ctx.battery() < 0.2 -->\n      <Battery/>",
+        "<!-- ctx.battery() > 0.9 -->\n      <Battery2/>",
+        "<!-- robot::Charge::new(3) -->\n      <Charge/>",
+        "<!-- ctx.log(ctx.x + 1) -->\n      <Log arg0=\"ctx.x + 1\"/>",
+        // A builtin's name is not taken; a call with keys and literals says it all.
+        "      <Sequence2/>\n",
         r#"<Condition ID="Battery"/>"#,
         r#"<Action ID="Charge"/>"#,
     ] {

@@ -160,3 +160,25 @@ fn the_comparison_reads_xml_as_bt_cpp_does() {
         &other,
     );
 }
+
+/// Export writes `name` only for a label, so import takes every `name` as
+/// one, even one equal to the node's own text: both directions keep labels.
+#[test]
+fn a_name_is_a_label_both_ways() {
+    let xml = r#"<root BTCPP_format="4"><BehaviorTree ID="A"><Sequence>
+        <Shout name="ctx.shout()"/><Shout/></Sequence></BehaviorTree></root>"#;
+    let imported = bt_xml::import(xml).unwrap();
+    assert!(
+        imported
+            .bt
+            .contains("\"ctx.shout()\": action(ctx.shout())\n        action(ctx.shout())\n"),
+        "{}",
+        imported.bt
+    );
+    let parsed = bt_grammar::parse(&imported.bt);
+    let out = bt_xml::export(&parsed.file, &imported.bt).unwrap();
+    assert!(
+        out.contains("<Shout name=\"ctx.shout()\"/>\n      <Shout/>\n"),
+        "{out}"
+    );
+}

@@ -80,6 +80,9 @@ pub struct LeafNode {
     pub tag: String,
     /// Its ports (not `name`).
     pub attrs: Vec<(String, String)>,
+    /// Whether the element says all the Rust says; otherwise the Rust goes
+    /// in a comment, for whoever implements the node.
+    pub exact: bool,
 }
 
 /// Every leaf ID given so far, and what it stands for.
@@ -128,6 +131,7 @@ impl Registry {
                     return Ok(LeafNode {
                         tag: tag.into(),
                         attrs: vec![("code".into(), code)],
+                        exact: true,
                     });
                 }
             }
@@ -148,6 +152,7 @@ impl Registry {
         Ok(LeafNode {
             tag: self.entries[i].id.clone(),
             attrs: Vec::new(),
+            exact: false,
         })
     }
 
@@ -251,7 +256,9 @@ impl Registry {
             ));
         }
         let mut attrs = Vec::new();
+        let mut exact = true;
         for (n, (meta, arg)) in args.into_iter().enumerate() {
+            exact &= !matches!(arg, Arg::Rust(_));
             let (value, dir, implied) = match &arg {
                 Arg::Literal(v, t) => (v.clone(), Dir::In, *t),
                 Arg::Key(k) => (format!("{{{}}}", rename(k)), Dir::In, None),
@@ -313,6 +320,7 @@ impl Registry {
         Ok(Some(LeafNode {
             tag: entry.id.clone(),
             attrs,
+            exact,
         }))
     }
 }

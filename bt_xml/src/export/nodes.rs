@@ -21,9 +21,9 @@ impl Exporter<'_> {
                 e
             }
             NodeKind::Switch { expr, arms } => self.switch(node, expr.inner, arms)?,
-            NodeKind::Condition(f) => self.leaf(node, LeafKind::Condition, f.inner)?,
-            NodeKind::Action(f) => self.leaf(node, LeafKind::Action, f.inner)?,
-            NodeKind::Task(f) => self.leaf(node, LeafKind::Task, f.inner)?,
+            NodeKind::Condition(f) => self.leaf(LeafKind::Condition, f.inner)?,
+            NodeKind::Action(f) => self.leaf(LeafKind::Action, f.inner)?,
+            NodeKind::Task(f) => self.leaf(LeafKind::Task, f.inner)?,
             NodeKind::Builtin(Builtin::AlwaysSuccess) => Element::new("AlwaysSuccess"),
             NodeKind::Builtin(Builtin::AlwaysFailure) => Element::new("AlwaysFailure"),
             NodeKind::Builtin(Builtin::Sleep(ms)) => {
@@ -135,7 +135,7 @@ impl Exporter<'_> {
         e
     }
 
-    fn leaf(&mut self, node: &Node, kind: LeafKind, inner: bt_grammar::Span) -> Option<Element> {
+    fn leaf(&mut self, kind: LeafKind, inner: bt_grammar::Span) -> Option<Element> {
         let text = slice(self.text, inner);
         let binding = self.binding.clone();
         let (to_local, used) = (&self.to_local[self.tree], &self.used);
@@ -146,11 +146,14 @@ impl Exporter<'_> {
         let result = self.registry.leaf(kind, text, &binding, &rename);
         match result {
             Ok(leaf) => {
+                // An unlabelled node gets no `name`: Groot2 shows its ID, and
+                // import gives it no label. What the element cannot say of
+                // the Rust goes in a comment, for whoever implements the node.
                 let mut e = Element::new(leaf.tag);
-                if node.label.is_none() {
-                    e.attr("name", lex::tidy(text));
-                }
                 e.attrs.extend(leaf.attrs);
+                if !leaf.exact {
+                    e.comments.push(lex::tidy(text));
+                }
                 Some(e)
             }
             Err(why) => {

@@ -102,14 +102,11 @@ impl<'a> Emitter<'a> {
             self.newline(depth);
         }
         let body = self.body(node, depth);
-        let leafy = matches!(node.kind, Kind::Leaf { .. } | Kind::Script { .. });
+        // A `name` is always a label: export writes none for an unlabelled
+        // node, so one equal to the node's text was written as a label too.
         if let Some(label) = &node.label {
-            // A leaf's name that is its own source text is the DSL's default label.
-            let inner = body.find('(').map_or("", |i| &body[i + 1..body.len() - 1]);
-            if !(leafy && crate::lex::tidy(inner) == *label) {
-                self.out.push_str(&rust_string(label));
-                self.out.push_str(": ");
-            }
+            self.out.push_str(&rust_string(label));
+            self.out.push_str(": ");
         }
         self.out.push_str(&body);
     }
