@@ -57,8 +57,10 @@
 //! ports cannot borrow a field while the method borrows the context, so they
 //! take an accessor, `|b| &mut b.key`, of type `Output<T>`
 //! (`fn(&mut Blackboard) -> &mut T`): the method writes `*key(self) = value`.
-//! Types come from `<TreeNodesModel>`; a key takes its port's type, scripts
-//! hint at the rest, and what stays open is a `String`. The comment is
+//! Types come from `<TreeNodesModel>`; a key takes its port's type, else
+//! the type a `<SubTree ID="Tree">` entry gives it as a port of its tree
+//! (where export declares a switch's key), scripts hint at the rest, and
+//! what stays open is a `String`. The comment is
 //! `/* name */` for an untyped port given a key, `/* name: _ */` for one
 //! given a literal (export would otherwise type it by the literal), and
 //! `/* name: inout T */` for an `<inout_port>`.
@@ -68,7 +70,7 @@
 //! | `Sequence`, `SequenceWithMemory`, `ReactiveSequence`, `Fallback`, `ReactiveFallback` | `sequence`, `sequence_with_memory`, `reactive_sequence`, `fallback`, `reactive_fallback` |
 //! | `Parallel success_count failure_count`, `ParallelAll max_failures` | `parallel(success = S, failure = F)`, `parallel_all(max_failures = M)` |
 //! | `IfThenElse`, `WhileDoElse` | `if_then_else`, `while_do_else` |
-//! | `Switch2` … `Switch6 variable="{k}" case_N` | `switch(ctx.k.as_str()) { "a" => .. _ => .. }` (integer patterns for an integer key) |
+//! | `Switch2` … `Switch6 variable="{k}" case_N` | `switch(ctx.k.as_str()) { "a" => .. _ => .. }` (integer patterns for an integer key, `E::Case` for a key of type `E`) |
 //! | `Inverter`, `ForceSuccess`, `ForceFailure`, `KeepRunningUntilFailure` | `inverter`, `force_success`, `force_failure`, `keep_running_until_failure` |
 //! | `Repeat num_cycles`, `RetryUntilSuccessful num_attempts` (-1: forever) | `repeat(N)`, `retry(N)`, `repeat(forever)` |
 //! | `RunOnce then_skip`, `Delay delay_msec`, `Timeout msec` | `run_once(then_skip = ..)`, `delay(Nms)`, `timeout(Nms)` |
@@ -78,6 +80,7 @@
 //! | `name="x"` | `"x": node` (always: export writes no `name` for an unlabelled node) |
 //! | `_failureIf`, `_successIf`, `_skipIf`, `_while` | `#[failure_if(..)]`, `#[success_if(..)]`, `#[skip_if(..)]`, `#[while_(..)]` |
 //! | `_onSuccess`, `_onFailure`, `_post`, `_onHalted` | `#[on_success(..)]`, `#[on_failure(..)]`, `#[post(..)]`, `#[on_halted(..)]` |
+//! | `<!-- #[on_halted(..)] --><OnHaltedStop>child</OnHaltedStop>`, a `<Decorator>` of the model | `#[on_halted(ctx.stop())] child`, and `fn stop(&mut self)` |
 //!
 //! Scripts map when they use keys (`door_open` or `{door_open}`), literals
 //! (`3`, `0.5`, `'text'`, `true`), `!`, `-`, `+ - * /`, comparisons, `&&`,
@@ -96,6 +99,14 @@
 //! field of its own name, so it is private only while no other tree uses
 //! that name.
 //!
+//! A `<Decorator>` of the model is a Rust hook export wrote, and becomes that
+//! hook on its child again, when its ID is the hook's name followed by a
+//! method's (`OnSuccessCheer`, `PostLog`, `OnFailureAlert`, `OnHaltedStop`)
+//! and a comment naming the same hook (`<!-- #[on_success(..)] -->`) comes
+//! right before it. Its ports are the method's arguments, as a leaf's; the
+//! method returns nothing, unless a leaf calls the same method and lends it
+//! its signature.
+//!
 //! Anything else is an error at its line and column, never a panic:
 //! malformed XML, unknown nodes (an ID that is neither built in nor in
 //! `<TreeNodesModel>` is taken as an action when it has no children, as
@@ -103,7 +114,7 @@
 //! node), wrong child counts, missing ports, scripts outside the subset, a
 //! `Parallel` threshold of 0 (which the DSL refuses), and the nodes the DSL
 //! lacks (`Precondition`, `SetBlackboard`, the `Loop*` and queue nodes,
-//! custom controls, `<include>`).
+//! custom controls and decorators, `<include>`).
 //!
 //! # Export
 //!

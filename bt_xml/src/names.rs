@@ -101,6 +101,20 @@ pub fn id_for(method: &str) -> String {
     if is_snake(m) { camel(m) } else { m.to_owned() }
 }
 
+/// The start of the ID of the decorator a Rust hook of `kind` becomes
+/// (`#[on_halted(npc.stop())]` → `OnHaltedStop`); `None` for guards, which
+/// must be scripts.
+pub fn hook_prefix(kind: bt_grammar::HookKind) -> Option<&'static str> {
+    use bt_grammar::HookKind as K;
+    match kind {
+        K::OnSuccess => Some("OnSuccess"),
+        K::OnFailure => Some("OnFailure"),
+        K::Post => Some("Post"),
+        K::OnHalted => Some("OnHalted"),
+        K::FailureIf | K::SuccessIf | K::SkipIf | K::While => None,
+    }
+}
+
 /// A Rust string literal, quotes included.
 pub fn rust_string(value: &str) -> String {
     let mut out = String::with_capacity(value.len() + 2);

@@ -454,3 +454,121 @@ fn the_main_tree_comes_first_and_options_are_checked() {
         "{e:#?}"
     );
 }
+
+/// A `<Decorator>` export wrote for a Rust hook, around `body`.
+fn hooked(body: &str, decorator: &str, attrs: &str, extra_model: &str) -> String {
+    doc(
+        &format!(
+            "<BehaviorTree ID=\"A\">\n<!-- #[on_halted(npc.stop())] -->\n<{decorator}{attrs}>\n{body}\n</{decorator}>\n</BehaviorTree>"
+        ),
+        &format!("<Decorator ID=\"{decorator}\"/>{extra_model}"),
+    )
+}
+
+#[test]
+fn hook_decorators_become_hooks_again() {
+    let imported = import(&hooked("<Walk _skipIf=\"idle\"/>", "OnHaltedStop", "", "")).unwrap();
+    assert!(
+        imported
+            .bt
+            .contains("#[skip_if(ctx.idle)]\n    #[on_halted(ctx.stop())]\n    action(ctx.walk())"),
+        "{}",
+        imported.bt
+    );
+    assert!(
+        imported.rust.contains("fn stop(&mut self);"),
+        "{}",
+        imported.rust
+    );
+    // Without the comment export writes, it is a custom decorator, as any other.
+    let xml =
+        hooked("<Walk/>", "OnHaltedStop", "", "").replace("<!-- #[on_halted(npc.stop())] -->", "");
+    one(&xml, 4, 1, "custom control or decorator");
+    // A comment naming another hook than the ID does not make one either.
+    let xml = hooked("<Walk/>", "OnSuccessStop", "", "");
+    one(&xml, 4, 1, "custom control or decorator");
+}
+
+#[test]
+fn hook_decorators_are_checked() {
+    one(
+        &hooked("<Walk/>\n<Run/>", "OnHaltedStop", "", ""),
+        4,
+        1,
+        "a hook's decorator and takes exactly one child, found 2",
+    );
+    one(
+        &hooked("<Walk/>", "OnHaltedStop", " _skipIf=\"idle\"", ""),
+        4,
+        15,
+        "`_skipIf` on `OnHaltedStop` would guard the hook too",
+    );
+    one(
+        &hooked("<Walk/>", "OnHaltedStop", " name=\"x\"", ""),
+        4,
+        15,
+        "stands for a hook, which has no label",
+    );
+    one(
+        &hooked("<Walk _onHalted=\"h := true\"/>", "OnHaltedStop", "", ""),
+        4,
+        1,
+        "gives its node a second `#[on_halted]`",
+    );
+    // A leaf and a hook that call one method must agree on its parameters.
+    let clash = doc(
+        "<BehaviorTree ID=\"A\">\n<Sequence><Stop now=\"1\"/>\n<!-- #[on_halted(npc.stop())] -->\n<OnHaltedStop><Walk/></OnHaltedStop></Sequence>\n</BehaviorTree>",
+        "<Action ID=\"Stop\"><input_port name=\"now\"/></Action><Decorator ID=\"OnHaltedStop\"/>",
+    );
+    let e = errors(&clash);
+    assert!(
+        e[0].message.contains(
+            "`Stop` and `OnHaltedStop` both call the method `stop`, but with different ports"
+        ),
+        "{e:#?}"
+    );
+}
+
+#[test]
+fn a_trees_model_types_its_switch_key() {
+    let switch = |model: &str| {
+        doc(
+            "<BehaviorTree ID=\"A\">\n<Sequence><Patrol laps=\"{laps}\"/><Switch2 variable=\"{laps}\" case_1=\"1\" case_2=\"2\">\n<AlwaysSuccess/><AlwaysSuccess/><AlwaysFailure/></Switch2></Sequence>\n</BehaviorTree>",
+            model,
+        )
+    };
+    let typed =
+        "<SubTree ID=\"A\"><input_port name=\"laps\" type=\"int\" default=\"{laps}\"/></SubTree>";
+    let bt = import(&switch(typed)).unwrap();
+    assert!(
+        bt.bt.contains("switch(ctx.laps) {\n            1 =>"),
+        "{}",
+        bt.bt
+    );
+    assert!(bt.rust.contains("pub laps: i64,"), "{}", bt.rust);
+    // Without it the key is a string, as BT.CPP stores an untyped port.
+    let bt = import(&switch("")).unwrap();
+    assert!(
+        bt.bt
+            .contains("switch(ctx.laps.as_str()) {\n            \"1\" =>"),
+        "{}",
+        bt.bt
+    );
+    // A leaf's port type wins over the tree's model, as BT.CPP checks only that one.
+    let both = format!(
+        "{typed}<Action ID=\"Patrol\"><input_port name=\"laps\" type=\"unsigned int\"/></Action>"
+    );
+    let bt = import(&switch(&both)).unwrap();
+    assert!(bt.rust.contains("pub laps: u64,"), "{}", bt.rust);
+    // An enum's cases must be names of its variants.
+    let xml = doc(
+        "<BehaviorTree ID=\"A\">\n<Switch2 variable=\"{mood}\" case_1=\"Angry\" case_2=\"very calm\">\n<AlwaysSuccess/><AlwaysSuccess/><AlwaysFailure/></Switch2>\n</BehaviorTree>",
+        "<SubTree ID=\"A\"><input_port name=\"mood\" type=\"Mood\"/></SubTree>",
+    );
+    one(
+        &xml,
+        3,
+        1,
+        "case `very calm` is not a variant's name of `Mood`",
+    );
+}

@@ -2,8 +2,8 @@
 //! filled in, each tree's keys mapped to the context's fields across subtree
 //! remappings, and the type of every key and port.
 
-use super::ir::{Kind, Node, PortArg, Tree, Value};
-use super::model::{Dir, LeafDecl};
+use super::ir::{HookBody, Kind, Node, PortArg, Tree, Value};
+use super::model::{Category, Dir, LeafDecl};
 use super::rustify::{self, Hint};
 use super::types::{Ty, Types, Var};
 use crate::error::{Errors, Pos};
@@ -45,6 +45,7 @@ fn visit<'a>(node: &'a Node, f: &mut dyn FnMut(&'a Node)) {
 /// Runs every analysis; `None` after errors.
 pub fn analyze(
     trees: &mut [Tree],
+    used: &[String],
     decls: &BTreeMap<String, LeafDecl>,
     errors: &mut Errors,
 ) -> Option<Analysis> {
@@ -89,47 +90,21 @@ pub fn analyze(
     if errors.len() > 0 {
         return None;
     }
-    let (keys, ports) = infer(trees, decls, &maps, &fields, errors)?;
+    let (keys, ports) = infer(trees, used, decls, &maps, &fields, errors)?;
     Some(Analysis { maps, keys, ports })
 }
 
-/// Puts a leaf's ports in its model's order, filling defaults in.
+/// Puts leaves' and hook decorators' ports in their model's order, filling
+/// defaults in.
 fn complete(node: &mut Node, decls: &BTreeMap<String, LeafDecl>, errors: &mut Errors) {
     let pos = node.pos;
-    match &mut node.kind {
-        Kind::Leaf { id, ports } => {
-            let Some(decl) = decls.get(id.as_str()) else {
-                return;
-            };
-            let mut out = Vec::new();
-            for p in &decl.ports {
-                let arg = match ports.iter().find(|a| a.name == p.name) {
-                    Some(a) => a.clone(),
-                    None => match &p.default {
-                        Some(d) => PortArg {
-                            name: p.name.clone(),
-                            value: Value::parse(d, &p.name),
-                            pos,
-                        },
-                        None => {
-                            errors.push(pos, format!("`{id}` needs port `{}`: it is not set here and <TreeNodesModel> gives no default", p.name));
-                            continue;
-                        }
-                    },
-                };
-                if p.dir != Dir::In && matches!(arg.value, Value::Literal(_)) {
-                    errors.push(
-                        arg.pos,
-                        format!(
-                            "output port `{}` of `{id}` needs a blackboard key such as `{{{}}}`",
-                            p.name, p.name
-                        ),
-                    );
-                }
-                out.push(arg);
-            }
-            *ports = out;
+    for h in &mut node.hooks {
+        if let HookBody::Call { id, ports } = &mut h.body {
+            complete_ports(id, ports, h.pos, decls, errors);
         }
+    }
+    match &mut node.kind {
+        Kind::Leaf { id, ports } => complete_ports(id, ports, pos, decls, errors),
         Kind::Branch { children, .. } | Kind::Switch { children, .. } => {
             for c in children {
                 complete(c, decls, errors);
@@ -137,6 +112,47 @@ fn complete(node: &mut Node, decls: &BTreeMap<String, LeafDecl>, errors: &mut Er
         }
         _ => {}
     }
+}
+
+/// One node's ports in its model's order, a missing one from its default.
+fn complete_ports(
+    id: &str,
+    ports: &mut Vec<PortArg>,
+    pos: Pos,
+    decls: &BTreeMap<String, LeafDecl>,
+    errors: &mut Errors,
+) {
+    let Some(decl) = decls.get(id) else {
+        return;
+    };
+    let mut out = Vec::new();
+    for p in &decl.ports {
+        let arg = match ports.iter().find(|a| a.name == p.name) {
+            Some(a) => a.clone(),
+            None => match &p.default {
+                Some(d) => PortArg {
+                    name: p.name.clone(),
+                    value: Value::parse(d, &p.name),
+                    pos,
+                },
+                None => {
+                    errors.push(pos, format!("`{id}` needs port `{}`: it is not set here and <TreeNodesModel> gives no default", p.name));
+                    continue;
+                }
+            },
+        };
+        if p.dir != Dir::In && matches!(arg.value, Value::Literal(_)) {
+            errors.push(
+                arg.pos,
+                format!(
+                    "output port `{}` of `{id}` needs a blackboard key such as `{{{}}}`",
+                    p.name, p.name
+                ),
+            );
+        }
+        out.push(arg);
+    }
+    *ports = out;
 }
 
 /// Records a node's subtree call and the local keys it uses.
@@ -151,8 +167,19 @@ fn collect(
         keys.entry(k.to_owned()).or_insert(pos);
     };
     for h in &node.hooks {
-        for k in script_keys(&h.stmts) {
-            add(&k, h.pos);
+        match &h.body {
+            HookBody::Script(stmts) => {
+                for k in script_keys(stmts) {
+                    add(&k, h.pos);
+                }
+            }
+            HookBody::Call { ports, .. } => {
+                for p in ports {
+                    if let Value::Key(k) = &p.value {
+                        add(k, p.pos);
+                    }
+                }
+            }
         }
     }
     match &node.kind {
@@ -209,8 +236,55 @@ pub fn script_keys(stmts: &[expr::Stmt]) -> Vec<String> {
 
 type Inferred = (BTreeMap<String, Ty>, HashMap<(String, String), Ty>);
 
+/// Leaves and hooks that call one method (`Stop` and `OnHaltedStop` both
+/// call `stop`) share its parameters: same count, directions and types.
+fn share_methods(
+    used: &[String],
+    decls: &BTreeMap<String, LeafDecl>,
+    types: &mut Types,
+    errors: &mut Errors,
+) {
+    let mut first: HashMap<String, &str> = HashMap::new();
+    for id in used {
+        let Some(d) = decls.get(id) else { continue };
+        let Some(m) = d.method(id) else { continue };
+        let Some(&other) = first.get(&m) else {
+            first.insert(m, id);
+            continue;
+        };
+        let o = &decls[other];
+        let same_shape = o.ports.len() == d.ports.len()
+            && o.ports
+                .iter()
+                .zip(&d.ports)
+                .all(|(a, b)| (a.dir == Dir::In) == (b.dir == Dir::In));
+        if !same_shape {
+            errors.push(
+                d.pos,
+                format!(
+                    "`{other}` and `{id}` both call the method `{m}`, but with different ports"
+                ),
+            );
+            continue;
+        }
+        for (a, b) in o.ports.iter().zip(&d.ports) {
+            let (va, vb) = (
+                Var::Port(other.to_owned(), a.name.clone()),
+                Var::Port(id.clone(), b.name.clone()),
+            );
+            if let Err(e) = types.union(&va, &vb, d.pos) {
+                errors.push(
+                    d.pos,
+                    format!("`{other}` and `{id}` both call the method `{m}`: {e}"),
+                );
+            }
+        }
+    }
+}
+
 fn infer(
     trees: &[Tree],
+    used: &[String],
     decls: &BTreeMap<String, LeafDecl>,
     maps: &Maps,
     fields: &BTreeMap<String, Pos>,
@@ -229,24 +303,29 @@ fn infer(
     for (i, t) in trees.iter().enumerate() {
         let Some(root) = &t.root else { continue };
         visit(root, &mut |n| {
-            for h in &n.hooks {
-                let mut hs = Vec::new();
-                rustify::hints(&h.stmts, h.kind.is_guard(), &mut hs);
-                hints.extend(hs.into_iter().map(|x| (x, h.pos, i)));
-            }
-            match &n.kind {
-                Kind::Leaf { id, ports } => {
-                    for p in ports {
-                        if let Value::Key(k) = &p.value {
-                            let key = Var::Key(global(maps, i, k));
-                            if let Err(e) =
-                                types.union(&Var::Port(id.clone(), p.name.clone()), &key, p.pos)
-                            {
-                                errors.push(p.pos, e);
-                            }
+            let mut bind = |id: &str, ports: &[PortArg]| {
+                for p in ports {
+                    if let Value::Key(k) = &p.value {
+                        let key = Var::Key(global(maps, i, k));
+                        let port = Var::Port(id.to_owned(), p.name.clone());
+                        if let Err(e) = types.union(&port, &key, p.pos) {
+                            errors.push(p.pos, e);
                         }
                     }
                 }
+            };
+            for h in &n.hooks {
+                match &h.body {
+                    HookBody::Script(stmts) => {
+                        let mut hs = Vec::new();
+                        rustify::hints(stmts, h.kind.is_guard(), &mut hs);
+                        hints.extend(hs.into_iter().map(|x| (x, h.pos, i)));
+                    }
+                    HookBody::Call { id, ports } => bind(id, ports),
+                }
+            }
+            match &n.kind {
+                Kind::Leaf { id, ports } => bind(id, ports),
                 Kind::Script {
                     condition,
                     stmts,
@@ -261,11 +340,33 @@ fn infer(
             }
         });
     }
+    share_methods(used, decls, &mut types, errors);
     for (h, pos, tree) in &hints {
         if let Hint::Same(a, b) = h {
             let (a, b) = (global(maps, *tree, a), global(maps, *tree, b));
             // A clash shows again, with its place, when the script is written.
             let _ = types.union(&Var::Key(a), &Var::Key(b), *pos);
+        }
+    }
+    // A tree's own model entry types its keys (export declares a switch's
+    // key there); a leaf's port type wins, as BT.CPP checks only those.
+    let index: HashMap<&str, usize> = trees
+        .iter()
+        .enumerate()
+        .map(|(i, t)| (t.id.as_str(), i))
+        .collect();
+    for (id, d) in decls
+        .iter()
+        .filter(|(_, d)| d.category == Category::SubTree)
+    {
+        let Some(&tree) = index.get(id.as_str()) else {
+            continue;
+        };
+        for p in &d.ports {
+            if let Some(ty) = p.type_text.as_deref().and_then(Ty::from_cpp) {
+                let from = format!("port `{}` of tree `{id}` in <TreeNodesModel>", p.name);
+                types.default_to(&Var::Key(global(maps, tree, &p.name)), ty, from, d.pos);
+            }
         }
     }
     for (h, pos, tree) in hints {

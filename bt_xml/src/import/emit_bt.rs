@@ -2,14 +2,14 @@
 //! calls on the context with their ports as arguments, scripts as Rust.
 
 use super::analyze::Analysis;
-use super::ir::{Hook, Kind, Node, PortArg, Tree, Value};
+use super::ir::{Hook, HookBody, Kind, Node, PortArg, Tree, Value};
 use super::model::{Dir, LeafDecl, PortDecl};
 use super::read::parse_bool;
 use super::rustify::{self, Env};
 use super::types::Ty;
 use crate::ImportOptions;
-use crate::error::Errors;
-use crate::names::{method_for, rust_ident, rust_string};
+use crate::error::{Errors, Pos};
+use crate::names::{rust_ident, rust_string};
 use std::collections::BTreeMap;
 
 /// Writing state for one document.
@@ -112,9 +112,15 @@ impl<'a> Emitter<'a> {
     }
 
     fn hook(&mut self, h: &Hook) -> String {
-        let result = self.env_render(|env| match (h.kind.is_guard(), h.stmts.as_slice()) {
+        let stmts = match &h.body {
+            HookBody::Script(stmts) => stmts,
+            HookBody::Call { id, ports } => {
+                return self.call(h.pos, id, ports).unwrap_or_else(|| "()".into());
+            }
+        };
+        let result = self.env_render(|env| match (h.kind.is_guard(), stmts.as_slice()) {
             (true, [crate::expr::Stmt::Expr(e)]) => rustify::condition(e, env),
-            _ => rustify::assignments(&h.stmts, env),
+            _ => rustify::assignments(stmts, env),
         });
         result.unwrap_or_else(|why| {
             self.errors.push(h.pos, format!("`{}`: {why}", h.attr));
@@ -200,8 +206,24 @@ impl<'a> Emitter<'a> {
                 }
                 (format!("{b}.{f}"), pats)
             }
+            Ty::User(t) => {
+                // Export writes an enum switch's cases as its variants' names.
+                let mut pats = Vec::new();
+                for c in cases {
+                    match rust_ident(c.trim()) {
+                        Some(v) if c.trim().starts_with(|ch: char| ch.is_ascii_uppercase()) => {
+                            pats.push(format!("{t}::{v}"))
+                        }
+                        _ => {
+                            self.errors.push(node.pos, format!("case `{c}` is not a variant's name of `{t}`, the type of key `{key}`"));
+                            pats.push("_".into());
+                        }
+                    }
+                }
+                (format!("{b}.{f}"), pats)
+            }
             other => {
-                self.errors.push(node.pos, format!("a switch on key `{key}`, which is {}, has no Rust match; switch on a string or an integer", other.describe()));
+                self.errors.push(node.pos, format!("a switch on key `{key}`, which is {}, has no Rust match; switch on a string, an integer or an enum", other.describe()));
                 (
                     format!("{b}.{f}"),
                     cases.iter().map(|_| "_".to_owned()).collect(),
@@ -231,12 +253,20 @@ impl<'a> Emitter<'a> {
         } else {
             "action"
         };
-        let Some(method) = method_for(id) else {
-            self.errors.push(
-                node.pos,
-                format!("leaf ID `{id}` cannot be a Rust method name"),
-            );
-            return format!("{kw}(false)");
+        match self.call(node.pos, id, ports) {
+            Some(call) => format!("{kw}({call})"),
+            None => format!("{kw}(false)"),
+        }
+    }
+
+    /// The method call a leaf or a hook's decorator stands for, its ports
+    /// the arguments; `None` after an error.
+    fn call(&mut self, pos: Pos, id: &str, ports: &[PortArg]) -> Option<String> {
+        let decl = self.decls.get(id)?;
+        let Some(method) = decl.method(id) else {
+            self.errors
+                .push(pos, format!("ID `{id}` cannot give a Rust method name"));
+            return None;
         };
         let by_ref = decl.is_condition() && !decl.writes();
         let mut args = Vec::new();
@@ -246,13 +276,17 @@ impl<'a> Emitter<'a> {
             let comment = port_comment(p, literal);
             if !comment_safe(&comment[2..comment.len() - 2]) {
                 self.errors.push(
-                    node.pos,
+                    pos,
                     format!("port `{}` of `{id}` has a name or type that a comment in the DSL cannot hold: {comment}", p.name),
                 );
             }
             args.push(format!("{comment} {value}"));
         }
-        format!("{kw}({}.{method}({}))", self.opts.binding, args.join(", "))
+        Some(format!(
+            "{}.{method}({})",
+            self.opts.binding,
+            args.join(", ")
+        ))
     }
 
     fn argument(&mut self, id: &str, p: &PortDecl, a: &PortArg, by_ref: bool) -> String {

@@ -5,7 +5,7 @@ use super::analyze::Analysis;
 use super::model::{Dir, LeafDecl};
 use super::types::Ty;
 use crate::ImportOptions;
-use crate::names::{is_snake, method_for, rust_ident, unraw};
+use crate::names::{is_snake, rust_ident, unraw};
 use std::collections::{BTreeMap, BTreeSet};
 
 /// The Rust text for the leaves `used` (IDs in first-use order).
@@ -56,8 +56,22 @@ pub fn rust(
         ));
     }
     out.push_str("\n/// The conditions and actions of the trees.\n");
+    // One method per name: a leaf's when a hook calls the same method,
+    // since a hook ignores what it returns.
+    let mut declared: BTreeMap<String, &str> = BTreeMap::new();
+    for id in used {
+        let Some(d) = decls.get(id) else { continue };
+        let Some(m) = d.method(id) else { continue };
+        let replace = declared
+            .get(&m)
+            .is_some_and(|o| decls[*o].is_hook() && !d.is_hook());
+        if replace || !declared.contains_key(&m) {
+            declared.insert(m, id);
+        }
+    }
     let methods: Vec<(String, bool)> = used
         .iter()
+        .filter(|id| declared.values().any(|d| d == id))
         .filter_map(|id| Some(method(id, decls.get(id)?, analysis)))
         .collect();
     if methods.iter().any(|(_, odd)| *odd) {
@@ -92,13 +106,14 @@ fn struct_def(out: &mut String, ctx: &str, analysis: &Analysis, derive: bool) {
 
 /// A method's declaration, and whether it has names that are not snake_case.
 fn method(id: &str, d: &LeafDecl, analysis: &Analysis) -> (String, bool) {
-    let name = method_for(id).unwrap_or_else(|| id.to_owned());
-    let kind = if d.is_condition() {
-        "Condition"
+    let name = d.method(id).unwrap_or_else(|| id.to_owned());
+    let mut out = if d.is_hook() {
+        format!("    /// The hook of decorator `{id}`.\n")
+    } else if d.is_condition() {
+        format!("    /// Condition `{id}`.\n")
     } else {
-        "Action"
+        format!("    /// Action `{id}`.\n")
     };
-    let mut out = format!("    /// {kind} `{id}`.\n");
     let described: Vec<String> = d
         .ports
         .iter()
@@ -114,7 +129,7 @@ fn method(id: &str, d: &LeafDecl, analysis: &Analysis) -> (String, bool) {
         out.push_str("    ///\n");
         out.extend(described);
     }
-    let receiver = if d.is_condition() && !d.writes() {
+    let receiver = if d.is_condition() && !d.writes() && !d.is_hook() {
         "&self"
     } else {
         "&mut self"
@@ -139,11 +154,13 @@ fn method(id: &str, d: &LeafDecl, analysis: &Analysis) -> (String, bool) {
         };
         params.push(format!("{pname}: {t}"));
     }
-    let ret = if d.is_condition() {
-        "bool"
+    let ret = if d.is_hook() {
+        ""
+    } else if d.is_condition() {
+        " -> bool"
     } else {
-        "bt::Status"
+        " -> bt::Status"
     };
-    out.push_str(&format!("    fn {name}({}) -> {ret};\n", params.join(", ")));
+    out.push_str(&format!("    fn {name}({}){ret};\n", params.join(", ")));
     (out, odd)
 }

@@ -31,17 +31,31 @@ pub struct Node {
     pub kind: Kind,
 }
 
-/// A guard or hook attribute.
+/// A guard or hook: an attribute, or a decorator export wrote for a Rust hook.
 #[derive(Debug)]
 pub struct Hook {
     /// Which DSL hook it becomes.
     pub kind: HookKind,
-    /// The attribute's name, for messages.
-    pub attr: &'static str,
-    /// The script.
-    pub stmts: Vec<Stmt>,
-    /// Where the attribute is.
+    /// The attribute's name or the decorator's ID, for messages.
+    pub attr: String,
+    /// What it runs.
+    pub body: HookBody,
+    /// Where the attribute or decorator is.
     pub pos: Pos,
+}
+
+/// What a hook runs.
+#[derive(Debug)]
+pub enum HookBody {
+    /// A script.
+    Script(Vec<Stmt>),
+    /// A hook decorator's registered code: a method call like a leaf's.
+    Call {
+        /// The decorator's ID.
+        id: String,
+        /// Its port attributes, in the model's order once analysed.
+        ports: Vec<PortArg>,
+    },
 }
 
 /// The kinds of node, by what the DSL writes for them.

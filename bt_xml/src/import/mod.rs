@@ -144,7 +144,8 @@ pub fn import(xml: &str, opts: &ImportOptions) -> Result<Imported, Vec<XmlError>
     if errors.len() > 0 {
         return errors.finish(Imported::default());
     }
-    let Some(analysis) = analyze::analyze(&mut trees, &decls, &mut errors) else {
+    let (used, timed) = used_leaves(&trees);
+    let Some(analysis) = analyze::analyze(&mut trees, &used, &decls, &mut errors) else {
         return errors.finish(Imported::default());
     };
     let mut emitter = emit_bt::Emitter::new(opts, &decls, &analysis, &mut errors);
@@ -156,7 +157,6 @@ pub fn import(xml: &str, opts: &ImportOptions) -> Result<Imported, Vec<XmlError>
         emitter.tree(i, t);
     }
     let bt = std::mem::take(&mut emitter.out);
-    let (used, timed) = used_leaves(&trees);
     let rust = emit_rust::rust(opts, &decls, &used, &analysis, timed);
     errors.finish(Imported { bt, rust })
 }
@@ -195,12 +195,20 @@ fn root_attributes(
     main
 }
 
-/// The leaf IDs the trees use, in first-use order, and whether any node is timed.
+/// The leaf and hook IDs the trees use, in first-use order, and whether any
+/// node is timed.
 fn used_leaves(trees: &[ir::Tree]) -> (Vec<String>, bool) {
     let mut used = Vec::new();
     let mut timed = false;
     let mut stack: Vec<&ir::Node> = trees.iter().filter_map(|t| t.root.as_ref()).rev().collect();
     while let Some(n) = stack.pop() {
+        for h in &n.hooks {
+            if let ir::HookBody::Call { id, .. } = &h.body
+                && !used.contains(id)
+            {
+                used.push(id.clone());
+            }
+        }
         match &n.kind {
             ir::Kind::Leaf { id, .. } if !used.contains(id) => used.push(id.clone()),
             ir::Kind::Branch { head, .. }

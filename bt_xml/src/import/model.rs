@@ -37,8 +37,10 @@ pub enum Category {
     Action,
     /// `<Condition ID>`.
     Condition,
-    /// `<Control ID>` or `<Decorator ID>`: a custom node the DSL cannot have.
+    /// `<Control ID>`: a custom node the DSL cannot have.
     Custom,
+    /// `<Decorator ID>`: custom too, unless it is a Rust hook export wrote.
+    Decorator,
     /// `<SubTree ID>`: ports of a subtree, for editors.
     SubTree,
 }
@@ -66,6 +68,25 @@ impl LeafDecl {
     pub fn writes(&self) -> bool {
         self.ports.iter().any(|p| p.dir != Dir::In)
     }
+
+    /// Whether it is a Rust hook's decorator (the only decorators that
+    /// import accepts).
+    pub fn is_hook(&self) -> bool {
+        self.category == Category::Decorator
+    }
+
+    /// The method the leaf, or the hook's decorator, calls: `OpenDoor` →
+    /// `open_door`, `OnHaltedStop` → `stop`.
+    pub fn method(&self, id: &str) -> Option<String> {
+        let name = match self.category {
+            Category::Decorator => bt_grammar::HookKind::ALL
+                .into_iter()
+                .filter_map(crate::names::hook_prefix)
+                .find_map(|p| id.strip_prefix(p).filter(|r| !r.is_empty()))?,
+            _ => id,
+        };
+        crate::names::method_for(name)
+    }
 }
 
 /// Reads `<TreeNodesModel>` into `decls`.
@@ -80,7 +101,8 @@ pub fn read(
         let category = match entry.tag_name().name() {
             "Action" => Category::Action,
             "Condition" => Category::Condition,
-            "Control" | "Decorator" => Category::Custom,
+            "Control" => Category::Custom,
+            "Decorator" => Category::Decorator,
             "SubTree" => Category::SubTree,
             other => {
                 errors.push(at, format!("unknown element <{other}> in <TreeNodesModel>; expected <Action>, <Condition>, <Control>, <Decorator> or <SubTree>"));

@@ -3,7 +3,7 @@
 //! counts, required ports, parameter values.
 
 use super::builtins::{self, Builtin};
-use super::ir::{Hook, Kind, Node, PortArg, Tree, Value};
+use super::ir::{Hook, HookBody, Kind, Node, PortArg, Tree, Value};
 use super::model::{Category, Dir, LeafDecl, PortDecl};
 use crate::error::{Errors, Lines, Pos};
 use crate::expr::{self, Stmt};
@@ -156,9 +156,12 @@ impl<'a> Reader<'a> {
         } else {
             tag
         };
+        let kids: Vec<X> = e.children().filter(X::is_element).collect();
+        if let Some(kind) = self.hook_decorator_kind(e, id) {
+            return self.hook_decorator(e, id, kind, &kids, depth);
+        }
         let hooks = self.hooks(e);
         let label = e.attribute("name").map(str::to_owned);
-        let kids: Vec<X> = e.children().filter(X::is_element).collect();
         let kind = if tag == "SubTree" {
             self.no_children(e, id, &kids);
             self.subtree(e, id)
@@ -214,8 +217,8 @@ impl<'a> Reader<'a> {
             }
             out.push(Hook {
                 kind,
-                attr,
-                stmts,
+                attr: attr.to_owned(),
+                body: HookBody::Script(stmts),
                 pos,
             });
         }

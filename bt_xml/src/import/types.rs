@@ -193,6 +193,15 @@ impl Types {
         }
     }
 
+    /// Gives `v` the type `ty`, which `from` states, if its class has none yet.
+    pub fn default_to(&mut self, v: &Var, ty: Ty, from: String, pos: Pos) {
+        let i = self.var(v);
+        let r = self.find(i);
+        if self.ty[r].is_none() {
+            self.ty[r] = Some((ty, from, pos));
+        }
+    }
+
     /// `v`'s type: `String` where nothing decided.
     pub fn get(&mut self, v: &Var) -> Ty {
         let i = self.var(v);

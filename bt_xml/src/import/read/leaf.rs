@@ -20,7 +20,7 @@ impl Reader<'_> {
         }
         let declared = self.decls.get(id).map(|d| d.category);
         match declared {
-            Some(Category::Custom) => {
+            Some(Category::Custom | Category::Decorator) => {
                 self.error(pos, format!("`{id}` is a custom control or decorator; the DSL has only BT.CPP's built-in ones"));
                 return None;
             }
@@ -67,12 +67,24 @@ impl Reader<'_> {
                 .push(pos, format!("`{id}` is used as <{tag}> but is {is}"));
             return None;
         }
+        let ports = self.port_args(e, id);
+        Some(Kind::Leaf {
+            id: id.to_owned(),
+            ports,
+        })
+    }
+
+    /// The port attributes of a registered node, checked against its model
+    /// (or, undeclared, making its model).
+    fn port_args(&mut self, e: X<'_, '_>, id: &str) -> Vec<PortArg> {
         let attrs: Vec<(&str, &str, Pos)> = e
             .attributes()
             .filter(|a| !(a.name() == "name" || a.name() == "ID" || a.name().starts_with('_')))
             .map(|a| (a.name(), a.value(), self.pos(a.range().start)))
             .collect();
-        let decl = self.decls.get_mut(id)?;
+        let Some(decl) = self.decls.get_mut(id) else {
+            return Vec::new();
+        };
         let mut ports = Vec::new();
         let mut unknown = Vec::new();
         for (n, value, at) in attrs {
@@ -98,10 +110,96 @@ impl Reader<'_> {
         for (at, n) in unknown {
             self.error(at, format!("`{id}` has no port `{n}` in <TreeNodesModel>"));
         }
-        Some(Kind::Leaf {
-            id: id.to_owned(),
-            ports,
+        ports
+    }
+
+    /// The hook a Rust-hook decorator stands for, if `e` is one export
+    /// wrote: a declared `<Decorator>` whose ID starts with the hook's name,
+    /// right after a comment `#[hook(..)]` holding the Rust.
+    pub(super) fn hook_decorator_kind(&self, e: X<'_, '_>, id: &str) -> Option<HookKind> {
+        if self.decls.get(id)?.category != Category::Decorator {
+            return None;
+        }
+        let mut prev = e.prev_sibling();
+        while let Some(p) = prev.filter(|p| p.is_text()) {
+            if p.text().is_some_and(|t| !t.trim().is_empty()) {
+                return None;
+            }
+            prev = p.prev_sibling();
+        }
+        let comment = prev.filter(|p| p.is_comment())?.text()?.trim();
+        HookKind::ALL.into_iter().find(|k| {
+            crate::names::hook_prefix(*k)
+                .is_some_and(|pre| id.len() > pre.len() && id.starts_with(pre))
+                && comment.starts_with(&format!("#[{}(", k.name()))
         })
+    }
+
+    /// A Rust-hook decorator: its child, with the hook (and the decorator's
+    /// completion scripts) put back on it.
+    pub(super) fn hook_decorator(
+        &mut self,
+        e: X<'_, '_>,
+        id: &str,
+        kind: HookKind,
+        kids: &[X<'_, '_>],
+        depth: usize,
+    ) -> Option<Node> {
+        let pos = self.at(e);
+        if e.attribute("name").is_some() {
+            self.error(
+                self.attr_at(e, "name"),
+                format!("`{id}` stands for a hook, which has no label: name its child"),
+            );
+        }
+        let own = self.hooks(e);
+        for h in own.iter().filter(|h| h.kind.is_guard()) {
+            self.error(
+                h.pos,
+                format!(
+                    "`{}` on `{id}` would guard the hook too: put it on the child",
+                    h.attr
+                ),
+            );
+        }
+        let ports = self.port_args(e, id);
+        let [child] = kids else {
+            self.error(
+                pos,
+                format!(
+                    "`{id}` is a hook's decorator and takes exactly one child, found {}",
+                    kids.len()
+                ),
+            );
+            return None;
+        };
+        let mut node = self.node(*child, depth + 1)?;
+        let call = Hook {
+            kind,
+            attr: id.to_owned(),
+            body: HookBody::Call {
+                id: id.to_owned(),
+                ports,
+            },
+            pos,
+        };
+        for h in own.into_iter().filter(|h| !h.kind.is_guard()).chain([call]) {
+            if node.hooks.iter().any(|x| x.kind == h.kind) {
+                self.error(
+                    h.pos,
+                    format!(
+                        "`{}` gives its node a second `#[{}]`; the DSL has one of each hook",
+                        h.attr,
+                        h.kind.name()
+                    ),
+                );
+            } else {
+                node.hooks.push(h);
+            }
+        }
+        node.hooks
+            .sort_by_key(|h| HookKind::ALL.iter().position(|k| *k == h.kind));
+        Some(node)
     }
 
     pub(super) fn subtree(&mut self, e: X<'_, '_>, id: &str) -> Option<Kind> {
