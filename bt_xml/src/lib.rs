@@ -77,7 +77,7 @@
 //! | `AlwaysSuccess`, `AlwaysFailure`, `Sleep msec` | `always_success`, `always_failure`, `sleep(Nms)` |
 //! | `Script code`, `ScriptCondition code` | `action(ctx.a = 1)`, `condition(!ctx.a)` |
 //! | `<SubTree ID="S" port="{key}" _autoremap="true"/>` | `subtree(S /* port="{key}" _autoremap="true" */)` |
-//! | `name="x"` | `"x": node` (always: export writes no `name` for an unlabelled node) |
+//! | `name="x"` | `"x": node` |
 //! | `_failureIf`, `_successIf`, `_skipIf`, `_while` | `#[failure_if(..)]`, `#[success_if(..)]`, `#[skip_if(..)]`, `#[while_(..)]` |
 //! | `_onSuccess`, `_onFailure`, `_post`, `_onHalted` | `#[on_success(..)]`, `#[on_failure(..)]`, `#[post(..)]`, `#[on_halted(..)]` |
 //! | `<!-- #[on_halted(..)] --><OnHaltedStop>child</OnHaltedStop>`, a `<Decorator>` of the model | `#[on_halted(ctx.stop())] child`, and `fn stop(&mut self)` |
@@ -105,7 +105,8 @@
 //! and a comment naming the same hook (`<!-- #[on_success(..)] -->`) comes
 //! right before it. Its ports are the method's arguments, as a leaf's; the
 //! method returns nothing, unless a leaf calls the same method and lends it
-//! its signature.
+//! its signature. A `name` is always a label, even one equal to the node's
+//! text: export writes none for an unlabelled node.
 //!
 //! Anything else is an error at its line and column, never a panic:
 //! malformed XML, unknown nodes (an ID that is neither built in nor in
@@ -118,23 +119,52 @@
 //!
 //! # Export
 //!
-//! [`export`](fn@export) writes a parsed `.bt` file as BT.CPP v4 XML, the first tree
-//! as `main_tree_to_execute`, with a `<TreeNodesModel>` of every leaf, so
-//! Groot2 opens it. Labels become `name`; an unlabelled node has none
-//! (Groot2 shows its ID), and where the element does not say all the Rust
-//! says (a Rust argument, a leaf named after its first name, a `task`), an
-//! XML comment before it holds the Rust. A call `ctx.open_door(..)` becomes `<OpenDoor/>` with a port
-//! per argument (named by the import's comments, else after the key or
-//! `argN`; an argument that is other Rust, such as `Mode::Solo`, is kept as
-//! the text of an untyped port); a condition or action that is only keys,
-//! literals and operators becomes `ScriptCondition` or `Script`; a `task`
-//! is an `<Action>` named after its type; any other leaf gets an ID made
-//! from its first name (`ctx.battery() < 0.2` → `Battery`). Rust's own
-//! constructs get the closest node BT.CPP has, or an error: a `switch`
-//! over literal patterns with a final `_` is a `SwitchN`; hooks must be
-//! scripts; `subtree(Name, place)` has no equivalent. A `subtree(Name)`
-//! without a remapping comment shares the context, so it is written with
-//! `_autoremap="true"` when that tree uses any key.
+//! [`export`](fn@export) writes a parsed `.bt` file as BT.CPP v4 XML, the
+//! first tree as `main_tree_to_execute`, with a `<TreeNodesModel>` of every leaf, so Groot2 opens it, and reports
+//! every refusal of the file at once. Labels become `name`; an unlabelled
+//! node has none (Groot2 shows its ID). A call `ctx.open_door(..)` becomes
+//! `<OpenDoor/>` with a port per argument (named by the import's comments,
+//! else after the key or `argN`; an argument that is other Rust, such as
+//! `Mode::Solo`, is kept as the text of an untyped port); a condition or
+//! action that is only keys, literals and operators becomes
+//! `ScriptCondition` or `Script`; a `task` is an `<Action>` named after its
+//! type; any other leaf gets an ID made from its first name
+//! (`ctx.battery() < 0.2` → `Battery`). Where the element does not say all
+//! the Rust says, an XML comment before it holds the Rust.
+//!
+//! Rust's own constructs get the closest node BT.CPP has:
+//!
+//! - `switch` is a `SwitchN` (2 to 6 cases, then `_` for the default
+//!   child) on the key its expression names: the path of fields and
+//!   argument-less methods from the binding, joined by `_` (`ctx.mood`,
+//!   `ctx.mood()` → `{mood}`, `ctx.body.mood` → `{body_mood}`, a final
+//!   `.as_str()` dropped). Cases are literals or variants' names
+//!   (`Mood::Angry` → `case_1="Angry"`, which BT.CPP's scripting enums
+//!   match too). The key's type goes in a `<SubTree ID="Tree">` model entry
+//!   as a port of its tree (`type="int"` for integer patterns, `type="Mood"`
+//!   for `Mood::` ones), with `default="{key}"`, since BT.CPP refuses a
+//!   subtree call that neither remaps a declared port nor finds a default.
+//!   Or-patterns, bindings and `if` guards are errors: BT.CPP's one child
+//!   per case would halt and restart an arm whose value moves between
+//!   alternatives.
+//! - A hook the script subset covers is its attribute. Any other, such as
+//!   `#[on_halted(ctx.stop())]`, is a decorator around its node, declared a
+//!   `<Decorator>` in the model and named after the hook and what it calls
+//!   (`OnHaltedStop`), with the call's ports and a comment holding the
+//!   Rust: BT.CPP's scripts cannot call anything and a halt ticks no node,
+//!   so a decorator's own code is the one place BT.CPP runs user code on a
+//!   node's success, failure or halt. Decorators nest in the hooks' order,
+//!   the first innermost; guards, the label and `_onHalted` stay on the
+//!   node, and a completion script after a Rust hook goes on that hook's
+//!   decorator, so it runs after it. Guards must be scripts.
+//! - `subtree(Name, npc.inventory)` is `<SubTree ID="Name"
+//!   inventory="{inventory}"/>`: a port named after the place (its path
+//!   from the binding, as a switch's key) remapped to the caller's key,
+//!   declared in `Name`'s model entry as an `<inout_port>` of the subtree's
+//!   context type; no `_autoremap`, since the subtree's keys are its own
+//!   context's.
+//! - A `subtree(Name)` without a remapping comment shares the context, so it
+//!   is written with `_autoremap="true"` when that tree uses any key.
 //!
 //! # Round trips
 //!
@@ -145,9 +175,13 @@
 //! unused model entries and port defaults and descriptions are dropped.
 //! Export then import gives the same DSL trees for DSL written in the
 //! import's form (methods on the context with literal and key arguments,
-//! scripts over keys), with the options' binding and context type, and
-//! labels exactly where they were; a `task` comes back as an `action`, and
-//! Rust arguments as strings.
+//! scripts over keys, hooks that are either, integer switches, enum
+//! switches with `Enum::Variant` patterns), with the options' binding and
+//! context type, and labels exactly where they were; a `task` comes back as
+//! an `action`, Rust arguments as strings, other Rust leaves and hooks as
+//! calls of the method their ID names, bare variant patterns as strings,
+//! and a subtree on a place as a remapping comment, since import gives every
+//! tree one context.
 
 #![forbid(unsafe_code)]
 
@@ -203,8 +237,8 @@ pub fn import_with(xml: &str, options: &ImportOptions) -> Result<Imported, Vec<X
 }
 
 /// Converts a parsed `.bt` file to BehaviorTree.CPP v4 XML. `text` is the
-/// text `file` was parsed from (its spans index it); errors are at its lines
-/// and columns.
+/// text `file` was parsed from (its spans index it); errors, every one the
+/// file has, are at its lines and columns.
 pub fn export(file: &bt_grammar::File, text: &str) -> Result<String, Vec<XmlError>> {
     export::export(file, text)
 }

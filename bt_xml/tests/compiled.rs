@@ -295,3 +295,98 @@ mod every_node {
         assert_eq!(Everything::NODES.len(), Everything::NODE_COUNT);
     }
 }
+
+mod exported_npc {
+    use super::*;
+
+    /// The enum export named in the tree's model: the switch matches its variants.
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    pub enum Mood {
+        /// Shouts.
+        Angry,
+        /// Does nothing.
+        Calm,
+        /// The default arm.
+        Tired,
+    }
+
+    /// The part of the context the subtree ran on; import makes it a field.
+    #[derive(Debug, Default)]
+    pub struct Inventory;
+
+    include!("generated/exported_npc.rs");
+    bt::bt_file!("tests/generated/exported_npc.bt");
+
+    impl Leaves for Blackboard {
+        fn shout(&mut self, text: &str) -> Status {
+            log(format!("shout {text}"));
+            Status::Success
+        }
+        fn sigh(&mut self) -> Status {
+            log("sigh");
+            Status::Success
+        }
+        fn cheer(&mut self, times: i64) {
+            log(format!("cheer {times}"));
+        }
+        fn stop(&mut self) {
+            log("stop");
+        }
+        fn patrol(&mut self) -> Status {
+            log("patrol");
+            if self.slot < 0 {
+                Status::Running
+            } else {
+                Status::Success
+            }
+        }
+        fn use_item(&mut self, slot: i64) -> Status {
+            log(format!("use {slot}"));
+            Status::Success
+        }
+    }
+
+    fn npc(mood_code: i64, mood: Mood, slot: i64) -> Blackboard {
+        Blackboard {
+            inventory: Inventory,
+            mood,
+            mood_code,
+            slot,
+        }
+    }
+
+    #[test]
+    fn integer_and_enum_switches_pick_their_arms() {
+        take_log();
+        let mut tree = Npc::new();
+        assert_eq!(tree.tick(&mut npc(1, Mood::Angry, 4)), Status::Success);
+        assert_eq!(
+            take_log(),
+            ["shout grr", "shout angry", "patrol", "cheer 2", "use 4"]
+        );
+        assert_eq!(tree.tick(&mut npc(2, Mood::Calm, 1)), Status::Success);
+        assert_eq!(take_log(), ["sigh", "patrol", "cheer 2", "use 1"]);
+        // The default arms: any other integer, any other variant.
+        assert_eq!(tree.tick(&mut npc(7, Mood::Tired, 1)), Status::Failure);
+        assert!(take_log().is_empty());
+    }
+
+    #[test]
+    fn the_halted_hook_runs_when_the_running_action_is_halted() {
+        take_log();
+        let mut tree = Npc::new();
+        let mut bb = npc(0, Mood::Calm, -1);
+        assert_eq!(tree.tick(&mut bb), Status::Running);
+        tree.halt(&mut bb);
+        assert_eq!(take_log(), ["patrol", "stop"]);
+        // The subtree's place came back as a field of its type.
+        let Inventory = bb.inventory;
+        // Labels are the ones the XML gave, and only those.
+        let labelled: Vec<&str> = Npc::NODES
+            .iter()
+            .filter(|n| n.labelled)
+            .map(|n| n.label)
+            .collect();
+        assert_eq!(labelled, ["calm down"]);
+    }
+}

@@ -37,22 +37,8 @@ pub tree Explorer(agent: Agent) {
 "#;
 
 #[test]
-fn a_hook_that_calls_rust_has_no_script_equivalent() {
-    let e = errors(EXPLORER);
-    assert_eq!(e.len(), 1, "{e:#?}");
-    assert_eq!((e[0].line, e[0].column), (16, 9));
-    assert!(
-        e[0].message
-            .contains("`#[on_halted(agent.stop())]` has no BT.CPP equivalent"),
-        "{}",
-        e[0]
-    );
-}
-
-#[test]
 fn the_seed_tree_exports_with_its_rust_in_comments() {
-    let text = EXPLORER.replace("#[on_halted(agent.stop())]", "");
-    let out = xml(&text);
+    let out = xml(EXPLORER);
     for expected in [
         r#"<root BTCPP_format="4" main_tree_to_execute="Explorer">"#,
         "<!-- The seed's exploration agent. -->",
@@ -63,7 +49,9 @@ fn the_seed_tree_exports_with_its_rust_in_comments() {
         // A Rust argument is kept as text, and the Rust in a comment.
         "<!-- agent.explore(Mode::Solo) -->\n          <Explore arg0=\"Mode::Solo\"/>",
         "<Action ID=\"Explore\">\n      <input_port name=\"arg0\"/>\n    </Action>",
-        "      <Patrol/>\n",
+        // The Rust hook is a decorator around the node it hooks.
+        "<!-- #[on_halted(agent.stop())] -->\n      <OnHaltedStop>\n        <Patrol/>\n      </OnHaltedStop>",
+        "<Decorator ID=\"OnHaltedStop\"/>",
     ] {
         assert!(out.contains(expected), "no {expected}\n{out}");
     }
@@ -105,7 +93,7 @@ fn labels_and_text_are_escaped() {
 }
 
 #[test]
-fn rust_only_constructs_are_errors_at_the_node() {
+fn what_bt_cpp_cannot_express_is_an_error_at_the_node() {
     let cases = [
         (
             "tree A(ctx: C) {\n  switch(ctx.mode) { 1 => always_success 2 => always_failure }\n}",
@@ -113,14 +101,29 @@ fn rust_only_constructs_are_errors_at_the_node() {
             "end the switch with a `_ => ..` arm",
         ),
         (
-            "tree A(ctx: C) {\n  switch(ctx.mode) { Mode::A => always_success _ => always_failure }\n}",
+            "tree A(ctx: C) {\n  switch(ctx.mode) { Mode::A | Mode::B => always_success Mode::C => always_success _ => always_failure }\n}",
             (2, 22),
-            "pattern `Mode::A`",
+            "give each alternative its own arm",
         ),
         (
-            "tree A(ctx: C) {\n  switch(ctx.mode()) { 1 => always_success _ => always_failure }\n}",
+            "tree A(ctx: C) {\n  switch(ctx.n) { n if n > 3 => always_success 1 => always_success _ => always_failure }\n}",
+            (2, 19),
+            "cannot have an `if` guard",
+        ),
+        (
+            "tree A(ctx: C) {\n  switch(ctx.mode) { other => always_success 1 => always_success _ => always_failure }\n}",
+            (2, 22),
+            "a lower-case name binds any value",
+        ),
+        (
+            "tree A(ctx: C) {\n  switch(ctx.m) { _ => always_success 1 => always_success 2 => always_failure }\n}",
+            (2, 19),
+            "`_` must be the last arm",
+        ),
+        (
+            "tree A(ctx: C) {\n  switch(ctx.mode(3)) { 1 => always_success 2 => always_success _ => always_failure }\n}",
             (2, 10),
-            "switch on `ctx.key`",
+            "switch on a field of `ctx`",
         ),
         (
             "tree A(ctx: C) {\n  switch(ctx.m) { 1 => always_success _ => always_failure }\n}",
@@ -133,14 +136,19 @@ fn rust_only_constructs_are_errors_at_the_node() {
             "names a tree outside this file",
         ),
         (
-            "tree A(ctx: C) {\n  subtree(B, ctx.part)\n}\ntree B(p: P) { always_success }",
-            (2, 3),
-            "runs on a part of the context",
+            "tree A(ctx: C) {\n  subtree(B, ctx.items[0])\n}\ntree B(p: P) { always_success }",
+            (2, 14),
+            "the place must be a field of `ctx`",
         ),
         (
             "tree A(ctx: C) {\n  #[skip_if(ctx.a = 1)]\n  always_success\n}",
             (2, 3),
             "a guard must be one condition",
+        ),
+        (
+            "tree A(ctx: C) {\n  #[skip_if(ctx.tired())]\n  always_success\n}",
+            (2, 3),
+            "`_skipIf` takes a script over blackboard keys",
         ),
         (
             "tree A(ctx: C) {\n  sequence { action(ctx.go(1)) action(ctx.go(1, 2)) }\n}",
@@ -162,8 +170,143 @@ fn rust_only_constructs_are_errors_at_the_node() {
 }
 
 #[test]
-fn a_file_with_errors_or_no_tree_is_refused() {
-    let e = errors("tree Broken(ctx: C) { inverter { } }");
-    assert!(e[0].message.contains("tree `Broken` has errors"), "{e:#?}");
-    assert_eq!(errors("")[0].message, "there is no tree to export");
+fn every_refusal_of_a_file_is_reported_at_once() {
+    // Each of these used to hide the ones after it: a hook's error behind
+    // its node's, an arm's behind the one before, a node's behind its parent's.
+    let text = "tree A(ctx: C) {
+    #[skip_if(ctx.tired())]
+    sequence {
+        switch(ctx.mood) {
+            Mood::Calm | Mood::Tired => always_success
+            x => action(ctx.go(/* bad comment */ 1))
+            _ => always_failure
+        }
+        subtree(Elsewhere)
+        #[while_(ctx.busy())]
+        action(ctx.rest())
+    }
+}
+";
+    let e = errors(text);
+    let at: Vec<(u32, u32)> = e.iter().map(|e| (e.line, e.column)).collect();
+    assert_eq!(
+        at,
+        [(2, 5), (5, 13), (6, 13), (6, 25), (9, 9), (10, 9)],
+        "{e:#?}"
+    );
+}
+
+#[test]
+fn an_integer_switch_declares_its_key_an_integer() {
+    let out = xml("tree Npc(npc: Npc) {
+    switch(npc.mood_code) {
+        1 => action(npc.shout())
+        -2 => always_success
+        _ => always_failure
+    }
+}");
+    for expected in [
+        r#"<Switch2 variable="{mood_code}" case_1="1" case_2="-2">"#,
+        "<SubTree ID=\"Npc\">\n      <input_port name=\"mood_code\" type=\"int\" default=\"{mood_code}\"/>\n    </SubTree>",
+    ] {
+        assert!(out.contains(expected), "no {expected}\n{out}");
+    }
+}
+
+#[test]
+fn an_enum_switch_matches_the_variants_names() {
+    let out = xml("tree Npc(npc: Npc) {
+    sequence {
+        switch(npc.mood) {
+            Mood::Angry => action(npc.shout())
+            crate::Mood::Calm => always_success
+            _ => always_failure
+        }
+        switch(npc.body.state()) {
+            Awake => always_success
+            Asleep => always_success
+            _ => always_failure
+        }
+        switch(npc.name.as_str()) {
+            \"bob\" => always_success
+            \"ann\" => always_success
+            _ => always_failure
+        }
+    }
+}");
+    for expected in [
+        r#"<Switch2 variable="{mood}" case_1="Angry" case_2="Calm">"#,
+        // The key is the path from the binding.
+        r#"<Switch2 variable="{body_state}" case_1="Awake" case_2="Asleep">"#,
+        r#"<Switch2 variable="{name}" case_1="bob" case_2="ann">"#,
+        // The enum's name types the key; bare variants and strings need no declaring.
+        "<SubTree ID=\"Npc\">\n      <input_port name=\"mood\" type=\"Mood\" default=\"{mood}\"/>\n    </SubTree>",
+    ] {
+        assert!(out.contains(expected), "no {expected}\n{out}");
+    }
+}
+
+#[test]
+fn rust_hooks_are_decorators_registered_in_the_model() {
+    let out = xml("tree A(ctx: C) {
+    #[skip_if(ctx.idle)]
+    #[on_success(ctx.cheer(ctx.volume, 3))]
+    #[post(ctx.count += 1)]
+    #[on_halted(ctx.stop())]
+    \"walk\": action(ctx.walk())
+}");
+    // Innermost first, in the DSL's order; guards, the label and the
+    // `_onHalted` a halt by `_while` needs stay on the node; a completion
+    // script after a Rust hook goes on its decorator so it runs after it.
+    let expected = "  <BehaviorTree ID=\"A\">
+    <!-- #[on_halted(ctx.stop())] -->
+    <OnHaltedStop>
+      <!-- #[on_success(ctx.cheer(ctx.volume, 3))] -->
+      <OnSuccessCheer volume=\"{volume}\" arg1=\"3\" _post=\"count += 1\">
+        <Walk name=\"walk\" _skipIf=\"idle\"/>
+      </OnSuccessCheer>
+    </OnHaltedStop>
+  </BehaviorTree>";
+    assert!(out.contains(expected), "{out}");
+    for expected in [
+        "<Decorator ID=\"OnSuccessCheer\">\n      <input_port name=\"volume\"/>\n      <input_port name=\"arg1\" type=\"int\"/>\n    </Decorator>",
+        "<Decorator ID=\"OnHaltedStop\"/>",
+        "`#[on_success]` hook: returns its child's status; after its child succeeds, runs the Rust in the comment before the node.",
+    ] {
+        assert!(out.contains(expected), "no {expected}\n{out}");
+    }
+    // A hook the script subset covers stays an attribute.
+    let out = xml("tree A(ctx: C) { #[on_halted(ctx.halted = true)] action(ctx.walk()) }");
+    assert!(
+        out.contains(r#"<Walk _onHalted="halted := true"/>"#),
+        "{out}"
+    );
+    assert!(!out.contains("Decorator"), "{out}");
+    // A hook that is not a call still gets an ID from its first name.
+    let out = xml("tree A(ctx: C) { #[on_failure(log::warn!(\"no\"))] always_success }");
+    assert!(out.contains("<OnFailureLog>"), "{out}");
+}
+
+#[test]
+fn a_subtree_on_a_place_remaps_a_port_named_after_it() {
+    let out = xml("tree Npc(npc: Npc) {
+    sequence {
+        subtree(UseItems, npc.inventory)
+        subtree(Walk)
+    }
+}
+tree UseItems(inv: Inventory) {
+    action(inv.use_item(inv.slot))
+}
+tree Walk(npc: Npc) {
+    action(npc.walk(npc.speed))
+}");
+    for expected in [
+        // Its keys are its own context's: no `_autoremap`.
+        r#"<SubTree ID="UseItems" inventory="{inventory}"/>"#,
+        r#"<SubTree ID="Walk" _autoremap="true"/>"#,
+        "<SubTree ID=\"UseItems\">\n      <inout_port name=\"inventory\" type=\"Inventory\" default=\"{inventory}\"/>\n    </SubTree>",
+    ] {
+        assert!(out.contains(expected), "no {expected}\n{out}");
+    }
 }

@@ -161,6 +161,73 @@ fn the_comparison_reads_xml_as_bt_cpp_does() {
     );
 }
 
+/// The DSL's own features, exported and imported with import's default
+/// names (the binding becomes `ctx`): each comes back as what it means.
+#[test]
+fn exported_dsl_features_import_as_what_they_mean() {
+    let text = r#"pub tree Npc(npc: Npc) {
+    sequence {
+        switch(npc.mood_code) {
+            1 => action(npc.shout())
+            2 => "calm down": action(npc.sigh())
+            _ => always_success
+        }
+        switch(npc.mood) {
+            Mood::Angry => action(npc.shout())
+            Mood::Calm => condition(npc.rested)
+            _ => always_failure
+        }
+        #[on_halted(npc.stop())]
+        action(npc.patrol())
+        subtree(UseItems, npc.inventory)
+    }
+}
+
+pub tree UseItems(inv: Inventory) {
+    action(inv.use_item(inv.slot))
+}
+"#;
+    let parsed = bt_grammar::parse(text);
+    let xml = bt_xml::export(&parsed.file, text).unwrap_or_else(|e| panic!("{e:#?}"));
+    let imported = bt_xml::import(&xml).unwrap_or_else(|e| panic!("{e:#?}\n{xml}"));
+    let (bt, rust) = (&imported.bt, &imported.rust);
+    // The same trees, nodes, hooks and labels: none added, the one kept.
+    assert_eq!(
+        common::structure(bt),
+        common::structure(text),
+        "{xml}\n{bt}"
+    );
+    assert!(!bt.contains("\"npc."), "a default label came back:\n{bt}");
+    // The integer switch stays an integer switch on an integer field.
+    assert!(
+        bt.contains("switch(ctx.mood_code) {\n            1 => action(ctx.shout())\n            2 => \"calm down\": action(ctx.sigh())"),
+        "{bt}"
+    );
+    assert!(rust.contains("pub mood_code: i64,"), "{rust}");
+    // The enum switch matches the enum's variants on a field of the enum.
+    assert!(
+        bt.contains("switch(ctx.mood) {\n            Mood::Angry =>"),
+        "{bt}"
+    );
+    assert!(rust.contains("pub mood: Mood,"), "{rust}");
+    // The Rust hook is a hook again, and the trait has its method.
+    assert!(
+        bt.contains("#[on_halted(ctx.stop())]\n        action(ctx.patrol())"),
+        "{bt}"
+    );
+    assert!(rust.contains("fn stop(&mut self);"), "{rust}");
+    // The place is a remapped port; import's one context makes it a field.
+    assert!(
+        bt.contains(r#"subtree(UseItems /* inventory="{inventory}" */)"#),
+        "{bt}"
+    );
+    assert!(rust.contains("pub inventory: Inventory,"), "{rust}");
+    // And the imported DSL exports to the same XML.
+    let again = bt_grammar::parse(bt);
+    let xml_again = bt_xml::export(&again.file, bt).unwrap();
+    common::assert_equivalent(&xml, &xml_again);
+}
+
 /// Export writes `name` only for a label, so import takes every `name` as
 /// one, even one equal to the node's own text: both directions keep labels.
 #[test]

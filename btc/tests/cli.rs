@@ -213,3 +213,42 @@ fn help_explains_each_command() {
     let fmt = stdout(&btc(&["fmt", "--help"]));
     assert!(fmt.contains("--check") && fmt.contains("exit 1"), "{fmt}");
 }
+
+#[test]
+fn export_reports_every_refusal_in_one_run() {
+    let file = Temp::new(
+        "refused.bt",
+        "tree Npc(npc: Npc) {
+    sequence {
+        switch(npc.mood) {
+            Mood::Calm | Mood::Tired => always_success
+            Mood::Angry => always_success
+            _ => always_failure
+        }
+        #[skip_if(npc.tired())]
+        action(npc.rest())
+        subtree(Elsewhere)
+    }
+}
+",
+    );
+    let o = btc(&["export", file.path()]);
+    assert_eq!(o.status.code(), Some(1));
+    let err = stderr(&o);
+    let lines: Vec<&str> = err.lines().filter(|l| l.starts_with("error: ")).collect();
+    assert_eq!(lines.len(), 3, "{err}");
+    for (at, what) in [
+        ("refused.bt:4:13: ", "give each alternative its own arm"),
+        (
+            "refused.bt:8:9: ",
+            "`#[skip_if(npc.tired())]` has no BT.CPP equivalent",
+        ),
+        ("refused.bt:10:9: ", "names a tree outside this file"),
+    ] {
+        assert!(
+            lines.iter().any(|l| l.contains(at) && l.contains(what)),
+            "no {at}{what}\n{err}"
+        );
+    }
+    assert!(stdout(&o).is_empty());
+}

@@ -194,3 +194,34 @@ pub fn task_name(code: &[Token]) -> Option<String> {
     }
     last
 }
+
+/// The blackboard key a place names: `B.mood` → `mood`, `B.body.mood()` →
+/// `body_mood` (fields and argument-less methods from the binding, a final
+/// `.as_str()` dropped); `None` for any other expression.
+pub fn path_key(code: &[Token], binding: &str) -> Option<String> {
+    let toks: Vec<&Tok> = code.iter().map(|t| &t.tok).collect();
+    let rest = match toks.as_slice() {
+        [Tok::Ident(b), rest @ ..] if b == binding && !rest.is_empty() => rest,
+        _ => return None,
+    };
+    let mut segments: Vec<String> = Vec::new();
+    let mut i = 0;
+    while i < rest.len() {
+        let (Tok::Punct("."), Some(Tok::Ident(name))) = (rest[i], rest.get(i + 1)) else {
+            return None;
+        };
+        i += 2;
+        let call = matches!(
+            (rest.get(i), rest.get(i + 1)),
+            (Some(Tok::Open('(')), Some(Tok::Close(')')))
+        );
+        if call {
+            i += 2;
+        }
+        if call && name == "as_str" && i == rest.len() && !segments.is_empty() {
+            break;
+        }
+        segments.push(unraw(name).to_owned());
+    }
+    Some(segments.join("_"))
+}

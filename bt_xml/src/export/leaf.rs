@@ -1,10 +1,11 @@
 //! Leaves as BT.CPP nodes: a call on the context becomes a node with ports,
 //! an expression over keys a script, anything else a node named after it.
+//! Rust hooks go the same way, as decorators named after the hook.
 
 use super::args::{Arg, argument, first_name, group_end, meta, split_args, task_name};
 use crate::expr::{self, Stmt};
 use crate::lex::{self, Tok, Token};
-use crate::names::{id_for, unraw};
+use crate::names::{hook_prefix, id_for, unraw};
 use std::collections::HashMap;
 
 /// How a leaf is written in the DSL.
@@ -16,6 +17,29 @@ pub enum LeafKind {
     Action,
     /// `task(..)`.
     Task,
+    /// A hook whose expression is Rust rather than a script.
+    Hook(bt_grammar::HookKind),
+}
+
+/// What a model entry declares.
+#[derive(Clone, Copy, PartialEq, Eq, Hash, Debug)]
+pub enum EntryKind {
+    /// `<Condition>`.
+    Condition,
+    /// `<Action>`.
+    Action,
+    /// `<Decorator>`: a Rust hook around the node it hooks.
+    Hook(bt_grammar::HookKind),
+}
+
+impl LeafKind {
+    fn entry(self) -> EntryKind {
+        match self {
+            LeafKind::Condition => EntryKind::Condition,
+            LeafKind::Action | LeafKind::Task => EntryKind::Action,
+            LeafKind::Hook(k) => EntryKind::Hook(k),
+        }
+    }
 }
 
 /// A port's direction in the model.
@@ -68,8 +92,8 @@ impl PortModel {
 pub struct Entry {
     /// The ID.
     pub id: String,
-    /// `<Condition>` rather than `<Action>`.
-    pub condition: bool,
+    /// Which element declares it.
+    pub kind: EntryKind,
     /// The ports, in argument order.
     pub ports: Vec<PortModel>,
 }
@@ -90,7 +114,7 @@ pub struct LeafNode {
 pub struct Registry {
     /// The model entries, in first-use order.
     pub entries: Vec<Entry>,
-    by_origin: HashMap<(String, bool), usize>,
+    by_origin: HashMap<(String, EntryKind), usize>,
     /// Names a leaf ID must not take: the trees'.
     pub taken: Vec<String>,
 }
@@ -114,26 +138,29 @@ impl Registry {
     ) -> Result<LeafNode, String> {
         let tokens = lex::lex(text);
         let code = lex::code(&tokens);
-        if kind != LeafKind::Task {
-            if let Some(node) = self.call(kind, text, &tokens, &code, binding, rename)? {
-                return Ok(node);
-            }
-            if let Ok(stmts) = expr::parse_rust(text, binding) {
-                let script = match (kind, stmts.as_slice()) {
-                    (LeafKind::Condition, [Stmt::Expr(_)]) => Some("ScriptCondition"),
-                    (LeafKind::Action, s) if s.iter().all(|s| matches!(s, Stmt::Assign(..))) => {
-                        Some("Script")
-                    }
-                    _ => None,
-                };
-                if let Some(tag) = script {
-                    let code = expr::script(&stmts, rename)?;
-                    return Ok(LeafNode {
-                        tag: tag.into(),
-                        attrs: vec![("code".into(), code)],
-                        exact: true,
-                    });
+        if kind != LeafKind::Task
+            && let Some(node) = self.call(kind, text, &tokens, &code, binding, rename)?
+        {
+            return Ok(node);
+        }
+        // A hook reaches here only when it is not a script.
+        if matches!(kind, LeafKind::Condition | LeafKind::Action)
+            && let Ok(stmts) = expr::parse_rust(text, binding)
+        {
+            let script = match (kind, stmts.as_slice()) {
+                (LeafKind::Condition, [Stmt::Expr(_)]) => Some("ScriptCondition"),
+                (LeafKind::Action, s) if s.iter().all(|s| matches!(s, Stmt::Assign(..))) => {
+                    Some("Script")
                 }
+                _ => None,
+            };
+            if let Some(tag) = script {
+                let code = expr::script(&stmts, rename)?;
+                return Ok(LeafNode {
+                    tag: tag.into(),
+                    attrs: vec![("code".into(), code)],
+                    exact: true,
+                });
             }
         }
         let base = match kind {
@@ -148,7 +175,7 @@ impl Registry {
             }
         });
         let origin = format!("{kind:?}:{}", lex::tidy(text));
-        let i = self.entry(&base, &origin, kind == LeafKind::Condition, Vec::new());
+        let i = self.entry(&base, &origin, kind.entry(), Vec::new());
         Ok(LeafNode {
             tag: self.entries[i].id.clone(),
             attrs: Vec::new(),
@@ -156,12 +183,17 @@ impl Registry {
         })
     }
 
-    /// The entry for `origin`, made with ID `base` (or `base2`, ...) if new.
-    fn entry(&mut self, base: &str, origin: &str, condition: bool, ports: Vec<PortModel>) -> usize {
-        if let Some(&i) = self.by_origin.get(&(origin.to_owned(), condition)) {
+    /// The entry for `origin`, made with ID `base` (or `base2`, ...) if new;
+    /// a hook's ID starts with the hook's name.
+    fn entry(&mut self, base: &str, origin: &str, kind: EntryKind, ports: Vec<PortModel>) -> usize {
+        if let Some(&i) = self.by_origin.get(&(origin.to_owned(), kind)) {
             return i;
         }
-        let mut id = base.to_owned();
+        let base = match kind {
+            EntryKind::Hook(k) => format!("{}{base}", hook_prefix(k).unwrap_or_default()),
+            _ => base.to_owned(),
+        };
+        let mut id = base.clone();
         let mut n = 1;
         while self.entries.iter().any(|e| e.id == id)
             || self.taken.contains(&id)
@@ -170,13 +202,9 @@ impl Registry {
             n += 1;
             id = format!("{base}{n}");
         }
-        self.entries.push(Entry {
-            id,
-            condition,
-            ports,
-        });
+        self.entries.push(Entry { id, kind, ports });
         self.by_origin
-            .insert((origin.to_owned(), condition), self.entries.len() - 1);
+            .insert((origin.to_owned(), kind), self.entries.len() - 1);
         self.entries.len() - 1
     }
 
@@ -243,9 +271,8 @@ impl Registry {
             let arg_text = &text[code_part[0].start..code_part[code_part.len() - 1].end];
             args.push((meta, argument(&code_part, arg_text, binding)));
         }
-        let condition = kind == LeafKind::Condition;
         let origin = format!("method:{}", unraw(&method));
-        let i = self.entry(&id_for(&method), &origin, condition, Vec::new());
+        let i = self.entry(&id_for(&method), &origin, kind.entry(), Vec::new());
         let entry = &mut self.entries[i];
         let fresh = entry.ports.is_empty() && !args.is_empty();
         if !fresh && entry.ports.len() != args.len() {

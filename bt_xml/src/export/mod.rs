@@ -9,8 +9,8 @@ mod xml;
 use crate::error::{Errors, Pos, XmlError};
 use crate::lex::{self, Tok};
 use crate::remap::{self, Call};
-use bt_grammar::{File, Node, NodeKind};
-use leaf::Registry;
+use bt_grammar::{File, HookKind, Node, NodeKind};
+use leaf::{Dir, EntryKind, Registry};
 use std::cell::Cell;
 use std::collections::{BTreeSet, HashMap};
 use xml::Element;
@@ -50,6 +50,9 @@ pub fn export(file: &File, text: &str) -> Result<String, Vec<XmlError>> {
             visit(root, &mut |n| {
                 for f in fragments(n) {
                     fields(slice(text, f), binding, &mut set);
+                }
+                if let NodeKind::Subtree { place: Some(p), .. } = &n.kind {
+                    fields(slice(text, p.inner), binding, &mut set);
                 }
                 if let NodeKind::Subtree { tree, place: None } = &n.kind
                     && let Some(&callee) = index.get(&tree.text)
@@ -94,6 +97,12 @@ pub fn export(file: &File, text: &str) -> Result<String, Vec<XmlError>> {
         binding: String::new(),
         used: Cell::new(false),
         uses_keys: vec![false; file.trees.len()],
+        contexts: file
+            .trees
+            .iter()
+            .map(|t| slice(text, t.context).trim().to_owned())
+            .collect(),
+        declared: vec![Vec::new(); file.trees.len()],
     };
     let mut trees = Vec::new();
     for (i, t) in file.trees.iter().enumerate() {
@@ -121,6 +130,7 @@ pub fn export(file: &File, text: &str) -> Result<String, Vec<XmlError>> {
     let Exporter {
         registry,
         mut errors,
+        declared,
         ..
     } = ex;
     let mut out = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
@@ -136,7 +146,8 @@ pub fn export(file: &File, text: &str) -> Result<String, Vec<XmlError>> {
             );
         }
     }
-    if let Err(bad) = model(&registry).write(1, &mut out) {
+    let names: Vec<String> = file.trees.iter().map(|t| t.name.text.clone()).collect();
+    if let Err(bad) = model(&registry, &names, &declared).write(1, &mut out) {
         errors.push(
             Pos { line: 1, column: 1 },
             format!("port name {bad:?} holds a character XML cannot carry"),
@@ -163,14 +174,32 @@ fn mark_autoremap(e: &mut Element, uses: &[bool]) {
     }
 }
 
-fn model(registry: &Registry) -> Element {
+/// Ports a tree's model declares for keys no leaf's model types: a
+/// switch's key, a subtree's place.
+type Declared = Vec<(String, Dir, Option<String>)>;
+
+fn model(registry: &Registry, trees: &[String], declared: &[Declared]) -> Element {
     let mut m = Element::new("TreeNodesModel");
     for entry in &registry.entries {
-        let mut e = Element::new(if entry.condition {
-            "Condition"
-        } else {
-            "Action"
+        let mut e = Element::new(match entry.kind {
+            EntryKind::Condition => "Condition",
+            EntryKind::Action => "Action",
+            EntryKind::Hook(_) => "Decorator",
         });
+        if let EntryKind::Hook(k) = entry.kind {
+            let when = match k {
+                HookKind::OnSuccess => "after its child succeeds",
+                HookKind::OnFailure => "after its child fails",
+                HookKind::Post => "after its child succeeds or fails",
+                _ => {
+                    "when halted while its child runs, or when its running child returns SKIPPED (halted by its `_while`)"
+                }
+            };
+            e.comments.push(format!(
+                "`#[{}]` hook: returns its child's status; {when}, runs the Rust in the comment before the node.",
+                k.name()
+            ));
+        }
         e.attr("ID", entry.id.clone());
         for p in &entry.ports {
             let mut port = Element::new(p.dir.tag());
@@ -178,6 +207,26 @@ fn model(registry: &Registry) -> Element {
             if let Some(t) = p.ty() {
                 port.attr("type", t);
             }
+            e.children.push(port);
+        }
+        m.children.push(e);
+    }
+    for (tree, ports) in trees.iter().zip(declared) {
+        if ports.is_empty() {
+            continue;
+        }
+        let mut e = Element::new("SubTree");
+        e.attr("ID", tree.clone());
+        for (name, dir, ty) in ports {
+            let mut port = Element::new(dir.tag());
+            port.attr("name", name.clone());
+            if let Some(t) = ty {
+                port.attr("type", t.clone());
+            }
+            // BT.CPP refuses a subtree call that neither remaps a declared
+            // port nor finds a default; the caller's key of the same name is
+            // what the DSL's shared context means.
+            port.attr("default", format!("{{{name}}}"));
             e.children.push(port);
         }
         m.children.push(e);
@@ -196,6 +245,10 @@ struct Exporter<'a> {
     binding: String,
     used: Cell<bool>,
     uses_keys: Vec<bool>,
+    /// Each tree's context type, as written.
+    contexts: Vec<String>,
+    /// Each tree's declared ports.
+    declared: Vec<Declared>,
 }
 
 impl Exporter<'_> {
@@ -210,6 +263,14 @@ impl Exporter<'_> {
 
     fn error(&mut self, offset: usize, message: impl Into<String>) {
         self.errors.push(Pos::of(self.text, offset), message);
+    }
+
+    /// Declares `key` a port of `tree`'s model, the first type given kept.
+    fn declare(&mut self, tree: usize, key: &str, dir: Dir, ty: Option<String>) {
+        let ports = &mut self.declared[tree];
+        if !ports.iter().any(|(k, _, _)| k == key) {
+            ports.push((key.to_owned(), dir, ty));
+        }
     }
 }
 

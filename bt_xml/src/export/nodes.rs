@@ -1,46 +1,76 @@
 //! Each DSL node as its BT.CPP element.
 
-use super::leaf::LeafKind;
+use super::args::path_key;
+use super::leaf::{Dir, LeafKind};
 use super::{Element, Exporter, slice};
 use crate::expr::{self, Stmt};
 use crate::lex::{self, Tok};
+use crate::names::unraw;
 use bt_grammar::{Builtin, Control, Count, Decorator, HookKind, Node, NodeKind};
 
 impl Exporter<'_> {
-    /// The element for `node`; `None` after an error.
+    /// The element for `node`; `None` after an error. Every error in the
+    /// node, its children and its hooks is recorded before giving up, so one
+    /// run reports them all.
     pub(super) fn node(&mut self, node: &Node) -> Option<Element> {
-        let mut e = match &node.kind {
+        let element = match &node.kind {
             NodeKind::Control(c, children) => {
                 let mut e = self.control(node, *c, children.len());
-                e.children = self.children(children)?;
-                e
+                self.children(children).map(|c| {
+                    e.children = c;
+                    e
+                })
             }
             NodeKind::Decorator(d, child) => {
                 let mut e = self.decorator(node, *d);
-                e.children = vec![self.node(child)?];
-                e
+                self.node(child).map(|c| {
+                    e.children = vec![c];
+                    e
+                })
             }
-            NodeKind::Switch { expr, arms } => self.switch(node, expr.inner, arms)?,
-            NodeKind::Condition(f) => self.leaf(LeafKind::Condition, f.inner)?,
-            NodeKind::Action(f) => self.leaf(LeafKind::Action, f.inner)?,
-            NodeKind::Task(f) => self.leaf(LeafKind::Task, f.inner)?,
-            NodeKind::Builtin(Builtin::AlwaysSuccess) => Element::new("AlwaysSuccess"),
-            NodeKind::Builtin(Builtin::AlwaysFailure) => Element::new("AlwaysFailure"),
+            NodeKind::Switch { expr, arms } => self.switch(node, expr.inner, arms),
+            NodeKind::Condition(f) => self.leaf(LeafKind::Condition, f.inner),
+            NodeKind::Action(f) => self.leaf(LeafKind::Action, f.inner),
+            NodeKind::Task(f) => self.leaf(LeafKind::Task, f.inner),
+            NodeKind::Builtin(Builtin::AlwaysSuccess) => Some(Element::new("AlwaysSuccess")),
+            NodeKind::Builtin(Builtin::AlwaysFailure) => Some(Element::new("AlwaysFailure")),
             NodeKind::Builtin(Builtin::Sleep(ms)) => {
                 let mut e = Element::new("Sleep");
                 e.attr("msec", ms.to_string());
-                e
+                Some(e)
             }
-            NodeKind::Subtree { tree, place } => self.subtree(node, &tree.text, place.is_some())?,
+            NodeKind::Subtree { tree, place } => self.subtree(node, &tree.text, place.as_ref()),
         };
+        let mut hooks: Vec<&bt_grammar::Hook> = node.hooks.iter().collect();
+        hooks.sort_by_key(|h| HookKind::ALL.iter().position(|k| *k == h.kind));
+        let hooks: Vec<(HookKind, Option<Hooked>)> =
+            hooks.into_iter().map(|h| (h.kind, self.hook(h))).collect();
+        let mut e = element?;
         if let Some(label) = &node.label {
             // `ID` stays first where there is one.
             let at = usize::from(e.attrs.first().is_some_and(|(n, _)| n == "ID"));
             e.attrs.insert(at, ("name".into(), label.text.clone()));
         }
-        for h in &node.hooks {
-            let attr = self.hook(h)?;
-            e.attrs.push(attr);
+        // A completion script after a Rust hook goes on that hook's
+        // decorator, so the two run in the DSL's order (HOOK-1). Guards and
+        // `_onHalted` stay on the node: a decorator would see neither a guard's
+        // result as the node's nor a halt from the node's own `_while`.
+        let mut layers: Vec<Element> = Vec::new();
+        for (kind, hooked) in hooks {
+            match hooked? {
+                Hooked::Script(attr, code) => {
+                    let target = match layers.last_mut() {
+                        Some(outer) if !kind.is_guard() && kind != HookKind::OnHalted => outer,
+                        _ => &mut e,
+                    };
+                    target.attrs.push((attr, code));
+                }
+                Hooked::Decorator(d) => layers.push(d),
+            }
+        }
+        for mut outer in layers {
+            outer.children = vec![e];
+            e = outer;
         }
         Some(e)
     }
@@ -137,25 +167,8 @@ impl Exporter<'_> {
 
     fn leaf(&mut self, kind: LeafKind, inner: bt_grammar::Span) -> Option<Element> {
         let text = slice(self.text, inner);
-        let binding = self.binding.clone();
-        let (to_local, used) = (&self.to_local[self.tree], &self.used);
-        let rename = |f: &str| {
-            used.set(true);
-            to_local.get(f).cloned().unwrap_or_else(|| f.to_owned())
-        };
-        let result = self.registry.leaf(kind, text, &binding, &rename);
-        match result {
-            Ok(leaf) => {
-                // An unlabelled node gets no `name`: Groot2 shows its ID, and
-                // import gives it no label. What the element cannot say of
-                // the Rust goes in a comment, for whoever implements the node.
-                let mut e = Element::new(leaf.tag);
-                e.attrs.extend(leaf.attrs);
-                if !leaf.exact {
-                    e.comments.push(lex::tidy(text));
-                }
-                Some(e)
-            }
+        match self.registered(kind, text) {
+            Ok(e) => Some(e),
             Err(why) => {
                 self.error(inner.start, format!("`{}`: {why}", lex::tidy(text)));
                 None
@@ -163,17 +176,60 @@ impl Exporter<'_> {
         }
     }
 
-    fn subtree(&mut self, node: &Node, name: &str, placed: bool) -> Option<Element> {
+    /// The registered node a leaf or a Rust hook is, with the Rust in a
+    /// comment where the element does not say all of it. An unlabelled node
+    /// gets no `name`: Groot2 shows its ID, and import gives it no label.
+    fn registered(&mut self, kind: LeafKind, text: &str) -> Result<Element, String> {
+        let binding = self.binding.clone();
+        let (to_local, used) = (&self.to_local[self.tree], &self.used);
+        let rename = |f: &str| {
+            used.set(true);
+            to_local.get(f).cloned().unwrap_or_else(|| f.to_owned())
+        };
+        let leaf = self.registry.leaf(kind, text, &binding, &rename)?;
+        let mut e = Element::new(leaf.tag);
+        e.attrs.extend(leaf.attrs);
+        if !leaf.exact {
+            e.comments.push(lex::tidy(text));
+        }
+        Ok(e)
+    }
+
+    fn subtree(
+        &mut self,
+        node: &Node,
+        name: &str,
+        place: Option<&bt_grammar::Fragment>,
+    ) -> Option<Element> {
         let Some(&callee) = self.index.get(name) else {
             self.error(node.span.start, format!("`subtree({name})` names a tree outside this file; BT.CPP's XML needs every tree in one document"));
             return None;
         };
-        if placed {
-            self.error(node.span.start, format!("`subtree({name}, ..)` runs on a part of the context, which BT.CPP's blackboards have no equivalent for"));
-            return None;
-        }
         let mut e = Element::new("SubTree");
         e.attr("ID", name);
+        if let Some(place) = place {
+            // The subtree runs on another context: its keys are its own, and
+            // a port named after the place says which part of ours it is.
+            let code = lex::code(&lex::lex(slice(self.text, place.inner)));
+            let Some(key) = path_key(&code, &self.binding) else {
+                self.error(place.inner.start, format!(
+                    "`subtree({name}, {})`: BT.CPP's SubTree remaps blackboard keys, so the place must be a field of `{}` (`{}.inventory`), which names the port",
+                    lex::tidy(slice(self.text, place.inner)),
+                    self.binding,
+                    self.binding
+                ));
+                return None;
+            };
+            let local = self.rename(&key);
+            e.attr(key.clone(), format!("{{{local}}}"));
+            self.declare(
+                callee,
+                &key,
+                Dir::InOut,
+                Some(self.contexts[callee].clone()),
+            );
+            return Some(e);
+        }
         let comment = lex::lex(slice(self.text, node.span))
             .into_iter()
             .find_map(|t| match t.tok {
@@ -202,85 +258,85 @@ impl Exporter<'_> {
         expr: bt_grammar::Span,
         arms: &[bt_grammar::Arm],
     ) -> Option<Element> {
+        let before = self.errors.len();
         let code = lex::code(&lex::lex(slice(self.text, expr)));
-        let toks: Vec<&Tok> = code.iter().map(|t| &t.tok).collect();
-        let b = self.binding.as_str();
-        let key = match toks.as_slice() {
-            [Tok::Ident(x), Tok::Punct("."), Tok::Ident(k)] if x == b => k.clone(),
-            [
-                Tok::Ident(x),
-                Tok::Punct("."),
-                Tok::Ident(k),
-                Tok::Punct("."),
-                Tok::Ident(m),
-                Tok::Open('('),
-                Tok::Close(')'),
-            ] if x == b && m == "as_str" => k.clone(),
-            _ => {
-                self.error(expr.start, "BT.CPP's SwitchN reads a blackboard key: switch on `ctx.key` or `ctx.key.as_str()`");
-                return None;
-            }
-        };
-        let mut cases = Vec::new();
+        let key = path_key(&code, &self.binding);
+        if key.is_none() {
+            let b = &self.binding;
+            self.error(expr.start, format!("BT.CPP's SwitchN reads a blackboard key: switch on a field of `{b}` (`{b}.mood`, `{b}.mode.as_str()`), which names the key"));
+        }
+        let mut cases: Vec<(String, Case)> = Vec::new();
         let mut children = Vec::new();
         let mut default = None;
         for (i, arm) in arms.iter().enumerate() {
             let pat = slice(self.text, arm.pattern).trim();
-            let value = match lex::code(&lex::lex(pat))
-                .iter()
-                .map(|t| t.tok.clone())
-                .collect::<Vec<_>>()
-                .as_slice()
-            {
-                [Tok::Ident(u)] if u == "_" && i == arms.len() - 1 => None,
-                [Tok::Str(s)] => Some(s.clone()),
-                [Tok::Int(n)] => Some(n.clone()),
-                [Tok::Punct("-"), Tok::Int(n)] => Some(format!("-{n}")),
-                _ => {
-                    self.error(arm.pattern.start, format!("pattern `{pat}` has no BT.CPP equivalent: SwitchN compares with literal cases and ends with `_`"));
-                    return None;
+            let child = self.node(&arm.node);
+            match case(pat) {
+                Ok(None) if i + 1 == arms.len() => default = child,
+                Ok(None) => self.error(
+                    arm.pattern.start,
+                    "BT.CPP's SwitchN ends with its default child: `_` must be the last arm",
+                ),
+                Ok(Some(c)) => {
+                    cases.push(c);
+                    children.extend(child);
                 }
-            };
-            let child = self.node(&arm.node)?;
-            match value {
-                Some(v) => {
-                    cases.push(v);
-                    children.push(child);
-                }
-                None => default = Some(child),
+                Err(why) => self.error(
+                    arm.pattern.start,
+                    format!("pattern `{pat}` has no BT.CPP equivalent: {why}"),
+                ),
             }
         }
-        let Some(default) = default else {
+        let wild =
+            |a: &bt_grammar::Arm| matches!(case(slice(self.text, a.pattern).trim()), Ok(None));
+        let last_is_default = arms.last().is_some_and(wild);
+        if !arms.iter().any(wild) {
             self.error(
                 node.span.start,
                 "BT.CPP's SwitchN always has a default child: end the switch with a `_ => ..` arm",
             );
-            return None;
-        };
-        if !(2..=6).contains(&cases.len()) {
+        } else if last_is_default && !(3..=7).contains(&arms.len()) {
             self.error(
                 node.span.start,
                 format!(
                     "BT.CPP has Switch2 to Switch6; this switch has {} cases besides `_`",
-                    cases.len()
+                    arms.len() - 1
                 ),
             );
+        }
+        if self.errors.len() > before {
             return None;
         }
+        let key = key?;
+        let local = self.rename(&key);
+        // The key's type goes in the tree's model, so import gives back an
+        // integer or the enum rather than a string.
+        let ty = match cases.first().map(|c| &c.1) {
+            Some(Case::Int) if cases.iter().all(|c| c.1 == Case::Int) => Some("int".to_owned()),
+            Some(Case::Variant(Some(t)))
+                if cases.iter().all(|c| c.1 == Case::Variant(Some(t.clone()))) =>
+            {
+                Some(t.clone())
+            }
+            _ => None,
+        };
+        if ty.is_some() {
+            self.declare(self.tree, &local, Dir::In, ty);
+        }
         let mut e = Element::new(format!("Switch{}", cases.len()));
-        e.attr(
-            "variable",
-            format!("{{{}}}", self.rename(crate::names::unraw(&key))),
-        );
-        for (i, c) in cases.iter().enumerate() {
+        e.attr("variable", format!("{{{local}}}"));
+        for (i, (c, _)) in cases.iter().enumerate() {
             e.attr(format!("case_{}", i + 1), c.clone());
         }
-        children.push(default);
+        children.push(default?);
         e.children = children;
         Some(e)
     }
 
-    fn hook(&mut self, h: &bt_grammar::Hook) -> Option<(String, String)> {
+    /// A hook as a script attribute, or, when its expression is Rust
+    /// outside the script subset, as a decorator that runs it (BT.CPP's
+    /// scripts cannot call anything, and a halt ticks no node).
+    fn hook(&mut self, h: &bt_grammar::Hook) -> Option<Hooked> {
         let attr = match h.kind {
             HookKind::FailureIf => "_failureIf",
             HookKind::SuccessIf => "_successIf",
@@ -292,21 +348,48 @@ impl Exporter<'_> {
             HookKind::OnHalted => "_onHalted",
         };
         let text = slice(self.text, h.expr.inner);
-        let script = expr::parse_rust(text, &self.binding).and_then(|stmts| {
-            let rename = |f: &str| self.rename(f);
-            match (h.kind.is_guard(), stmts.as_slice()) {
-                (true, [Stmt::Expr(e)]) => expr::script_expr(e, &rename),
-                (false, s) if s.iter().all(|s| matches!(s, Stmt::Assign(..))) => {
-                    expr::script(&stmts, &rename)
+        let name = h.kind.name();
+        let parsed = expr::parse_rust(text, &self.binding);
+        if !h.kind.is_guard() {
+            let assigns = parsed
+                .as_ref()
+                .is_ok_and(|s| s.iter().all(|s| matches!(s, Stmt::Assign(..))));
+            let script = parsed
+                .as_ref()
+                .ok()
+                .filter(|_| assigns)
+                .map(|stmts| expr::script(stmts, &|f: &str| self.rename(f)));
+            return match script {
+                Some(Ok(code)) => Some(Hooked::Script(attr.to_owned(), code)),
+                Some(Err(why)) => {
+                    self.error(
+                        h.span.start,
+                        format!("`#[{name}({})]`: {why}", lex::tidy(text)),
+                    );
+                    None
                 }
-                (true, _) => Err("a guard must be one condition".into()),
-                (false, _) => Err("a hook must assign blackboard keys".into()),
-            }
+                None => match self.registered(LeafKind::Hook(h.kind), text) {
+                    Ok(mut d) => {
+                        d.comments = vec![format!("#[{name}({})]", lex::tidy(text))];
+                        Some(Hooked::Decorator(d))
+                    }
+                    Err(why) => {
+                        self.error(
+                            h.span.start,
+                            format!("`#[{name}({})]`: {why}", lex::tidy(text)),
+                        );
+                        None
+                    }
+                },
+            };
+        }
+        let script = parsed.and_then(|stmts| match stmts.as_slice() {
+            [Stmt::Expr(e)] => expr::script_expr(e, &|f: &str| self.rename(f)),
+            _ => Err("a guard must be one condition".into()),
         });
         match script {
-            Ok(s) => Some((attr.to_owned(), s)),
+            Ok(s) => Some(Hooked::Script(attr.to_owned(), s)),
             Err(why) => {
-                let name = h.kind.name();
                 self.error(h.span.start, format!(
                     "`#[{name}({})]` has no BT.CPP equivalent: `{attr}` takes a script over blackboard keys ({why})",
                     lex::tidy(text)
@@ -315,6 +398,72 @@ impl Exporter<'_> {
             }
         }
     }
+}
+
+/// A hook as exported.
+enum Hooked {
+    /// `(attribute, script)` on the node.
+    Script(String, String),
+    /// A decorator to wrap the node in.
+    Decorator(Element),
+}
+
+/// What a switch case's value is, for the key's type.
+#[derive(Clone, PartialEq, Debug)]
+enum Case {
+    /// An integer literal.
+    Int,
+    /// A string literal.
+    Str,
+    /// A path to a variant (or constant), with the enum's name when written.
+    Variant(Option<String>),
+}
+
+/// A pattern as a SwitchN case: its text and kind; `None` for `_`.
+fn case(pat: &str) -> Result<Option<(String, Case)>, String> {
+    let code = lex::code(&lex::lex(pat));
+    let toks: Vec<&Tok> = code.iter().map(|t| &t.tok).collect();
+    Ok(Some(match toks.as_slice() {
+        [Tok::Ident(u)] if u == "_" => return Ok(None),
+        [Tok::Str(s)] => (s.clone(), Case::Str),
+        [Tok::Int(n)] => (n.clone(), Case::Int),
+        [Tok::Punct("-"), Tok::Int(n)] => (format!("-{n}"), Case::Int),
+        [Tok::Ident(b)] if b == "true" || b == "false" => {
+            return Err(
+                "SwitchN compares with integers, strings and variants' names (`Mood::Angry`)"
+                    .into(),
+            );
+        }
+        _ if toks.iter().any(|t| matches!(t, Tok::Ident(i) if i == "if")) => {
+            return Err("SwitchN compares values, so an arm cannot have an `if` guard".into());
+        }
+        _ if toks.contains(&&Tok::Punct("|")) => {
+            return Err("SwitchN gives each case its own child, so a value moving between the alternatives would halt and restart the arm: give each alternative its own arm".into());
+        }
+        path => {
+            // `Angry`, `Mood::Angry`, `crate::Mood::Angry`: a unit variant or a constant.
+            let mut names = Vec::new();
+            for (i, t) in path.iter().enumerate() {
+                match (i % 2, t) {
+                    (0, Tok::Ident(n)) => names.push(unraw(n).to_owned()),
+                    (1, Tok::Punct("::")) => {}
+                    _ => return Err("SwitchN compares with integers, strings and variants' names (`Mood::Angry`)".into()),
+                }
+            }
+            let last = names.last().filter(|_| path.len() % 2 == 1);
+            match last {
+                Some(v) if v.starts_with(|c: char| c.is_ascii_uppercase()) => {
+                    let ty = names.len().checked_sub(2).map(|i| names[i].clone());
+                    (v.clone(), Case::Variant(ty))
+                }
+                _ => {
+                    return Err(
+                        "a lower-case name binds any value: write `_` for the default".into(),
+                    );
+                }
+            }
+        }
+    }))
 }
 
 /// The parameters as written after a node's keyword: `(name, value)` pairs,

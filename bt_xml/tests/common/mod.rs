@@ -341,3 +341,39 @@ fn node_shape(n: &bt_grammar::Node, text: &str, depth: usize, out: &mut String) 
         node_shape(c, text, depth + 1, out);
     }
 }
+
+/// A DSL file's trees without their Rust: names, labels, hook kinds, node
+/// kinds with parameters, switch arms and subtrees' names (not places).
+pub fn structure(text: &str) -> String {
+    let parsed = bt_grammar::parse(text);
+    assert!(parsed.errors.is_empty(), "{text}\n{:?}", parsed.errors);
+    let mut out = String::new();
+    for t in &parsed.file.trees {
+        out.push_str(&format!("tree {}\n", t.name.text));
+        structure_of(t.root.as_ref().unwrap(), 1, &mut out);
+    }
+    out
+}
+
+fn structure_of(n: &bt_grammar::Node, depth: usize, out: &mut String) {
+    use bt_grammar::NodeKind as K;
+    let mut hooks: Vec<&str> = n.hooks.iter().map(|h| h.kind.name()).collect();
+    hooks.sort();
+    let label = n
+        .label
+        .as_ref()
+        .map(|l| format!("{:?}: ", l.text))
+        .unwrap_or_default();
+    let kind = match &n.kind {
+        K::Control(c, _) => format!("{c:?}"),
+        K::Decorator(d, _) => format!("{d:?}"),
+        K::Switch { arms, .. } => format!("switch of {} arms", arms.len()),
+        K::Builtin(b) => format!("{b:?}"),
+        K::Subtree { tree, .. } => format!("subtree {}", tree.text),
+        _ => n.keyword_text().to_owned(),
+    };
+    out.push_str(&format!("{}{hooks:?} {label}{kind}\n", "  ".repeat(depth)));
+    for c in n.child_nodes() {
+        structure_of(c, depth + 1, out);
+    }
+}
