@@ -120,7 +120,8 @@
 //! # Export
 //!
 //! [`export`](fn@export) writes a parsed `.bt` file as BT.CPP v4 XML, the
-//! first tree as `main_tree_to_execute`, with a `<TreeNodesModel>` of every leaf, so Groot2 opens it, and reports
+//! first tree as `main_tree_to_execute` ([`ExportOptions`] picks another),
+//! with a `<TreeNodesModel>` of every leaf, so Groot2 opens it, and reports
 //! every refusal of the file at once. Labels become `name`; an unlabelled
 //! node has none (Groot2 shows its ID). A call `ctx.open_door(..)` becomes
 //! `<OpenDoor/>` with a port per argument (named by the import's comments,
@@ -236,9 +237,26 @@ pub fn import_with(xml: &str, options: &ImportOptions) -> Result<Imported, Vec<X
     import::import(xml, options)
 }
 
+/// What an export may choose.
+#[derive(Clone, PartialEq, Eq, Debug, Default)]
+pub struct ExportOptions {
+    /// The tree to write as `main_tree_to_execute`; `None` for the first.
+    pub main: Option<String>,
+}
+
 /// Converts a parsed `.bt` file to BehaviorTree.CPP v4 XML. `text` is the
 /// text `file` was parsed from (its spans index it); errors, every one the
 /// file has, are at its lines and columns.
 pub fn export(file: &bt_grammar::File, text: &str) -> Result<String, Vec<XmlError>> {
-    export::export(file, text)
+    export::export(file, text, &ExportOptions::default())
+}
+
+/// [`export`](fn@export) with the choices of `options`; a `main` the file
+/// does not have is an error.
+pub fn export_with(
+    file: &bt_grammar::File,
+    text: &str,
+    options: &ExportOptions,
+) -> Result<String, Vec<XmlError>> {
+    export::export(file, text, options)
 }

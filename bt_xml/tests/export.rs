@@ -310,3 +310,23 @@ tree Walk(npc: Npc) {
         assert!(out.contains(expected), "no {expected}\n{out}");
     }
 }
+
+#[test]
+fn the_main_tree_can_be_chosen() {
+    let text = "tree Main(ctx: C) { subtree(Helper) }\ntree Helper(ctx: C) { always_success }";
+    let parsed = bt_grammar::parse(text);
+    let options = |main: &str| bt_xml::ExportOptions {
+        main: Some(main.into()),
+    };
+    let out = bt_xml::export_with(&parsed.file, text, &options("Helper")).unwrap();
+    assert!(out.contains(r#"main_tree_to_execute="Helper""#), "{out}");
+    assert!(xml(text).contains(r#"main_tree_to_execute="Main""#));
+    let e = bt_xml::export_with(&parsed.file, text, &options("Helpr")).unwrap_err();
+    assert_eq!(e.len(), 1);
+    assert!(
+        e[0].message
+            .contains("there is no tree `Helpr` to be the main tree; did you mean `Helper`?"),
+        "{}",
+        e[0]
+    );
+}

@@ -59,11 +59,15 @@ pub fn import(xml: &str, path: &str) -> Result<bt_xml::Imported, Errors> {
 }
 
 /// The file as BehaviorTree.CPP v4 XML, with a `<TreeNodesModel>`, for
-/// Groot2 and BT.CPP.
-pub fn export(text: &str, path: &str) -> Result<String, Errors> {
+/// Groot2 and BT.CPP; `main` names the `main_tree_to_execute` (the first
+/// tree without it). Every refusal of the file is reported at once.
+pub fn export(text: &str, path: &str, main: Option<&str>) -> Result<String, Errors> {
     check(text, path)?;
     let parsed = bt_grammar::parse(text);
-    bt_xml::export(&parsed.file, text)
+    let options = bt_xml::ExportOptions {
+        main: main.map(str::to_owned),
+    };
+    bt_xml::export_with(&parsed.file, text, &options)
         .map_err(|errors| Errors(errors.iter().map(|e| format!("{path}:{e}")).collect()))
 }
 

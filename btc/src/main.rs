@@ -73,6 +73,9 @@ enum Command {
         /// Where to write the XML (standard output without it).
         #[arg(long)]
         out: Option<PathBuf>,
+        /// The tree BT.CPP runs (main_tree_to_execute); the first tree without it.
+        #[arg(long, value_name = "NAME")]
+        main: Option<String>,
     },
 }
 
@@ -120,6 +123,22 @@ fn write(path: &Path, text: &str) -> Result<(), Failure> {
         .map_err(|e| Failure::Use(format!("cannot write {}: {e}", path.display())))
 }
 
+/// A tree the command line names must be in the file: otherwise it is a
+/// mistake of the command line, with the name it probably meant.
+fn known_tree(text: &str, shown: &str, name: &str) -> Result<(), Failure> {
+    let names = btc::tree_names(text, shown)?;
+    if names.iter().any(|n| n == name) {
+        return Ok(());
+    }
+    let candidates: Vec<&str> = names.iter().map(String::as_str).collect();
+    let hint = bt_grammar::suggest(name, &candidates)
+        .map(|n| format!("; did you mean `{n}`?"))
+        .unwrap_or_default();
+    Err(Failure::Use(format!(
+        "{shown} has no tree named `{name}`{hint}"
+    )))
+}
+
 fn run(command: Command) -> Result<ExitCode, Failure> {
     match command {
         Command::Check { file } => {
@@ -151,16 +170,7 @@ fn run(command: Command) -> Result<ExitCode, Failure> {
             let shown = file.display().to_string();
             let text = read(&file)?;
             if let Some(name) = &tree {
-                let names = btc::tree_names(&text, &shown)?;
-                if !names.iter().any(|n| n == name) {
-                    let candidates: Vec<&str> = names.iter().map(String::as_str).collect();
-                    let hint = bt_grammar::suggest(name, &candidates)
-                        .map(|n| format!("; did you mean `{n}`?"))
-                        .unwrap_or_default();
-                    return Err(Failure::Use(format!(
-                        "{shown} has no tree named `{name}`{hint}"
-                    )));
-                }
+                known_tree(&text, &shown, name)?;
             }
             let format = match format {
                 RenderFormat::Text => btc::Format::Text,
@@ -185,9 +195,13 @@ fn run(command: Command) -> Result<ExitCode, Failure> {
                 None => print!("\n// ---- Rust for the leaves ----\n\n{}", imported.rust),
             }
         }
-        Command::Export { file, out } => {
+        Command::Export { file, out, main } => {
             let shown = file.display().to_string();
-            let xml = btc::export(&read(&file)?, &shown)?;
+            let text = read(&file)?;
+            if let Some(name) = &main {
+                known_tree(&text, &shown, name)?;
+            }
+            let xml = btc::export(&text, &shown, main.as_deref())?;
             match &out {
                 Some(path) => write(path, &xml)?,
                 None => print!("{xml}"),

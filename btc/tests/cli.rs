@@ -215,6 +215,29 @@ fn help_explains_each_command() {
 }
 
 #[test]
+fn export_main_picks_the_tree_bt_cpp_runs() {
+    let good = Temp::new("main.bt", GOOD);
+    let o = btc(&["export", good.path(), "--main", "Walk"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(
+        stdout(&o).contains(r#"main_tree_to_execute="Walk""#),
+        "{}",
+        stdout(&o)
+    );
+    let o = btc(&["export", good.path()]);
+    assert!(stdout(&o).contains(r#"main_tree_to_execute="Guard""#));
+    // A tree the file does not have is a command-line mistake.
+    let o = btc(&["export", good.path(), "--main", "Wlak"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("has no tree named `Wlak`; did you mean `Walk`?"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(stdout(&o).is_empty());
+}
+
+#[test]
 fn export_reports_every_refusal_in_one_run() {
     let file = Temp::new(
         "refused.bt",

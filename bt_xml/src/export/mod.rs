@@ -16,11 +16,30 @@ use std::collections::{BTreeSet, HashMap};
 use xml::Element;
 
 /// Exports `file`, parsed from `text`.
-pub fn export(file: &File, text: &str) -> Result<String, Vec<XmlError>> {
+pub fn export(
+    file: &File,
+    text: &str,
+    options: &crate::ExportOptions,
+) -> Result<String, Vec<XmlError>> {
     let mut errors = Errors::default();
     if file.trees.is_empty() {
         errors.push(Pos { line: 1, column: 1 }, "there is no tree to export");
     }
+    let names: Vec<&str> = file.trees.iter().map(|t| t.name.text.as_str()).collect();
+    let main = match &options.main {
+        Some(m) if !names.contains(&m.as_str()) => {
+            let hint = bt_grammar::suggest(m, &names)
+                .map(|n| format!("; did you mean `{n}`?"))
+                .unwrap_or_default();
+            errors.push(
+                Pos { line: 1, column: 1 },
+                format!("there is no tree `{m}` to be the main tree{hint}"),
+            );
+            String::new()
+        }
+        Some(m) => m.clone(),
+        None => names.first().map_or_else(String::new, |n| (*n).to_owned()),
+    };
     for t in &file.trees {
         if t.root.is_none() {
             errors.push(
@@ -134,7 +153,6 @@ pub fn export(file: &File, text: &str) -> Result<String, Vec<XmlError>> {
         ..
     } = ex;
     let mut out = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
-    let main = &file.trees[0].name.text;
     out.push_str(&format!(
         "<root BTCPP_format=\"4\" main_tree_to_execute=\"{main}\">\n"
     ));
