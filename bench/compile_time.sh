@@ -4,7 +4,7 @@
 # holding only that tree (its context type, `bt_file!` and one function
 # that ticks and halts it), in debug and in
 # release, after the crate's dependencies are built. Each time is the best of
-# three builds after touching the crate's source.
+# five builds after touching the crate's source.
 #   bash bench/compile_time.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -38,7 +38,7 @@ TOML
 best() { # profile flag... -> seconds
   local best=
   (cd "$work" && CARGO_TARGET_DIR=target cargo build -q "$@")
-  for _ in 1 2 3; do
+  for _ in 1 2 3 4 5; do
     touch "$work/src/lib.rs"
     local start end t
     start=$(date +%s.%N)

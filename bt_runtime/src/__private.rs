@@ -1,6 +1,6 @@
 //! Support for generated code. Not a public API: it may change in any release.
 
-use crate::{IntoStatus, Status, Task};
+use crate::{IntoStatus, NodeId, Observer, Status, Task};
 use core::time::Duration;
 
 pub use core;
@@ -57,6 +57,90 @@ pub struct Masks<T> {
     pub running: T,
 }
 
+macro_rules! masks {
+    ($($t:ty),*) => {$(
+        impl Masks<$t> {
+            /// Whether child `i` has not completed in this activation.
+            #[inline(always)]
+            pub fn pending(&self, i: u32) -> bool {
+                self.done & (1 << i) == 0
+            }
+
+            /// Whether child `i` returned `Running` on its last tick.
+            #[inline(always)]
+            pub fn runs(&self, i: u32) -> bool {
+                self.running & (1 << i) != 0
+            }
+
+            /// Records child `i`'s status; 1 if it was skipped, for the count
+            /// of children skipped in this tick.
+            #[inline(always)]
+            pub fn record(&mut self, i: u32, status: Status) -> usize {
+                let bit: $t = 1 << i;
+                match status {
+                    Status::Success => {
+                        self.done |= bit;
+                        self.ok |= bit;
+                        self.running &= !bit;
+                        0
+                    }
+                    Status::Failure => {
+                        self.done |= bit;
+                        self.running &= !bit;
+                        0
+                    }
+                    Status::Running => {
+                        self.running |= bit;
+                        0
+                    }
+                    Status::Skipped => {
+                        self.running &= !bit;
+                        1
+                    }
+                }
+            }
+
+            /// PAR-2's checks after a child of a `parallel` of `n` children:
+            /// success once the successes reach `success` (counting the
+            /// children skipped in this tick when `credit` says the threshold
+            /// was written negative and not every child was skipped), failure
+            /// once the failures reach `failure` or success is out of reach.
+            #[inline(always)]
+            pub fn verdict(&self, n: usize, success: usize, failure: usize, credit: bool, skipped: usize) -> Option<Status> {
+                let successes = self.ok.count_ones() as usize;
+                let failures = (self.done & !self.ok).count_ones() as usize;
+                if successes >= success || (credit && skipped < n && successes + skipped >= success) {
+                    Some(Status::Success)
+                } else if failures >= failure || n - failures < success {
+                    Some(Status::Failure)
+                } else {
+                    None
+                }
+            }
+
+            /// DIV-3: with a positive success threshold, whether even every
+            /// running child succeeding would fall short of it.
+            #[inline(always)]
+            pub fn unreachable(&self, success: usize) -> bool {
+                ((self.ok.count_ones() + self.running.count_ones()) as usize) < success
+            }
+
+            /// PALL-1 at the end of a tick: the result once every child has
+            /// completed or been skipped.
+            #[inline(always)]
+            pub fn all_done(&self, n: usize, max_failures: usize, skipped: usize) -> Option<Status> {
+                if skipped + self.done.count_ones() as usize >= n {
+                    let failures = (self.done & !self.ok).count_ones() as usize;
+                    Some(if failures >= max_failures { Status::Failure } else { Status::Success })
+                } else {
+                    None
+                }
+            }
+        }
+    )*};
+}
+masks!(u8, u16, u32, u64, u128);
+
 impl<T: Zero> Zero for Masks<T> {
     const ZERO: Self = Masks {
         done: T::ZERO,
@@ -89,6 +173,34 @@ impl Zero for DelayState {
         start: None,
         child_running: false,
     };
+}
+
+/// A leaf being ticked: its `on_enter` is reported, its result will be.
+pub struct Entered<'a, O> {
+    obs: &'a mut O,
+    id: NodeId,
+}
+
+/// Reports that leaf `id` is ticked, before its expression is evaluated.
+#[inline(always)]
+pub fn enter<O: Observer>(obs: &mut O, id: NodeId) -> Entered<'_, O> {
+    obs.on_enter(id);
+    Entered { obs, id }
+}
+
+impl<O: Observer> Entered<'_, O> {
+    /// An action's result, from whatever its expression returned (LEAF-2).
+    #[inline(always)]
+    pub fn act<T: IntoStatus>(self, value: T) -> Status {
+        self.done(value.into_status())
+    }
+
+    /// Reports and returns the leaf's `status`.
+    #[inline(always)]
+    pub fn done(self, status: Status) -> Status {
+        self.obs.on_result(self.id, status);
+        status
+    }
 }
 
 /// Whether the action behind `f` can ever return `Running`, from its return type.
@@ -149,6 +261,21 @@ pub trait Cell<T>: Sized {
     fn get(&self) -> T;
     /// Stores `value`, or does nothing.
     fn set(&mut self, value: T);
+
+    /// A cursor as a node stops at a child: `at` while that child runs,
+    /// idle otherwise; returns the child's `status`.
+    #[inline(always)]
+    fn stop_at(&mut self, status: Status, at: T) -> Status
+    where
+        T: Zero,
+    {
+        self.set(if matches!(status, Status::Running) {
+            at
+        } else {
+            T::ZERO
+        });
+        status
+    }
 }
 
 impl<T: Copy + Zero> Cell<T> for T {
@@ -177,6 +304,60 @@ impl<T: Zero> Cell<T> for Off {
 #[inline(always)]
 pub const fn idle<T, C: Cell<T>>() -> C {
     C::IDLE
+}
+
+/// One node's metadata, as the tree's table lists it: [`numbered`] sets the
+/// id and tree, and the root's missing parent.
+pub const fn node(
+    kind: crate::NodeKind,
+    label: &'static str,
+    parent: usize,
+    line: u32,
+) -> crate::NodeInfo {
+    crate::NodeInfo {
+        id: 0,
+        kind,
+        label,
+        labelled: false,
+        parent: Some(parent),
+        arm: None,
+        line,
+        tree: "",
+    }
+}
+
+/// The node with a label the user wrote.
+pub const fn labelled(node: crate::NodeInfo) -> crate::NodeInfo {
+    crate::NodeInfo {
+        labelled: true,
+        ..node
+    }
+}
+
+/// The node of a `switch` arm, with the arm's pattern.
+pub const fn arm(node: crate::NodeInfo, pattern: &'static str) -> crate::NodeInfo {
+    crate::NodeInfo {
+        arm: Some(pattern),
+        ..node
+    }
+}
+
+/// A tree's own nodes, in pre-order, numbered and named after `tree`; the
+/// first is the root.
+pub const fn numbered<const N: usize>(
+    tree: &'static str,
+    mut nodes: [crate::NodeInfo; N],
+) -> [crate::NodeInfo; N] {
+    let mut i = 0;
+    while i < N {
+        nodes[i].id = i;
+        nodes[i].tree = tree;
+        i += 1;
+    }
+    if N > 0 {
+        nodes[0].parent = None;
+    }
+    nodes
 }
 
 /// Builds a tree's `NODES` in a constant: its own nodes, then each subtree's.

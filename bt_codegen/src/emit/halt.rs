@@ -40,7 +40,7 @@ impl Emitter<'_> {
                         #body
                         #guard
                         #hook
-                        ::bt::Observer::on_halt(__bt_obs, #n);
+                        __bt_obs.on_halt(#n);
                     }
                 }
             })

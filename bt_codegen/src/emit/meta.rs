@@ -7,50 +7,33 @@ use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 
 impl Emitter<'_> {
-    /// One `NodeInfo` literal per own node.
-    fn own_infos(&self) -> Vec<TokenStream> {
+    /// The tree's own nodes: one line each, numbered at compile time.
+    fn own_table(&self) -> TokenStream {
         let tree_name = self.tree.name.to_string();
-        self.tree
-            .nodes
-            .iter()
-            .map(|n| {
-                let kind = format_ident!("{}", kind_name(&n.kind));
-                let id = Literal::usize_unsuffixed(n.id);
-                let parent = match n.parent {
-                    Some(p) => {
-                        let p = Literal::usize_unsuffixed(p);
-                        quote!(::core::option::Option::Some(#p))
-                    }
-                    None => quote!(::core::option::Option::None),
-                };
-                let arm = match &n.arm {
-                    Some(pattern) => quote!(::core::option::Option::Some(#pattern)),
-                    None => quote!(::core::option::Option::None),
-                };
-                let (label, labelled) = (&n.label, n.labelled);
-                let line = Literal::u32_unsuffixed(n.line);
-                quote! {
-                    ::bt::NodeInfo {
-                        id: #id,
-                        kind: ::bt::NodeKind::#kind,
-                        label: #label,
-                        labelled: #labelled,
-                        parent: #parent,
-                        arm: #arm,
-                        line: #line,
-                        tree: #tree_name,
-                    }
-                }
-            })
-            .collect()
+        let infos = self.tree.nodes.iter().map(|n| {
+            let kind = format_ident!("{}", kind_name(&n.kind));
+            let parent = Literal::usize_unsuffixed(n.parent.unwrap_or(0));
+            let (label, line) = (&n.label, Literal::u32_unsuffixed(n.line));
+            let mut info = quote!(__bt::node(__BtKind::#kind, #label, #parent, #line));
+            if n.labelled {
+                info = quote!(__bt::labelled(#info));
+            }
+            if let Some(pattern) = &n.arm {
+                info = quote!(__bt::arm(#info, #pattern));
+            }
+            info
+        });
+        let own = Literal::usize_unsuffixed(self.tree.nodes.len());
+        quote! {
+            const __BT_OWN: [::bt::NodeInfo; #own] = ::bt::__private::numbered(#tree_name, [#(#infos),*]);
+        }
     }
 
     /// `const NODES` in the `bt::Tree` impl.
     pub(super) fn nodes_const(&self) -> TokenStream {
         let name = &self.tree.name;
         if self.tree.subtrees().next().is_none() {
-            let infos = self.own_infos();
-            quote!(const NODES: &'static [::bt::NodeInfo] = &[#(#infos),*];)
+            quote!(const NODES: &'static [::bt::NodeInfo] = &#name::__BT_OWN;)
         } else {
             quote!(const NODES: &'static [::bt::NodeInfo] = &#name::__BT_SPLICED;)
         }
@@ -58,12 +41,12 @@ impl Emitter<'_> {
 
     /// With subtrees, the table is assembled from the trees' own tables.
     pub(super) fn nodes_tables(&self) -> TokenStream {
+        let table = self.own_table();
         if self.tree.subtrees().next().is_none() {
-            return TokenStream::new();
+            return table;
         }
         let name = &self.tree.name;
-        let infos = self.own_infos();
-        let own = Literal::usize_unsuffixed(infos.len());
+        let own = Literal::usize_unsuffixed(self.tree.nodes.len());
         let lens = self.tree.subtrees().map(|s| {
             let Kind::Subtree { tree, .. } = &s.kind else {
                 unreachable!()
@@ -78,7 +61,7 @@ impl Emitter<'_> {
             quote!(.splice(<#tree as ::bt::Tree>::NODES, #at))
         });
         quote! {
-            const __BT_OWN: [::bt::NodeInfo; #own] = [#(#infos),*];
+            #table
             const __BT_LEN: usize = #own #(+ #lens)*;
             const __BT_SPLICED: [::bt::NodeInfo; #name::__BT_LEN] =
                 ::bt::__private::Nodes::<{ #name::__BT_LEN }>::new().own(&#name::__BT_OWN) #(#splices)* .finish();

@@ -27,11 +27,10 @@ pub fn tree(tree: &Tree) -> TokenStream {
     let state = e.state_struct();
     let api = e.api();
     let imp = e.tree_impl();
-    let hidden = e.hidden();
+    let hidden = e.hidden(imp);
     quote! {
         #state
         #api
-        #imp
         #hidden
     }
 }
@@ -118,12 +117,12 @@ impl Emitter<'_> {
 
     /// Reads a slot of type `ty` in field `field` (zero when compiled out).
     fn get_slot(field: &Ident, ty: &TokenStream) -> TokenStream {
-        quote!(::bt::__private::Cell::<#ty>::get(&self.#field))
+        quote!(__bt::Cell::<#ty>::get(&self.#field))
     }
 
     /// Writes a slot.
     fn set_slot(field: &Ident, ty: &TokenStream, value: TokenStream) -> TokenStream {
-        quote!(::bt::__private::Cell::<#ty>::set(&mut self.#field, #value);)
+        quote!(__bt::Cell::<#ty>::set(&mut self.#field, #value);)
     }
 
     /// Reads node `id`'s cursor slot.
@@ -251,9 +250,9 @@ impl Emitter<'_> {
                     quote!(::core::matches!(__bt_s, ::bt::Status::Running)),
                 ),
                 quote! {
-                    if ::bt::__private::Cell::<bool>::get(&self.running) {
+                    if __bt::Cell::<bool>::get(&self.running) {
                         self.__bt_halt_0(#ctx, __bt_obs);
-                        ::bt::__private::Cell::<bool>::set(&mut self.running, false);
+                        __bt::Cell::<bool>::set(&mut self.running, false);
                     }
                 },
             ),
@@ -306,12 +305,6 @@ impl Emitter<'_> {
                     __bt_obs: &mut O,
                     __bt_wake: &mut bool,
                 ) -> ::bt::Status {
-                    // Short names for the statuses the pass returns and matches
-                    // on: each would otherwise be written out many times a node.
-                    #[allow(unused_imports)]
-                    use ::bt::Status::{
-                        Failure as __BtFailure, Running as __BtRunning, Skipped as __BtSkipped, Success as __BtSuccess,
-                    };
                     let __bt_s = #root;
                     #record
                     __bt_s
@@ -322,7 +315,7 @@ impl Emitter<'_> {
 
     /// Actions as functions (so their return type gives `CAN_RUN` at compile
     /// time), the run gates, subtree bases and the halt methods.
-    fn hidden(&self) -> TokenStream {
+    fn hidden(&self, tree_impl: TokenStream) -> TokenStream {
         let Tree {
             name,
             binding: ctx,
@@ -371,14 +364,19 @@ impl Emitter<'_> {
         let meta = self.nodes_tables();
         let ticks = self.methods.borrow();
         let ticks = ticks.values();
-        // In an anonymous const, so that the short names of the statuses
-        // are in scope for every method without reaching the user's module.
+        // In an anonymous const, so that the short names (of the statuses,
+        // the node kinds, the runtime's helpers) are in scope for every
+        // method without reaching the user's module.
         quote! {
             const _: () = {
+                #[allow(unused_imports)]
+                use ::bt::{NodeKind as __BtKind, __private as __bt};
                 #[allow(unused_imports)]
                 use ::bt::Status::{
                     Failure as __BtFailure, Running as __BtRunning, Skipped as __BtSkipped, Success as __BtSuccess,
                 };
+
+                #tree_impl
 
                 #[doc(hidden)]
                 #[allow(dead_code, unused_variables, unused_mut, unused_assignments, unreachable_code, non_upper_case_globals, clippy::all)]

@@ -1,6 +1,8 @@
 //! `parallel` (PAR-1 to PAR-3, DIV-2, DIV-3) and `parallel_all` (PALL-1):
 //! three bit masks of the children remember, within one activation, which
-//! completed, which succeeded and which are running.
+//! completed, which succeeded and which are running. The masks' own methods
+//! (`bt::__private::Masks`) record each child and decide; the generated code
+//! only ticks the children and halts the running ones once, at the end.
 
 use super::state::mask_type;
 use super::{Emitter, label};
@@ -9,67 +11,51 @@ use proc_macro2::{Literal, TokenStream};
 use quote::quote;
 
 impl Emitter<'_> {
-    fn masks_field(&self, id: usize) -> (proc_macro2::Ident, TokenStream) {
+    fn masks_type(&self, id: usize) -> TokenStream {
         let bits = mask_type(self.node(id).children.len());
-        (self.field(id), quote!(::bt::__private::Masks<#bits>))
+        quote!(::bt::__private::Masks<#bits>)
     }
 
     /// Halts every child whose bit is set in `__bt_m.running`.
     pub(super) fn halt_masked(&self, id: usize) -> TokenStream {
-        let bits = mask_type(self.node(id).children.len());
         self.node(id)
             .children
             .iter()
             .enumerate()
             .filter(|(_, c)| self.node(**c).runs != Runs::Never)
             .map(|(i, &c)| {
-                let bit = Literal::usize_unsuffixed(i);
+                let bit = Literal::u32_unsuffixed(i as u32);
                 let halt = self.halt_child(c);
-                quote!(if __bt_m.running & ((1 as #bits) << #bit) != 0 { #halt })
+                quote!(if __bt_m.runs(#bit) { #halt })
             })
             .collect()
     }
 
-    /// Ticks each child not yet completed, updating `__bt_m` and `__bt_skipped`;
-    /// `check(i)` follows child `i`.
-    fn parallel_children(&self, id: usize, check: impl Fn(usize) -> TokenStream) -> TokenStream {
-        let bits = mask_type(self.node(id).children.len());
+    /// Ticks each child not yet completed, recording it in `__bt_m`;
+    /// `check` follows each child.
+    fn parallel_children(&self, id: usize, check: &TokenStream) -> TokenStream {
         self.node(id)
             .children
             .iter()
             .enumerate()
             .map(|(i, &c)| {
                 let child = self.tick(c);
-                let bit = Literal::usize_unsuffixed(i);
-                let check_i = check(i);
+                let bit = Literal::u32_unsuffixed(i as u32);
                 quote! {
-                    let __bt_bit: #bits = (1 as #bits) << #bit;
-                    if __bt_m.done & __bt_bit == 0 {
-                        match #child {
-                            __BtSuccess => {
-                                __bt_m.done |= __bt_bit;
-                                __bt_m.ok |= __bt_bit;
-                                __bt_m.running &= !__bt_bit;
-                            }
-                            __BtFailure => {
-                                __bt_m.done |= __bt_bit;
-                                __bt_m.running &= !__bt_bit;
-                            }
-                            __BtRunning => __bt_m.running |= __bt_bit,
-                            __BtSkipped => {
-                                __bt_m.running &= !__bt_bit;
-                                __bt_skipped += 1;
-                            }
-                        }
+                    if __bt_m.pending(#bit) {
+                        __bt_skipped += __bt_m.record(#bit, #child);
                     }
-                    #check_i
+                    #check
                 }
             })
             .collect()
     }
 
-    /// PAR-2: the thresholds are checked after each child; either result
-    /// halts the running children and clears the masks.
+    /// PAR-2: the thresholds are checked after each child. As in BT.CPP, a
+    /// threshold written negative counts the children skipped in this tick
+    /// toward success as soon as they are seen, so the node never starts a
+    /// child it would halt in the same pass; only when every child was
+    /// skipped does it return skipped instead (DIV-2).
     pub(super) fn parallel(
         &self,
         id: usize,
@@ -79,63 +65,17 @@ impl Emitter<'_> {
     ) -> TokenStream {
         let l = label("", id);
         let n = self.node(id).children.len();
-        let (f, ty) = self.masks_field(id);
-        let halt = self.halt_masked(id);
-        let finish = |result: TokenStream| {
-            let clear = Self::set_slot(&f, &ty, quote!(::bt::__private::Zero::ZERO));
-            quote!({ #halt #clear break #l #result; })
-        };
-        let (succeed, fail) = (finish(quote!(__BtSuccess)), finish(quote!(__BtFailure)));
-        // As in BT.CPP, a threshold written negative counts the children
-        // skipped in this tick toward success as soon as they are seen, so
-        // the node never starts a child it would halt in the same pass. Only
-        // after the last child can every child have been skipped; then the
-        // node returns skipped instead (DIV-2).
-        let check = |i: usize| {
-            let skipped_succeed = relative.then(|| {
-                let not_all = (i + 1 == n).then(|| quote!(__bt_skipped < #n &&));
-                quote!(|| (#not_all __bt_skipped + __bt_successes >= #success))
-            });
-            quote! {
-                let __bt_successes = __bt_m.ok.count_ones() as usize;
-                let __bt_failures = (__bt_m.done & !__bt_m.ok).count_ones() as usize;
-                if __bt_successes >= #success #skipped_succeed #succeed
-                if __bt_failures >= #failure || #n - __bt_failures < #success #fail
+        let check = quote! {
+            if let ::core::option::Option::Some(__bt_r) = __bt_m.verdict(#n, #success, #failure, #relative, __bt_skipped) {
+                break #l __bt_r;
             }
         };
-        let children = self.parallel_children(id, check);
+        let children = self.parallel_children(id, &check);
         // DIV-3: with a positive threshold, skipped children count as
         // neither; fail once even every running child succeeding is not enough.
-        let unreachable = (!relative).then(|| {
-            quote! {
-                if (__bt_m.ok.count_ones() + __bt_m.running.count_ones()) < #success as u32 #fail
-            }
-        });
+        let unreachable =
+            (!relative).then(|| quote!(if __bt_m.unreachable(#success) { break #l __BtFailure; }));
         self.masks_block(id, children, unreachable.unwrap_or_default())
-    }
-
-    /// The block both parallel nodes share: read the masks, tick the
-    /// children, skip when every child skipped, then `finish` (which may
-    /// break out with a result), else store the masks and run.
-    fn masks_block(&self, id: usize, children: TokenStream, finish: TokenStream) -> TokenStream {
-        let l = label("", id);
-        let n = self.node(id).children.len();
-        let (f, ty) = self.masks_field(id);
-        let get = Self::get_slot(&f, &ty);
-        let store = Self::set_slot(&f, &ty, quote!(__bt_m));
-        quote! {
-            #l: {
-                let mut __bt_m = #get;
-                let mut __bt_skipped: usize = 0;
-                #children
-                if __bt_skipped == #n {
-                    break #l __BtSkipped;
-                }
-                #finish
-                #store
-                __BtRunning
-            }
-        }
     }
 
     /// PALL-1: every child not yet completed is ticked each tick; the node
@@ -143,16 +83,46 @@ impl Emitter<'_> {
     pub(super) fn parallel_all(&self, id: usize, max_failures: usize) -> TokenStream {
         let l = label("", id);
         let n = self.node(id).children.len();
-        let (f, ty) = self.masks_field(id);
-        let children = self.parallel_children(id, |_| TokenStream::new());
-        let clear = Self::set_slot(&f, &ty, quote!(::bt::__private::Zero::ZERO));
+        let children = self.parallel_children(id, &TokenStream::new());
         let finish = quote! {
-            if __bt_skipped + __bt_m.done.count_ones() as usize >= #n {
-                let __bt_failures = (__bt_m.done & !__bt_m.ok).count_ones() as usize;
-                #clear
-                break #l if __bt_failures >= #max_failures { __BtFailure } else { __BtSuccess };
+            if let ::core::option::Option::Some(__bt_r) = __bt_m.all_done(#n, #max_failures, __bt_skipped) {
+                break #l __bt_r;
             }
         };
         self.masks_block(id, children, finish)
+    }
+
+    /// The code both parallel nodes share: read the masks, tick the
+    /// children, skip when every child skipped, then `finish` (which may
+    /// break out with a result), else run. A result halts the running
+    /// children once and clears the masks; otherwise they are stored.
+    fn masks_block(&self, id: usize, children: TokenStream, finish: TokenStream) -> TokenStream {
+        let l = label("", id);
+        let n = self.node(id).children.len();
+        let (f, ty) = (self.field(id), self.masks_type(id));
+        let get = Self::get_slot(&f, &ty);
+        let store = Self::set_slot(&f, &ty, quote!(__bt_m));
+        let clear = Self::set_slot(&f, &ty, quote!(::bt::__private::Zero::ZERO));
+        let halt = self.halt_masked(id);
+        quote! {{
+            let mut __bt_m = #get;
+            let __bt_r = #l: {
+                let mut __bt_skipped: usize = 0;
+                #children
+                if __bt_skipped == #n {
+                    break #l __BtSkipped;
+                }
+                #finish
+                __BtRunning
+            };
+            match __bt_r {
+                __BtSuccess | __BtFailure => {
+                    #halt
+                    #clear
+                }
+                _ => { #store }
+            }
+            __bt_r
+        }}
     }
 }

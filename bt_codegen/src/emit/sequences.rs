@@ -32,26 +32,23 @@ impl Emitter<'_> {
         let node = self.node(id);
         let l = label("", id);
         let cursor = node.runs != Runs::Never;
-        let (go, stop) = (status(seq), status(!seq));
+        let go = status(seq);
+        let (f, int) = (self.field(id), self.int(id));
         // The cursor holds the running child plus one, 0 when idle, so that
         // the node itself knows whether it is running.
         let children = node.children.iter().enumerate().map(|(i, &c)| {
             let child = self.tick(c);
             let mark = self.index(id, i + 1);
-            let running = if cursor && self.node(c).runs != Runs::Never {
-                let set = self.set(id, mark.clone());
-                quote!(__BtRunning => { #set break #l __bt_c; })
+            let stop = if cursor {
+                quote!(__bt::Cell::<#int>::stop_at(&mut self.#f, __bt_c, #mark))
             } else {
-                quote!(__BtRunning => break #l __bt_c,)
+                quote!(__bt_c)
             };
-            let reset = cursor.then(|| self.set(id, quote!(0)));
             let arm = quote! {
-                let __bt_c = #child;
-                match __bt_c {
-                    #running
-                    #stop => { #reset break #l __bt_c; }
+                match #child {
                     #go => __bt_skipped = false,
                     __BtSkipped => {}
+                    __bt_c => break #l #stop,
                 }
             };
             if cursor {
@@ -161,68 +158,68 @@ impl Emitter<'_> {
     }
 
     /// `reactive_sequence` (RSEQ-1, RSEQ-2) and `reactive_fallback` (RFB-1):
-    /// every tick starts at child 0; the slot holds the running child plus one.
+    /// every tick starts at child 0; the slot holds the running child plus
+    /// one. A later child left running is halted once, after the child that
+    /// stopped the node (RSEQ-2's order).
     fn reactive(&self, id: usize, seq: bool) -> TokenStream {
         let node = self.node(id);
         let l = label("", id);
-        let (go, stop) = (status(seq), status(!seq));
+        let go = status(seq);
         let typed = node.runs != Runs::Never;
         let children = node.children.iter().enumerate().map(|(i, &c)| {
             let child = self.tick(c);
             let mark = self.index(id, i + 1);
-            // Only a later child can be running when child `i` is reached.
-            let halt_later = self.halt_running_child(id, 1, quote!(__bt_running), Some(i));
-            let set = |v: TokenStream| typed.then(|| self.set(id, v));
-            let (set_running, set_idle) = (set(quote!(#mark)), set(quote!(0)));
-            // Forget a running child that just finished, for the halts of
-            // later children; pointless when no later child could read it.
-            let read_later = node
-                .children
-                .iter()
-                .skip(i + 2)
-                .any(|&k| self.node(k).runs != Runs::Never);
-            let finished = (typed && read_later)
+            // A running child that finished is no longer the one to halt.
+            let finished = (typed && self.node(c).runs != Runs::Never)
                 .then(|| quote!(if __bt_running == #mark { __bt_running = 0; }));
+            let at = typed.then(|| quote!(__bt_at = #mark;));
             quote! {
-                let __bt_c = #child;
-                match __bt_c {
-                    __BtRunning => {
-                        #halt_later
-                        #set_running
-                        break #l __bt_c;
-                    }
-                    #stop => {
-                        #halt_later
-                        #set_idle
-                        break #l __bt_c;
-                    }
+                match #child {
                     #go => {
                         #finished
                         __bt_skipped = false;
                     }
-                    __BtSkipped => {
-                        #finished
+                    __BtSkipped => { #finished }
+                    __bt_c => {
+                        #at
+                        break #l __bt_c;
                     }
                 }
             }
         });
-        let (read, done) = if typed {
-            let get = self.get(id);
-            (
-                quote!(let mut __bt_running = #get;),
-                self.set(id, quote!(0)),
-            )
-        } else {
-            (TokenStream::new(), TokenStream::new())
-        };
-        quote! {
-            #l: {
-                #read
+        if !typed {
+            return quote! {
+                #l: {
+                    let mut __bt_skipped = true;
+                    #(#children)*
+                    if __bt_skipped { __BtSkipped } else { #go }
+                }
+            };
+        }
+        let int = self.int(id);
+        let get = self.get(id);
+        let halt = self.halt_running_child(id, 1, quote!(__bt_running), None);
+        let store = self.set(
+            id,
+            quote!(if ::core::matches!(__bt_r, __BtRunning) {
+                __bt_at
+            } else {
+                0
+            }),
+        );
+        quote! {{
+            let mut __bt_running: #int = #get;
+            let mut __bt_at: #int = 0;
+            let __bt_r = #l: {
                 let mut __bt_skipped = true;
                 #(#children)*
-                #done
                 if __bt_skipped { __BtSkipped } else { #go }
+            };
+            if __bt_running != 0 && __bt_running != __bt_at {
+                #halt
             }
-        }
+            #store
+            __bt_r
+        }}
     }
 }

@@ -27,12 +27,15 @@ impl Emitter<'_> {
     /// `switch` arm, whose bindings only the arm's code sees) the code itself.
     pub(super) fn tick(&self, id: usize) -> TokenStream {
         let node = self.node(id);
+        if let Some(leaf) = self.plain_leaf(id) {
+            return leaf;
+        }
         let body = self.guarded(id, self.body(id));
         let n = Literal::usize_unsuffixed(id);
         let code = quote! {
-            ::bt::Observer::on_enter(__bt_obs, #n);
+            __bt_obs.on_enter(#n);
             let __bt_s: ::bt::Status = #body;
-            ::bt::Observer::on_result(__bt_obs, #n, __bt_s);
+            __bt_obs.on_result(#n, __bt_s);
             __bt_s
         };
         // Small subtrees stay inline in their parent: their code is short,
@@ -52,6 +55,29 @@ impl Emitter<'_> {
             },
         );
         quote!(self.#f(#ctx, __bt_obs, __bt_wake))
+    }
+
+    /// A condition or action without guards or hooks, as one expression:
+    /// its `on_enter` is reported before the user's code runs.
+    fn plain_leaf(&self, id: usize) -> Option<TokenStream> {
+        let node = self.node(id);
+        if node.hooks.has_guards() || node.hooks.has_completion_hooks() {
+            return None;
+        }
+        let n = Literal::usize_unsuffixed(id);
+        let enter = quote!(__bt::enter(__bt_obs, #n));
+        match &node.kind {
+            // An `if`, so that a condition that is not a `bool` is rustc's
+            // plain type error at the user's expression.
+            Kind::Condition(expr) => {
+                Some(quote!(#enter.done(if #expr { __BtSuccess } else { __BtFailure })))
+            }
+            Kind::Action { inline: false, .. } => {
+                let (f, ctx) = (format_ident!("__bt_action_{}", id), self.ctx());
+                Some(quote!(#enter.act(Self::#f(#ctx))))
+            }
+            _ => None,
+        }
     }
 
     /// What the node itself does, without guards or hooks.
