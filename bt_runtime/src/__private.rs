@@ -261,21 +261,18 @@ pub trait Cell<T>: Sized {
     fn get(&self) -> T;
     /// Stores `value`, or does nothing.
     fn set(&mut self, value: T);
+}
 
-    /// A cursor as a node stops at a child: `at` while that child runs,
-    /// idle otherwise; returns the child's `status`.
-    #[inline(always)]
-    fn stop_at(&mut self, status: Status, at: T) -> Status
-    where
-        T: Zero,
-    {
-        self.set(if matches!(status, Status::Running) {
-            at
-        } else {
-            T::ZERO
-        });
-        status
-    }
+/// A cursor as its node stops at a child: `at` while that child runs, idle
+/// otherwise; returns the child's `status`.
+#[inline(always)]
+pub fn stop<T: Zero, C: Cell<T>>(cursor: &mut C, status: Status, at: T) -> Status {
+    cursor.set(if matches!(status, Status::Running) {
+        at
+    } else {
+        T::ZERO
+    });
+    status
 }
 
 impl<T: Copy + Zero> Cell<T> for T {
@@ -299,6 +296,23 @@ impl<T: Zero> Cell<T> for Off {
     #[inline(always)]
     fn set(&mut self, _: T) {}
 }
+
+macro_rules! typed_slots {
+    ($($get:ident $set:ident $t:ty),*) => {$(
+        #[doc = concat!("Reads a `", stringify!($t), "` slot: [`Cell::get`] without the type to write.")]
+        #[inline(always)]
+        pub fn $get<C: Cell<$t>>(slot: &C) -> $t {
+            slot.get()
+        }
+
+        #[doc = concat!("Writes a `", stringify!($t), "` slot: [`Cell::set`] without the type to write.")]
+        #[inline(always)]
+        pub fn $set<C: Cell<$t>>(slot: &mut C, value: $t) {
+            slot.set(value);
+        }
+    )*};
+}
+typed_slots!(get_bool set_bool bool, get_u8 set_u8 u8, get_u16 set_u16 u16);
 
 /// The idle value of any slot, usable in `const fn new`.
 #[inline(always)]

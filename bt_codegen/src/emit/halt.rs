@@ -34,9 +34,16 @@ impl Emitter<'_> {
                     .as_ref()
                     .map(|e| quote_spanned!(crate::lower::first_span(e)=> #e;));
                 let n = Literal::usize_unsuffixed(node.id);
+                // Whether the node can run is known at compile time: the
+                // check makes the whole method vanish when it cannot.
+                let gate = (node.runs == Runs::Typed).then(|| {
+                    let gate = self.gate(node.id);
+                    quote!(if !#gate { return; })
+                });
                 quote! {
                     #[inline]
                     fn #name<O: ::bt::Observer>(&mut self, #ctx: &mut #ty, __bt_obs: &mut O) {
+                        #gate
                         #body
                         #guard
                         #hook
@@ -221,10 +228,9 @@ impl Emitter<'_> {
             .iter()
             .enumerate()
             .filter(|(i, c)| self.node(**c).runs != Runs::Never && after.is_none_or(|a| *i > a))
-            .map(|(i, &c)| {
+            .filter_map(|(i, &c)| {
                 let idx = self.index(id, i + offset);
-                let halt = self.halt_child(c);
-                quote!(#idx => { #halt })
+                self.halt_call(c).map(|halt| quote!(#idx => #halt,))
             })
             .collect();
         if arms.is_empty() {
@@ -240,16 +246,17 @@ impl Emitter<'_> {
 
     /// Halts child `c`, which the caller knows is running.
     pub(super) fn halt_child(&self, c: usize) -> TokenStream {
+        self.halt_call(c)
+            .map(|call| quote!(#call;))
+            .unwrap_or_default()
+    }
+
+    /// The call that halts child `c`, if it can run at all.
+    fn halt_call(&self, c: usize) -> Option<TokenStream> {
         if self.node(c).runs == Runs::Never {
-            return TokenStream::new();
+            return None;
         }
-        let ctx = self.ctx();
-        let f = format_ident!("__bt_halt_{}", c);
-        let gate = self.gate(c);
-        quote! {
-            if #gate {
-                self.#f(#ctx, __bt_obs);
-            }
-        }
+        let (ctx, f) = (self.ctx(), format_ident!("__bt_halt_{}", c));
+        Some(quote!(self.#f(#ctx, __bt_obs)))
     }
 }

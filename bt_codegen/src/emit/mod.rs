@@ -53,6 +53,16 @@ fn status(success: bool) -> TokenStream {
     }
 }
 
+/// The name of a slot type the runtime has short accessors for.
+fn typed_slot(ty: &TokenStream) -> Option<&'static str> {
+    match ty.to_string().as_str() {
+        "bool" => Some("bool"),
+        "u8" => Some("u8"),
+        "u16" => Some("u16"),
+        _ => None,
+    }
+}
+
 /// A labelled block's lifetime, so a node's code can `break` out with its status.
 fn label(prefix: &str, id: usize) -> syn::Lifetime {
     syn::Lifetime::new(
@@ -72,8 +82,8 @@ impl Emitter<'_> {
         if self.node(id).runs == Runs::Never {
             return quote!(false);
         }
-        let (name, gate) = (&self.tree.name, format_ident!("__BT_RUNS_{}", id));
-        quote!(#name::#gate)
+        let gate = format_ident!("__BT_RUNS_{}", id);
+        quote!(Self::#gate)
     }
 
     /// Whether any child of `id` can run, as a constant expression.
@@ -117,12 +127,24 @@ impl Emitter<'_> {
 
     /// Reads a slot of type `ty` in field `field` (zero when compiled out).
     fn get_slot(field: &Ident, ty: &TokenStream) -> TokenStream {
-        quote!(__bt::Cell::<#ty>::get(&self.#field))
+        match typed_slot(ty) {
+            Some(t) => {
+                let get = format_ident!("get_{}", t);
+                quote!(__bt::#get(&self.#field))
+            }
+            None => quote!(__bt::Cell::<#ty>::get(&self.#field)),
+        }
     }
 
     /// Writes a slot.
     fn set_slot(field: &Ident, ty: &TokenStream, value: TokenStream) -> TokenStream {
-        quote!(__bt::Cell::<#ty>::set(&mut self.#field, #value);)
+        match typed_slot(ty) {
+            Some(t) => {
+                let set = format_ident!("set_{}", t);
+                quote!(__bt::#set(&mut self.#field, #value);)
+            }
+            None => quote!(__bt::Cell::<#ty>::set(&mut self.#field, #value);),
+        }
     }
 
     /// Reads node `id`'s cursor slot.
@@ -250,9 +272,9 @@ impl Emitter<'_> {
                     quote!(::core::matches!(__bt_s, ::bt::Status::Running)),
                 ),
                 quote! {
-                    if __bt::Cell::<bool>::get(&self.running) {
+                    if __bt::get_bool(&self.running) {
                         self.__bt_halt_0(#ctx, __bt_obs);
-                        __bt::Cell::<bool>::set(&mut self.running, false);
+                        __bt::set_bool(&mut self.running, false);
                     }
                 },
             ),

@@ -33,14 +33,14 @@ impl Emitter<'_> {
         let l = label("", id);
         let cursor = node.runs != Runs::Never;
         let go = status(seq);
-        let (f, int) = (self.field(id), self.int(id));
+        let f = self.field(id);
         // The cursor holds the running child plus one, 0 when idle, so that
         // the node itself knows whether it is running.
         let children = node.children.iter().enumerate().map(|(i, &c)| {
             let child = self.tick(c);
             let mark = self.index(id, i + 1);
             let stop = if cursor {
-                quote!(__bt::Cell::<#int>::stop_at(&mut self.#f, __bt_c, #mark))
+                quote!(__bt::stop(&mut self.#f, __bt_c, #mark))
             } else {
                 quote!(__bt_c)
             };
