@@ -94,8 +94,8 @@ pub fn check_text(text: &str, path: &str) -> Vec<String> {
 /// and exporters need.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct NodeDescription {
-    /// The `bt::NodeKind` variant's name, such as `"Sequence"`.
-    pub kind: &'static str,
+    /// The node's kind.
+    pub kind: bt_nodes::NodeKind,
     /// The label.
     pub label: String,
     /// Whether the label is the user's.
@@ -152,7 +152,7 @@ fn splice(
     let base = out.len();
     for n in &tree.nodes {
         out.push(NodeDescription {
-            kind: emit::kind_name(&n.kind),
+            kind: emit::kind_of(&n.kind),
             label: n.label.clone(),
             labelled: n.labelled,
             parent: n.parent.map(|p| p + base).or(parent),

@@ -135,35 +135,13 @@ fn uids(nodes: &[NodeInfo]) -> Vec<u16> {
     uids
 }
 
-/// BT.CPP's element name for a node.
+/// BT.CPP's element name for a node: the catalogue's, except for the
+/// user's leaves, which are named after their source text.
 pub fn element(n: &NodeInfo) -> String {
-    let fixed = match n.kind {
-        NodeKind::Sequence => "Sequence",
-        NodeKind::SequenceWithMemory => "SequenceWithMemory",
-        NodeKind::ReactiveSequence => "ReactiveSequence",
-        NodeKind::Fallback => "Fallback",
-        NodeKind::ReactiveFallback => "ReactiveFallback",
-        NodeKind::Parallel => "Parallel",
-        NodeKind::ParallelAll => "ParallelAll",
-        NodeKind::IfThenElse => "IfThenElse",
-        NodeKind::WhileDoElse => "WhileDoElse",
-        NodeKind::Switch => "Switch",
-        NodeKind::Inverter => "Inverter",
-        NodeKind::ForceSuccess => "ForceSuccess",
-        NodeKind::ForceFailure => "ForceFailure",
-        NodeKind::Repeat => "Repeat",
-        NodeKind::Retry => "RetryUntilSuccessful",
-        NodeKind::KeepRunningUntilFailure => "KeepRunningUntilFailure",
-        NodeKind::RunOnce => "RunOnce",
-        NodeKind::Delay => "Delay",
-        NodeKind::Timeout => "Timeout",
-        NodeKind::AlwaysSuccess => "AlwaysSuccess",
-        NodeKind::AlwaysFailure => "AlwaysFailure",
-        NodeKind::Sleep => "Sleep",
-        NodeKind::Subtree => "SubTree",
-        _ => return leaf_id(n),
-    };
-    fixed.into()
+    match n.kind {
+        NodeKind::Condition | NodeKind::Action | NodeKind::Task => leaf_id(n),
+        kind => kind.info().btcpp.into(),
+    }
 }
 
 /// A leaf's ID from its source text: the CamelCase of the last name in the

@@ -334,24 +334,9 @@ fn dot_shape(kind: NodeKind) -> &'static str {
         | NodeKind::AlwaysFailure
         | NodeKind::Sleep => "box, style=\"rounded,filled\"",
         NodeKind::Subtree => "box3d",
-        k if is_decorator(k) => "diamond",
+        k if k.is_decorator() => "diamond",
         _ => "box",
     }
-}
-
-fn is_decorator(kind: NodeKind) -> bool {
-    matches!(
-        kind,
-        NodeKind::Inverter
-            | NodeKind::ForceSuccess
-            | NodeKind::ForceFailure
-            | NodeKind::Repeat
-            | NodeKind::Retry
-            | NodeKind::KeepRunningUntilFailure
-            | NodeKind::RunOnce
-            | NodeKind::Delay
-            | NodeKind::Timeout
-    )
 }
 
 fn color(status: Option<Status>) -> &'static str {

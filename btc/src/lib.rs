@@ -6,7 +6,7 @@
 //! assert!(rust.contains("pub fn tick(&mut self, ctx: &mut World)"));
 //! ```
 
-use bt_runtime::{NodeInfo, NodeKind};
+use bt_runtime::NodeInfo;
 
 /// What went wrong, ready to print: rustc-style messages for `.bt` errors.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -135,7 +135,7 @@ fn infos(nodes: &[bt_codegen::NodeDescription]) -> Vec<NodeInfo> {
         .enumerate()
         .map(|(id, n)| NodeInfo {
             id,
-            kind: kind(n.kind),
+            kind: n.kind,
             label: leak(&n.label),
             labelled: n.labelled,
             parent: n.parent,
@@ -144,37 +144,4 @@ fn infos(nodes: &[bt_codegen::NodeDescription]) -> Vec<NodeInfo> {
             tree: leak(&n.tree),
         })
         .collect()
-}
-
-/// The runtime's kind for the generator's variant name.
-fn kind(name: &str) -> NodeKind {
-    use NodeKind::*;
-    match name {
-        "Sequence" => Sequence,
-        "SequenceWithMemory" => SequenceWithMemory,
-        "ReactiveSequence" => ReactiveSequence,
-        "Fallback" => Fallback,
-        "ReactiveFallback" => ReactiveFallback,
-        "Parallel" => Parallel,
-        "ParallelAll" => ParallelAll,
-        "IfThenElse" => IfThenElse,
-        "WhileDoElse" => WhileDoElse,
-        "Switch" => Switch,
-        "Inverter" => Inverter,
-        "ForceSuccess" => ForceSuccess,
-        "ForceFailure" => ForceFailure,
-        "Repeat" => Repeat,
-        "Retry" => Retry,
-        "KeepRunningUntilFailure" => KeepRunningUntilFailure,
-        "RunOnce" => RunOnce,
-        "Delay" => Delay,
-        "Timeout" => Timeout,
-        "Condition" => Condition,
-        "Task" => Task,
-        "AlwaysSuccess" => AlwaysSuccess,
-        "AlwaysFailure" => AlwaysFailure,
-        "Sleep" => Sleep,
-        "Subtree" => Subtree,
-        _ => Action,
-    }
 }

@@ -24,7 +24,7 @@ mod validate;
 pub use ast::*;
 pub use error::Error;
 pub use format::format;
-pub use validate::{KEYWORDS, suggest};
+pub use validate::suggest;
 
 /// What parsing produced: the trees that could be read, and every error.
 ///

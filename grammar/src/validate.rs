@@ -9,37 +9,6 @@ use crate::{
 };
 use std::collections::HashMap;
 
-/// Every keyword of the DSL, for "did you mean" suggestions.
-pub const KEYWORDS: &[&str] = &[
-    "sequence",
-    "sequence_with_memory",
-    "reactive_sequence",
-    "fallback",
-    "selector",
-    "reactive_fallback",
-    "parallel",
-    "parallel_all",
-    "if_then_else",
-    "while_do_else",
-    "switch",
-    "inverter",
-    "force_success",
-    "force_failure",
-    "repeat",
-    "retry",
-    "keep_running_until_failure",
-    "run_once",
-    "delay",
-    "timeout",
-    "condition",
-    "action",
-    "task",
-    "always_success",
-    "always_failure",
-    "sleep",
-    "subtree",
-];
-
 /// Turns raw trees into the checked AST, collecting every error.
 pub(crate) fn validate(raw: Vec<RawTree>, errors: &mut Vec<Error>) -> File {
     let mut trees: Vec<Tree> = raw.into_iter().map(|t| validate_tree(t, errors)).collect();
@@ -242,7 +211,8 @@ fn simple_decorator(word: &str) -> Option<Decorator> {
 /// An unknown word where a node was expected: suggest the nearest keyword.
 pub(crate) fn unknown_keyword(word: &str, span: Span) -> Error {
     let error = Error::new(span, format!("unknown node `{word}`"));
-    match suggest(word, KEYWORDS) {
+    let keywords: Vec<&str> = bt_nodes::keywords().collect();
+    match suggest(word, &keywords) {
         Some(best) => error.with_help(format!("did you mean `{best}`?")),
         None => error.with_help(
             "expected a node such as `sequence`, `fallback`, `condition(...)` or `action(...)`",

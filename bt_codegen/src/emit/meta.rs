@@ -3,6 +3,7 @@
 
 use super::Emitter;
 use crate::lower::Kind;
+use bt_nodes::NodeKind;
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote};
 
@@ -11,7 +12,7 @@ impl Emitter<'_> {
     fn own_table(&self) -> TokenStream {
         let tree_name = self.tree.name.to_string();
         let infos = self.tree.nodes.iter().map(|n| {
-            let kind = format_ident!("{}", kind_name(&n.kind));
+            let kind = format_ident!("{}", kind_of(&n.kind).name());
             let parent = Literal::usize_unsuffixed(n.parent.unwrap_or(0));
             let (label, line) = (&n.label, Literal::u32_unsuffixed(n.line));
             let mut info = quote!(__bt::node(__BtKind::#kind, #label, #parent, #line));
@@ -85,35 +86,35 @@ impl Emitter<'_> {
     }
 }
 
-/// The `bt::NodeKind` variant of a node.
-pub fn kind_name(kind: &Kind) -> &'static str {
+/// The catalogue's kind of a node.
+pub fn kind_of(kind: &Kind) -> NodeKind {
     use bt_grammar::{Builtin, Control, Decorator};
     match kind {
-        Kind::Control(Control::Sequence) => "Sequence",
-        Kind::Control(Control::SequenceWithMemory) => "SequenceWithMemory",
-        Kind::Control(Control::ReactiveSequence) => "ReactiveSequence",
-        Kind::Control(Control::Fallback) => "Fallback",
-        Kind::Control(Control::ReactiveFallback) => "ReactiveFallback",
-        Kind::Control(Control::Parallel { .. }) => "Parallel",
-        Kind::Control(Control::ParallelAll { .. }) => "ParallelAll",
-        Kind::Control(Control::IfThenElse) => "IfThenElse",
-        Kind::Control(Control::WhileDoElse) => "WhileDoElse",
-        Kind::Switch { .. } => "Switch",
-        Kind::Decorator(Decorator::Inverter) => "Inverter",
-        Kind::Decorator(Decorator::ForceSuccess) => "ForceSuccess",
-        Kind::Decorator(Decorator::ForceFailure) => "ForceFailure",
-        Kind::Decorator(Decorator::Repeat(_)) => "Repeat",
-        Kind::Decorator(Decorator::Retry(_)) => "Retry",
-        Kind::Decorator(Decorator::KeepRunningUntilFailure) => "KeepRunningUntilFailure",
-        Kind::Decorator(Decorator::RunOnce { .. }) => "RunOnce",
-        Kind::Decorator(Decorator::Delay(_)) => "Delay",
-        Kind::Decorator(Decorator::Timeout(_)) => "Timeout",
-        Kind::Condition(_) => "Condition",
-        Kind::Action { .. } => "Action",
-        Kind::Task { .. } => "Task",
-        Kind::Builtin(Builtin::AlwaysSuccess) => "AlwaysSuccess",
-        Kind::Builtin(Builtin::AlwaysFailure) => "AlwaysFailure",
-        Kind::Builtin(Builtin::Sleep(_)) => "Sleep",
-        Kind::Subtree { .. } => "Subtree",
+        Kind::Control(Control::Sequence) => NodeKind::Sequence,
+        Kind::Control(Control::SequenceWithMemory) => NodeKind::SequenceWithMemory,
+        Kind::Control(Control::ReactiveSequence) => NodeKind::ReactiveSequence,
+        Kind::Control(Control::Fallback) => NodeKind::Fallback,
+        Kind::Control(Control::ReactiveFallback) => NodeKind::ReactiveFallback,
+        Kind::Control(Control::Parallel { .. }) => NodeKind::Parallel,
+        Kind::Control(Control::ParallelAll { .. }) => NodeKind::ParallelAll,
+        Kind::Control(Control::IfThenElse) => NodeKind::IfThenElse,
+        Kind::Control(Control::WhileDoElse) => NodeKind::WhileDoElse,
+        Kind::Switch { .. } => NodeKind::Switch,
+        Kind::Decorator(Decorator::Inverter) => NodeKind::Inverter,
+        Kind::Decorator(Decorator::ForceSuccess) => NodeKind::ForceSuccess,
+        Kind::Decorator(Decorator::ForceFailure) => NodeKind::ForceFailure,
+        Kind::Decorator(Decorator::Repeat(_)) => NodeKind::Repeat,
+        Kind::Decorator(Decorator::Retry(_)) => NodeKind::Retry,
+        Kind::Decorator(Decorator::KeepRunningUntilFailure) => NodeKind::KeepRunningUntilFailure,
+        Kind::Decorator(Decorator::RunOnce { .. }) => NodeKind::RunOnce,
+        Kind::Decorator(Decorator::Delay(_)) => NodeKind::Delay,
+        Kind::Decorator(Decorator::Timeout(_)) => NodeKind::Timeout,
+        Kind::Condition(_) => NodeKind::Condition,
+        Kind::Action { .. } => NodeKind::Action,
+        Kind::Task { .. } => NodeKind::Task,
+        Kind::Builtin(Builtin::AlwaysSuccess) => NodeKind::AlwaysSuccess,
+        Kind::Builtin(Builtin::AlwaysFailure) => NodeKind::AlwaysFailure,
+        Kind::Builtin(Builtin::Sleep(_)) => NodeKind::Sleep,
+        Kind::Subtree { .. } => NodeKind::Subtree,
     }
 }

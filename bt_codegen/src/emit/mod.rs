@@ -16,7 +16,7 @@ use proc_macro2::{Ident, TokenStream};
 use quote::{format_ident, quote, quote_spanned};
 
 pub(crate) use api::Surface;
-pub use meta::kind_name;
+pub use meta::kind_of;
 
 /// Emits one lowered tree.
 pub fn tree(tree: &Tree) -> TokenStream {

@@ -1,0 +1,360 @@
+//! The one catalogue of the built-in node kinds. Every crate that needs to
+//! know a kind (the grammar, the code generator, the runtime's renderings
+//! and `.btlog` writer, `btc`, the BehaviorTree.CPP importer and exporter)
+//! reads it here instead of keeping a table of its own.
+//!
+//! ```
+//! use bt_nodes::{Arity, NodeKind};
+//! let retry = NodeKind::from_keyword("retry").unwrap();
+//! assert_eq!(retry.info().btcpp, "RetryUntilSuccessful");
+//! assert_eq!(retry.info().arity, Arity::One);
+//! assert_eq!(NodeKind::from_keyword("selector"), Some(NodeKind::Fallback));
+//! ```
+#![no_std]
+
+/// What kind of node a tree's node is.
+#[derive(Clone, Copy, PartialEq, Eq, Hash, Debug)]
+#[non_exhaustive]
+pub enum NodeKind {
+    /// `sequence { ... }`
+    Sequence,
+    /// `sequence_with_memory { ... }`
+    SequenceWithMemory,
+    /// `reactive_sequence { ... }`
+    ReactiveSequence,
+    /// `fallback { ... }` (also spelled `selector`)
+    Fallback,
+    /// `reactive_fallback { ... }`
+    ReactiveFallback,
+    /// `inverter { ... }`
+    Inverter,
+    /// `force_success { ... }`
+    ForceSuccess,
+    /// `force_failure { ... }`
+    ForceFailure,
+    /// `parallel(success = S, failure = F) { ... }`
+    Parallel,
+    /// `parallel_all(max_failures = M) { ... }`
+    ParallelAll,
+    /// `if_then_else { condition then else }`
+    IfThenElse,
+    /// `while_do_else { condition do else }`
+    WhileDoElse,
+    /// `switch(EXPR) { PATTERN => NODE ... }`: its children are the arms.
+    Switch,
+    /// `repeat(N) { ... }`
+    Repeat,
+    /// `retry(N) { ... }`
+    Retry,
+    /// `keep_running_until_failure { ... }`
+    KeepRunningUntilFailure,
+    /// `run_once { ... }`
+    RunOnce,
+    /// `delay(D) { ... }`
+    Delay,
+    /// `timeout(D) { ... }`
+    Timeout,
+    /// `condition(EXPR)`
+    Condition,
+    /// `action(EXPR)`
+    Action,
+    /// `task(EXPR)`: a stateful action.
+    Task,
+    /// `always_success`
+    AlwaysSuccess,
+    /// `always_failure`
+    AlwaysFailure,
+    /// `sleep(D)`
+    Sleep,
+    /// `subtree(NAME)`: the root of the other tree is its only child.
+    Subtree,
+}
+
+/// How many children a kind takes.
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub enum Arity {
+    /// None: a leaf.
+    Leaf,
+    /// Exactly one: a decorator.
+    One,
+    /// Two or three: a condition, a branch and an optional other branch.
+    TwoOrThree,
+    /// One or more.
+    Many,
+}
+
+/// The family a kind belongs to, for renderings and exporters.
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub enum Family {
+    /// Ticks its children by a rule of its own: sequences, fallbacks, parallels.
+    Control,
+    /// Chooses a branch: `if_then_else`, `while_do_else`, `switch`.
+    Conditional,
+    /// Changes what its one child returns or when it is ticked.
+    Decorator,
+    /// The user's code or a built-in leaf.
+    Leaf,
+    /// Another tree.
+    Subtree,
+}
+
+/// What a parameter's value is.
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub enum ParamKind {
+    /// A non-negative count, or `forever`.
+    Count,
+    /// A child count, negative counting back from the number of children.
+    Threshold,
+    /// A duration literal: `250ms`, `2s`, `1min`.
+    Duration,
+    /// `true` or `false`.
+    Flag,
+}
+
+/// One parameter of a kind.
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub struct Param {
+    /// Its name; the first parameter may also be written without it.
+    pub name: &'static str,
+    /// What its value is.
+    pub kind: ParamKind,
+    /// Its value when omitted, as written in the DSL; `None` if required.
+    pub default: Option<&'static str>,
+    /// The BehaviorTree.CPP port it maps to.
+    pub btcpp: &'static str,
+}
+
+/// Whether a kind's node can return `Running`.
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub enum Runs {
+    /// Never: it needs no state.
+    Never,
+    /// Always can (it waits or keeps running by itself).
+    Always,
+    /// When one of its children can, or (for actions and subtrees) when the
+    /// type of what it runs says so.
+    Inherited,
+}
+
+/// Everything the crates need to know about one kind.
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub struct KindInfo {
+    /// The kind.
+    pub kind: NodeKind,
+    /// The DSL keyword.
+    pub keyword: &'static str,
+    /// Other spellings of the keyword.
+    pub aliases: &'static [&'static str],
+    /// BehaviorTree.CPP 4's element name (for leaves, the generic one).
+    pub btcpp: &'static str,
+    /// How many children it takes.
+    pub arity: Arity,
+    /// Its family.
+    pub family: Family,
+    /// Its parameters, in order.
+    pub params: &'static [Param],
+    /// Whether it can return `Running`.
+    pub runs: Runs,
+    /// Whether it yields after a child finished within the tick (TICK-2).
+    pub yields: bool,
+}
+
+const fn param(
+    name: &'static str,
+    kind: ParamKind,
+    default: Option<&'static str>,
+    btcpp: &'static str,
+) -> Param {
+    Param {
+        name,
+        kind,
+        default,
+        btcpp,
+    }
+}
+
+#[allow(clippy::too_many_arguments)]
+const fn info(
+    kind: NodeKind,
+    keyword: &'static str,
+    aliases: &'static [&'static str],
+    btcpp: &'static str,
+    arity: Arity,
+    family: Family,
+    params: &'static [Param],
+    runs: Runs,
+    yields: bool,
+) -> KindInfo {
+    KindInfo {
+        kind,
+        keyword,
+        aliases,
+        btcpp,
+        arity,
+        family,
+        params,
+        runs,
+        yields,
+    }
+}
+
+use Arity::{Leaf, Many, One, TwoOrThree};
+use Family::{Conditional, Control, Decorator, Subtree as Sub};
+use ParamKind::{Count, Duration, Flag, Threshold};
+use Runs::{Always, Inherited, Never};
+
+/// Every built-in kind, in the order of [`NodeKind`]'s variants. Columns:
+/// kind, keyword, aliases, BT.CPP element, arity, family, parameters,
+/// whether it can run, whether it yields.
+#[rustfmt::skip]
+pub const KINDS: &[KindInfo] = &[
+    info(NodeKind::Sequence, "sequence", &[], "Sequence", Many, Control, &[], Inherited, false),
+    info(NodeKind::SequenceWithMemory, "sequence_with_memory", &[], "SequenceWithMemory", Many, Control, &[], Inherited, true),
+    info(NodeKind::ReactiveSequence, "reactive_sequence", &[], "ReactiveSequence", Many, Control, &[], Inherited, false),
+    info(NodeKind::Fallback, "fallback", &["selector"], "Fallback", Many, Control, &[], Inherited, false),
+    info(NodeKind::ReactiveFallback, "reactive_fallback", &[], "ReactiveFallback", Many, Control, &[], Inherited, false),
+    info(NodeKind::Inverter, "inverter", &[], "Inverter", One, Decorator, &[], Inherited, false),
+    info(NodeKind::ForceSuccess, "force_success", &[], "ForceSuccess", One, Decorator, &[], Inherited, false),
+    info(NodeKind::ForceFailure, "force_failure", &[], "ForceFailure", One, Decorator, &[], Inherited, false),
+    info(NodeKind::Parallel, "parallel", &[], "Parallel", Many, Control, &[
+        param("success", Threshold, Some("-1"), "success_count"),
+        param("failure", Threshold, Some("1"), "failure_count"),
+    ], Inherited, false),
+    info(NodeKind::ParallelAll, "parallel_all", &[], "ParallelAll", Many, Control, &[
+        param("max_failures", Threshold, Some("1"), "max_failures"),
+    ], Inherited, false),
+    info(NodeKind::IfThenElse, "if_then_else", &[], "IfThenElse", TwoOrThree, Conditional, &[], Inherited, false),
+    info(NodeKind::WhileDoElse, "while_do_else", &[], "WhileDoElse", TwoOrThree, Conditional, &[], Inherited, false),
+    info(NodeKind::Switch, "switch", &[], "Switch", Many, Conditional, &[], Inherited, false),
+    info(NodeKind::Repeat, "repeat", &[], "Repeat", One, Decorator, &[
+        param("count", Count, None, "num_cycles"),
+    ], Inherited, true),
+    info(NodeKind::Retry, "retry", &[], "RetryUntilSuccessful", One, Decorator, &[
+        param("count", Count, None, "num_attempts"),
+    ], Inherited, true),
+    info(NodeKind::KeepRunningUntilFailure, "keep_running_until_failure", &[], "KeepRunningUntilFailure", One, Decorator, &[], Always, false),
+    info(NodeKind::RunOnce, "run_once", &[], "RunOnce", One, Decorator, &[
+        param("then_skip", Flag, Some("true"), "then_skip"),
+    ], Inherited, false),
+    info(NodeKind::Delay, "delay", &[], "Delay", One, Decorator, &[
+        param("duration", Duration, None, "delay_msec"),
+    ], Always, false),
+    info(NodeKind::Timeout, "timeout", &[], "Timeout", One, Decorator, &[
+        param("duration", Duration, None, "msec"),
+    ], Inherited, false),
+    info(NodeKind::Condition, "condition", &[], "Condition", Leaf, Family::Leaf, &[], Never, false),
+    info(NodeKind::Action, "action", &[], "Action", Leaf, Family::Leaf, &[], Inherited, false),
+    info(NodeKind::Task, "task", &[], "Action", Leaf, Family::Leaf, &[], Always, false),
+    info(NodeKind::AlwaysSuccess, "always_success", &[], "AlwaysSuccess", Leaf, Family::Leaf, &[], Never, false),
+    info(NodeKind::AlwaysFailure, "always_failure", &[], "AlwaysFailure", Leaf, Family::Leaf, &[], Never, false),
+    info(NodeKind::Sleep, "sleep", &[], "Sleep", Leaf, Family::Leaf, &[
+        param("duration", Duration, None, "msec"),
+    ], Always, false),
+    info(NodeKind::Subtree, "subtree", &[], "SubTree", Leaf, Sub, &[], Inherited, false),
+];
+
+impl NodeKind {
+    /// The catalogue's entry for this kind.
+    pub const fn info(self) -> &'static KindInfo {
+        &KINDS[self as usize]
+    }
+
+    /// The DSL keyword for this kind.
+    pub const fn keyword(self) -> &'static str {
+        self.info().keyword
+    }
+
+    /// True for nodes without children of their own in the DSL (a subtree's
+    /// child is the other tree's root).
+    pub const fn is_leaf(self) -> bool {
+        matches!(self.info().family, Family::Leaf)
+    }
+
+    /// True for decorators.
+    pub const fn is_decorator(self) -> bool {
+        matches!(self.info().family, Family::Decorator)
+    }
+
+    /// The kind a DSL keyword or alias names.
+    pub fn from_keyword(word: &str) -> Option<NodeKind> {
+        KINDS
+            .iter()
+            .find(|k| k.keyword == word || k.aliases.contains(&word))
+            .map(|k| k.kind)
+    }
+
+    /// The kind whose variant is named `name` (`"SequenceWithMemory"`).
+    pub fn from_name(name: &str) -> Option<NodeKind> {
+        KINDS.iter().find(|k| k.kind.name() == name).map(|k| k.kind)
+    }
+
+    /// The variant's name, as generated code writes it.
+    pub const fn name(self) -> &'static str {
+        match self {
+            NodeKind::Sequence => "Sequence",
+            NodeKind::SequenceWithMemory => "SequenceWithMemory",
+            NodeKind::ReactiveSequence => "ReactiveSequence",
+            NodeKind::Fallback => "Fallback",
+            NodeKind::ReactiveFallback => "ReactiveFallback",
+            NodeKind::Inverter => "Inverter",
+            NodeKind::ForceSuccess => "ForceSuccess",
+            NodeKind::ForceFailure => "ForceFailure",
+            NodeKind::Parallel => "Parallel",
+            NodeKind::ParallelAll => "ParallelAll",
+            NodeKind::IfThenElse => "IfThenElse",
+            NodeKind::WhileDoElse => "WhileDoElse",
+            NodeKind::Switch => "Switch",
+            NodeKind::Repeat => "Repeat",
+            NodeKind::Retry => "Retry",
+            NodeKind::KeepRunningUntilFailure => "KeepRunningUntilFailure",
+            NodeKind::RunOnce => "RunOnce",
+            NodeKind::Delay => "Delay",
+            NodeKind::Timeout => "Timeout",
+            NodeKind::Condition => "Condition",
+            NodeKind::Action => "Action",
+            NodeKind::Task => "Task",
+            NodeKind::AlwaysSuccess => "AlwaysSuccess",
+            NodeKind::AlwaysFailure => "AlwaysFailure",
+            NodeKind::Sleep => "Sleep",
+            NodeKind::Subtree => "Subtree",
+        }
+    }
+}
+
+/// Every keyword and alias, for suggestions on a misspelt node.
+pub fn keywords() -> impl Iterator<Item = &'static str> {
+    KINDS
+        .iter()
+        .flat_map(|k| core::iter::once(k.keyword).chain(k.aliases.iter().copied()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn each_entry_sits_at_its_variants_index() {
+        for (i, k) in KINDS.iter().enumerate() {
+            assert_eq!(k.kind as usize, i, "{:?}", k.kind);
+            assert_eq!(k.kind.info().keyword, k.keyword);
+            assert_eq!(NodeKind::from_name(k.kind.name()), Some(k.kind));
+        }
+    }
+
+    #[test]
+    fn keywords_and_aliases_are_unique() {
+        let all: [&str; 32] = {
+            let mut out = [""; 32];
+            for (slot, word) in out.iter_mut().zip(keywords()) {
+                *slot = word;
+            }
+            out
+        };
+        let n = keywords().count();
+        assert_eq!(n, KINDS.len() + 1, "one alias: selector");
+        for (i, a) in all[..n].iter().enumerate() {
+            assert!(!all[..i].contains(a), "{a} twice");
+            assert!(NodeKind::from_keyword(a).is_some());
+        }
+    }
+}
