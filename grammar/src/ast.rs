@@ -243,19 +243,25 @@ pub enum Control {
 }
 
 impl Control {
+    /// The catalogue's kind.
+    pub const fn kind(self) -> bt_nodes::NodeKind {
+        use bt_nodes::NodeKind as K;
+        match self {
+            Control::Sequence => K::Sequence,
+            Control::SequenceWithMemory => K::SequenceWithMemory,
+            Control::ReactiveSequence => K::ReactiveSequence,
+            Control::Fallback => K::Fallback,
+            Control::ReactiveFallback => K::ReactiveFallback,
+            Control::Parallel { .. } => K::Parallel,
+            Control::ParallelAll { .. } => K::ParallelAll,
+            Control::IfThenElse => K::IfThenElse,
+            Control::WhileDoElse => K::WhileDoElse,
+        }
+    }
+
     /// The canonical keyword.
     pub const fn keyword(self) -> &'static str {
-        match self {
-            Control::Sequence => "sequence",
-            Control::SequenceWithMemory => "sequence_with_memory",
-            Control::ReactiveSequence => "reactive_sequence",
-            Control::Fallback => "fallback",
-            Control::ReactiveFallback => "reactive_fallback",
-            Control::Parallel { .. } => "parallel",
-            Control::ParallelAll { .. } => "parallel_all",
-            Control::IfThenElse => "if_then_else",
-            Control::WhileDoElse => "while_do_else",
-        }
+        self.kind().keyword()
     }
 }
 
@@ -295,19 +301,25 @@ pub enum Decorator {
 }
 
 impl Decorator {
+    /// The catalogue's kind.
+    pub const fn kind(self) -> bt_nodes::NodeKind {
+        use bt_nodes::NodeKind as K;
+        match self {
+            Decorator::Inverter => K::Inverter,
+            Decorator::ForceSuccess => K::ForceSuccess,
+            Decorator::ForceFailure => K::ForceFailure,
+            Decorator::Repeat(_) => K::Repeat,
+            Decorator::Retry(_) => K::Retry,
+            Decorator::KeepRunningUntilFailure => K::KeepRunningUntilFailure,
+            Decorator::RunOnce { .. } => K::RunOnce,
+            Decorator::Delay(_) => K::Delay,
+            Decorator::Timeout(_) => K::Timeout,
+        }
+    }
+
     /// The keyword.
     pub const fn keyword(self) -> &'static str {
-        match self {
-            Decorator::Inverter => "inverter",
-            Decorator::ForceSuccess => "force_success",
-            Decorator::ForceFailure => "force_failure",
-            Decorator::Repeat(_) => "repeat",
-            Decorator::Retry(_) => "retry",
-            Decorator::KeepRunningUntilFailure => "keep_running_until_failure",
-            Decorator::RunOnce { .. } => "run_once",
-            Decorator::Delay(_) => "delay",
-            Decorator::Timeout(_) => "timeout",
-        }
+        self.kind().keyword()
     }
 
     /// True for decorators that read the context's clock.
@@ -328,13 +340,18 @@ pub enum Builtin {
 }
 
 impl Builtin {
+    /// The catalogue's kind.
+    pub const fn kind(self) -> bt_nodes::NodeKind {
+        match self {
+            Builtin::AlwaysSuccess => bt_nodes::NodeKind::AlwaysSuccess,
+            Builtin::AlwaysFailure => bt_nodes::NodeKind::AlwaysFailure,
+            Builtin::Sleep(_) => bt_nodes::NodeKind::Sleep,
+        }
+    }
+
     /// The keyword.
     pub const fn keyword(self) -> &'static str {
-        match self {
-            Builtin::AlwaysSuccess => "always_success",
-            Builtin::AlwaysFailure => "always_failure",
-            Builtin::Sleep(_) => "sleep",
-        }
+        self.kind().keyword()
     }
 }
 

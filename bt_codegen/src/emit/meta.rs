@@ -88,33 +88,14 @@ impl Emitter<'_> {
 
 /// The catalogue's kind of a node.
 pub fn kind_of(kind: &Kind) -> NodeKind {
-    use bt_grammar::{Builtin, Control, Decorator};
     match kind {
-        Kind::Control(Control::Sequence) => NodeKind::Sequence,
-        Kind::Control(Control::SequenceWithMemory) => NodeKind::SequenceWithMemory,
-        Kind::Control(Control::ReactiveSequence) => NodeKind::ReactiveSequence,
-        Kind::Control(Control::Fallback) => NodeKind::Fallback,
-        Kind::Control(Control::ReactiveFallback) => NodeKind::ReactiveFallback,
-        Kind::Control(Control::Parallel { .. }) => NodeKind::Parallel,
-        Kind::Control(Control::ParallelAll { .. }) => NodeKind::ParallelAll,
-        Kind::Control(Control::IfThenElse) => NodeKind::IfThenElse,
-        Kind::Control(Control::WhileDoElse) => NodeKind::WhileDoElse,
+        Kind::Control(c) => c.kind(),
+        Kind::Decorator(d) => d.kind(),
+        Kind::Builtin(b) => b.kind(),
         Kind::Switch { .. } => NodeKind::Switch,
-        Kind::Decorator(Decorator::Inverter) => NodeKind::Inverter,
-        Kind::Decorator(Decorator::ForceSuccess) => NodeKind::ForceSuccess,
-        Kind::Decorator(Decorator::ForceFailure) => NodeKind::ForceFailure,
-        Kind::Decorator(Decorator::Repeat(_)) => NodeKind::Repeat,
-        Kind::Decorator(Decorator::Retry(_)) => NodeKind::Retry,
-        Kind::Decorator(Decorator::KeepRunningUntilFailure) => NodeKind::KeepRunningUntilFailure,
-        Kind::Decorator(Decorator::RunOnce { .. }) => NodeKind::RunOnce,
-        Kind::Decorator(Decorator::Delay(_)) => NodeKind::Delay,
-        Kind::Decorator(Decorator::Timeout(_)) => NodeKind::Timeout,
         Kind::Condition(_) => NodeKind::Condition,
         Kind::Action { .. } => NodeKind::Action,
         Kind::Task { .. } => NodeKind::Task,
-        Kind::Builtin(Builtin::AlwaysSuccess) => NodeKind::AlwaysSuccess,
-        Kind::Builtin(Builtin::AlwaysFailure) => NodeKind::AlwaysFailure,
-        Kind::Builtin(Builtin::Sleep(_)) => NodeKind::Sleep,
         Kind::Subtree { .. } => NodeKind::Subtree,
     }
 }

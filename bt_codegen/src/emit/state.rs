@@ -73,16 +73,7 @@ pub(super) fn count_type(n: u64) -> TokenStream {
 impl Emitter<'_> {
     /// The main state field of node `id`, named after its kind.
     pub(super) fn field(&self, id: usize) -> Ident {
-        let kind = match &self.node(id).kind {
-            Kind::Control(c) => c.keyword(),
-            Kind::Decorator(d) => d.keyword(),
-            Kind::Switch { .. } => "switch",
-            Kind::Condition(_) => "condition",
-            Kind::Action { .. } => "action",
-            Kind::Task { .. } => "task",
-            Kind::Builtin(b) => b.keyword(),
-            Kind::Subtree { .. } => "subtree",
-        };
+        let kind = super::kind_of(&self.node(id).kind).keyword();
         format_ident!("{}_{}", kind, id)
     }
 

@@ -32,11 +32,12 @@ impl Exporter<'_> {
             NodeKind::Condition(f) => self.leaf(LeafKind::Condition, f.inner),
             NodeKind::Action(f) => self.leaf(LeafKind::Action, f.inner),
             NodeKind::Task(f) => self.leaf(LeafKind::Task, f.inner),
-            NodeKind::Builtin(Builtin::AlwaysSuccess) => Some(Element::new("AlwaysSuccess")),
-            NodeKind::Builtin(Builtin::AlwaysFailure) => Some(Element::new("AlwaysFailure")),
-            NodeKind::Builtin(Builtin::Sleep(ms)) => {
-                let mut e = Element::new("Sleep");
-                e.attr("msec", ms.to_string());
+            NodeKind::Builtin(b) => {
+                let info = b.kind().info();
+                let mut e = Element::new(info.btcpp);
+                if let Builtin::Sleep(ms) = b {
+                    e.attr(info.params[0].btcpp, ms.to_string());
+                }
                 Some(e)
             }
             NodeKind::Subtree { tree, place } => self.subtree(node, &tree.text, place.as_ref()),
@@ -93,20 +94,15 @@ impl Exporter<'_> {
             .iter()
             .find(|(k, _)| k.is_none())
             .map(|(_, v)| v.clone());
-        let tag = match c {
-            Control::Sequence => "Sequence",
-            Control::SequenceWithMemory => "SequenceWithMemory",
-            Control::ReactiveSequence => "ReactiveSequence",
-            Control::Fallback => "Fallback",
-            Control::ReactiveFallback => "ReactiveFallback",
-            Control::IfThenElse => "IfThenElse",
-            Control::WhileDoElse => "WhileDoElse",
+        let info = c.kind().info();
+        let port = |i: usize| info.params[i].btcpp;
+        match c {
             Control::Parallel {
                 success,
                 failure,
                 success_relative,
             } => {
-                let mut e = Element::new("Parallel");
+                let mut e = Element::new(info.btcpp);
                 // The AST keeps the resolved counts; the text keeps how they were written.
                 let s = if success_relative {
                     success as i64 - n as i64 - 1
@@ -114,26 +110,26 @@ impl Exporter<'_> {
                     success as i64
                 };
                 if given("success").is_some() || s != -1 {
-                    e.attr("success_count", s.to_string());
+                    e.attr(port(0), s.to_string());
                 }
                 match given("failure") {
-                    Some(f) => e.attr("failure_count", f),
-                    None if failure != 1 => e.attr("failure_count", failure.to_string()),
+                    Some(f) => e.attr(port(1), f),
+                    None if failure != 1 => e.attr(port(1), failure.to_string()),
                     None => {}
                 }
-                return e;
+                e
             }
             Control::ParallelAll { max_failures } => {
-                let mut e = Element::new("ParallelAll");
+                let mut e = Element::new(info.btcpp);
                 match given("max_failures").or(positional) {
-                    Some(m) => e.attr("max_failures", m),
-                    None if max_failures != 1 => e.attr("max_failures", max_failures.to_string()),
+                    Some(m) => e.attr(port(0), m),
+                    None if max_failures != 1 => e.attr(port(0), max_failures.to_string()),
                     None => {}
                 }
-                return e;
+                e
             }
-        };
-        Element::new(tag)
+            _ => Element::new(info.btcpp),
+        }
     }
 
     fn decorator(&mut self, node: &Node, d: Decorator) -> Element {
@@ -141,26 +137,22 @@ impl Exporter<'_> {
             Count::Times(n) => n.to_string(),
             Count::Forever => "-1".into(),
         };
-        let (tag, attr) = match d {
-            Decorator::Inverter => ("Inverter", None),
-            Decorator::ForceSuccess => ("ForceSuccess", None),
-            Decorator::ForceFailure => ("ForceFailure", None),
-            Decorator::KeepRunningUntilFailure => ("KeepRunningUntilFailure", None),
-            Decorator::Repeat(c) => ("Repeat", Some(("num_cycles", count(c)))),
-            Decorator::Retry(c) => ("RetryUntilSuccessful", Some(("num_attempts", count(c)))),
-            Decorator::Delay(ms) => ("Delay", Some(("delay_msec", ms.to_string()))),
-            Decorator::Timeout(ms) => ("Timeout", Some(("msec", ms.to_string()))),
+        let info = d.kind().info();
+        let value = match d {
+            Decorator::Inverter
+            | Decorator::ForceSuccess
+            | Decorator::ForceFailure
+            | Decorator::KeepRunningUntilFailure => None,
+            Decorator::Repeat(c) | Decorator::Retry(c) => Some(count(c)),
+            Decorator::Delay(ms) | Decorator::Timeout(ms) => Some(ms.to_string()),
             Decorator::RunOnce { then_skip } => {
                 let written = !written_params(self.text, node).is_empty();
-                (
-                    "RunOnce",
-                    (written || !then_skip).then(|| ("then_skip", then_skip.to_string())),
-                )
+                (written || !then_skip).then(|| then_skip.to_string())
             }
         };
-        let mut e = Element::new(tag);
-        if let Some((a, v)) = attr {
-            e.attr(a, v);
+        let mut e = Element::new(info.btcpp);
+        if let Some(v) = value {
+            e.attr(info.params[0].btcpp, v);
         }
         e
     }

@@ -37,69 +37,67 @@ pub enum Builtin {
     Unsupported(&'static str),
 }
 
-/// Every name [`builtin`] knows, for "did you mean" suggestions.
-pub const NAMES: &[&str] = &[
-    "Sequence",
-    "SequenceWithMemory",
-    "ReactiveSequence",
-    "Fallback",
-    "ReactiveFallback",
-    "Parallel",
-    "ParallelAll",
-    "IfThenElse",
-    "WhileDoElse",
+/// The IDs BT.CPP has besides the catalogue's element names.
+const OTHERS: &[&str] = &[
     "Switch2",
     "Switch3",
     "Switch4",
     "Switch5",
     "Switch6",
-    "Inverter",
-    "ForceSuccess",
-    "ForceFailure",
-    "Repeat",
-    "RetryUntilSuccessful",
-    "KeepRunningUntilFailure",
-    "RunOnce",
-    "Delay",
-    "Timeout",
-    "AlwaysSuccess",
-    "AlwaysFailure",
-    "Sleep",
     "Script",
     "ScriptCondition",
-    "SubTree",
 ];
+
+/// The catalogue's kinds that a BT.CPP element names directly: not the
+/// user's leaves, whose elements are their own IDs, nor `Switch`, whose
+/// elements say the number of cases.
+fn catalogued(id: &str) -> Option<&'static bt_nodes::KindInfo> {
+    use bt_nodes::NodeKind as K;
+    bt_nodes::KINDS.iter().find(|k| {
+        k.btcpp == id && !matches!(k.kind, K::Condition | K::Action | K::Task | K::Switch)
+    })
+}
+
+/// Every name [`builtin`] knows, for "did you mean" suggestions.
+pub fn names() -> Vec<&'static str> {
+    bt_nodes::KINDS
+        .iter()
+        .filter(|k| catalogued(k.btcpp).is_some())
+        .map(|k| k.btcpp)
+        .chain(OTHERS.iter().copied())
+        .collect()
+}
 
 /// The built-in node called `id`, if there is one.
 pub fn builtin(id: &str) -> Option<Builtin> {
     use Builtin::*;
+    use bt_nodes::{Family, NodeKind as K};
+    if let Some(k) = catalogued(id) {
+        return match k.kind {
+            // A subtree is its own element, read elsewhere.
+            K::Subtree => None,
+            K::Parallel => Some(Parallel),
+            K::ParallelAll => Some(ParallelAll),
+            K::IfThenElse | K::WhileDoElse => Some(Conditional(k.keyword)),
+            K::Repeat => Some(Repeat),
+            K::Retry => Some(Retry),
+            K::RunOnce => Some(RunOnce),
+            K::Delay => Some(Delay),
+            K::Timeout => Some(Timeout),
+            K::Sleep => Some(Sleep),
+            _ => Some(match k.family {
+                Family::Decorator => Decorator(k.keyword),
+                Family::Leaf => Leaf(k.keyword),
+                _ => Control(k.keyword),
+            }),
+        };
+    }
     Some(match id {
-        "Sequence" => Control("sequence"),
-        "SequenceWithMemory" => Control("sequence_with_memory"),
-        "ReactiveSequence" => Control("reactive_sequence"),
-        "Fallback" => Control("fallback"),
-        "ReactiveFallback" => Control("reactive_fallback"),
-        "Parallel" => Parallel,
-        "ParallelAll" => ParallelAll,
-        "IfThenElse" => Conditional("if_then_else"),
-        "WhileDoElse" => Conditional("while_do_else"),
         "Switch2" => Switch(2),
         "Switch3" => Switch(3),
         "Switch4" => Switch(4),
         "Switch5" => Switch(5),
         "Switch6" => Switch(6),
-        "Inverter" => Decorator("inverter"),
-        "ForceSuccess" => Decorator("force_success"),
-        "ForceFailure" => Decorator("force_failure"),
-        "KeepRunningUntilFailure" => Decorator("keep_running_until_failure"),
-        "Repeat" => Repeat,
-        "RetryUntilSuccessful" => Retry,
-        "RunOnce" => RunOnce,
-        "Delay" => Delay,
-        "Timeout" => Timeout,
-        "AlwaysSuccess" => Leaf("always_success"),
-        "AlwaysFailure" => Leaf("always_failure"),
-        "Sleep" => Sleep,
         "Script" => Script,
         "ScriptCondition" => ScriptCondition,
         "Precondition" => Unsupported(

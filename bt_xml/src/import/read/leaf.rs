@@ -35,7 +35,7 @@ impl Reader<'_> {
                 let mut message = format!(
                     "unknown node `{id}`: not a BT.CPP 4.10 node, and <TreeNodesModel> does not declare it"
                 );
-                if let Some(best) = bt_grammar::suggest(id, builtins::NAMES) {
+                if let Some(best) = bt_grammar::suggest(id, &builtins::names()) {
                     message.push_str(&format!("; did you mean `{best}`?"));
                 }
                 self.error(pos, message);
