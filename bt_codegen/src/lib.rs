@@ -35,7 +35,7 @@ pub fn expand(input: TokenStream) -> TokenStream {
         return e.to_compile_error();
     }
     let map = SourceMap::render(input.clone());
-    generate(&map, Some(&input))
+    generate(&map, Some(&input)).into_tokens()
 }
 
 /// Expands `bt_file!("path")`: the trees of a `.bt` file, the path relative
@@ -45,7 +45,7 @@ pub fn expand(input: TokenStream) -> TokenStream {
 pub fn expand_file(input: TokenStream, manifest_dir: &std::path::Path) -> TokenStream {
     match file_source::FileSource::open(input, manifest_dir) {
         Ok(file) => {
-            let mut out = generate(&file, None);
+            let mut out = generate(&file, None).into_tokens();
             out.extend(file.track());
             out
         }
@@ -57,37 +57,26 @@ pub fn expand_file(input: TokenStream, manifest_dir: &std::path::Path) -> TokenS
 /// outside any macro: what `btc expand` prints and a build script writes.
 /// Errors are `compile_error!`s in the output, as with the macro.
 pub fn expand_text(text: &str, path: &str) -> TokenStream {
-    generate(&file_source::FileSource::from_text(path, text), None)
+    generate(&file_source::FileSource::from_text(path, text), None).into_tokens()
+}
+
+/// The trees of a `.bt` file's `text` as Rust items, or every error in it,
+/// each formatted as `check_text` formats them: one run of the pipeline for
+/// what `btc expand` and build scripts need.
+pub fn expand_checked(text: &str, path: &str) -> Result<TokenStream, Vec<String>> {
+    let out = generate(&file_source::FileSource::from_text(path, text), None);
+    if out.errors.is_empty() {
+        Ok(out.items)
+    } else {
+        Err(out.messages())
+    }
 }
 
 /// Every error in a `.bt` file's `text`, each formatted as rustc formats
 /// errors (`path:line:col`, the line, carets), for `btc check`. Only what
 /// the macro itself checks; Rust type errors need rustc.
 pub fn check_text(text: &str, path: &str) -> Vec<String> {
-    let out = expand_text(text, path);
-    let Ok(file) = syn::parse2::<syn::File>(out) else {
-        return vec![format!(
-            "{path}: the expansion is not Rust; this is a bug in bt"
-        )];
-    };
-    file.items
-        .iter()
-        .filter_map(|item| match item {
-            syn::Item::Macro(m)
-                if m.mac
-                    .path
-                    .segments
-                    .last()
-                    .is_some_and(|s| s.ident == "compile_error") =>
-            {
-                m.mac
-                    .parse_body::<syn::LitStr>()
-                    .ok()
-                    .map(|lit| lit.value())
-            }
-            _ => None,
-        })
-        .collect()
+    generate(&file_source::FileSource::from_text(path, text), None).messages()
 }
 
 /// One node of a tree described without compiling it: what `btc render`
@@ -117,24 +106,20 @@ pub fn describe(
     text: &str,
     path: &str,
 ) -> Result<Vec<(String, Vec<NodeDescription>)>, Vec<String>> {
-    let errors = check_text(text, path);
-    if !errors.is_empty() {
-        return Err(errors);
+    let generated = generate(&file_source::FileSource::from_text(path, text), None);
+    if !generated.errors.is_empty() {
+        return Err(generated.messages());
     }
-    let source = file_source::FileSource::from_text(path, text);
-    let parsed = bt_grammar::parse(text);
-    let mut own = std::collections::HashMap::new();
-    for tree in &parsed.file.trees {
-        let Some(root) = &tree.root else { continue };
-        if let Ok(t) = lower::lower(tree, root, &source) {
-            own.insert(tree.name.text.clone(), t);
-        }
-    }
+    let own: std::collections::HashMap<String, &lower::Tree> = generated
+        .trees
+        .iter()
+        .map(|t| (t.name.to_string(), t))
+        .collect();
     let mut out = Vec::new();
-    for tree in &parsed.file.trees {
-        let mut nodes = Vec::new();
-        splice(&own, &tree.name.text, None, &mut nodes, 0);
-        out.push((tree.name.text.clone(), nodes));
+    for tree in &generated.trees {
+        let (name, mut nodes) = (tree.name.to_string(), Vec::new());
+        splice(&own, &name, None, &mut nodes, 0);
+        out.push((name, nodes));
     }
     Ok(out)
 }
@@ -142,7 +127,7 @@ pub fn describe(
 /// Appends `name`'s nodes, then its subtrees' (those of the same file),
 /// as `bt::__private::Nodes` does at compile time.
 fn splice(
-    trees: &std::collections::HashMap<String, lower::Tree>,
+    trees: &std::collections::HashMap<String, &lower::Tree>,
     name: &str,
     parent: Option<usize>,
     out: &mut Vec<NodeDescription>,
@@ -173,19 +158,40 @@ fn splice(
     }
 }
 
+/// What the pipeline produced: the items (each tree, or a stub for a tree
+/// with errors), the errors as values, and the lowered trees.
+struct Generated {
+    items: TokenStream,
+    errors: Vec<syn::Error>,
+    trees: Vec<lower::Tree>,
+}
+
+impl Generated {
+    /// The items followed by one `compile_error!` per error: what a macro
+    /// expands to.
+    fn into_tokens(self) -> TokenStream {
+        let mut out = self.items;
+        out.extend(self.errors.iter().map(syn::Error::to_compile_error));
+        out
+    }
+
+    /// Each error's message.
+    fn messages(&self) -> Vec<String> {
+        self.errors.iter().map(ToString::to_string).collect()
+    }
+}
+
 /// Parses, lowers and emits every tree of `source`; `tokens` are the macro's
 /// input, scanned for tree headers when the text does not parse at all.
-fn generate(source: &dyn Source, tokens: Option<&TokenStream>) -> TokenStream {
+fn generate(source: &dyn Source, tokens: Option<&TokenStream>) -> Generated {
     let parsed = bt_grammar::parse(source.text());
-    let mut errors: Option<syn::Error> = None;
-    let mut push = |e: syn::Error| match &mut errors {
-        Some(all) => all.combine(e),
-        None => errors = Some(e),
-    };
-    for e in &parsed.errors {
-        push(diagnostics::error(source, e));
-    }
+    let mut errors: Vec<syn::Error> = parsed
+        .errors
+        .iter()
+        .map(|e| diagnostics::error(source, e))
+        .collect();
     let mut out = TokenStream::new();
+    let mut trees = Vec::new();
     let stub = |tree| {
         diagnostics::Header::of(source, tree)
             .map(|h| diagnostics::stub(&h))
@@ -203,9 +209,12 @@ fn generate(source: &dyn Source, tokens: Option<&TokenStream>) -> TokenStream {
             .as_ref()
             .map(|root| lower::lower(tree, root, source));
         match lowered {
-            Some(Ok(t)) => out.extend(emit::tree(&t)),
+            Some(Ok(t)) => {
+                out.extend(emit::tree(&t));
+                trees.push(t);
+            }
             Some(Err(e)) => {
-                push(e);
+                errors.extend(e);
                 out.extend(stub(tree));
             }
             None => out.extend(stub(tree)),
@@ -218,8 +227,9 @@ fn generate(source: &dyn Source, tokens: Option<&TokenStream>) -> TokenStream {
             out.extend(diagnostics::stub(&header));
         }
     }
-    if let Some(e) = errors {
-        out.extend(e.to_compile_error());
+    Generated {
+        items: out,
+        errors,
+        trees,
     }
-    out
 }

@@ -44,8 +44,7 @@ pub fn format(text: &str, path: &str) -> Result<String, Errors> {
 /// The Rust the file compiles to, formatted: what a build script writes to
 /// `OUT_DIR` for `include!`, and what `btc expand` shows.
 pub fn expand(text: &str, path: &str) -> Result<String, Errors> {
-    check(text, path)?;
-    let tokens = bt_codegen::expand_text(text, path);
+    let tokens = bt_codegen::expand_checked(text, path).map_err(Errors)?;
     let file: syn::File = syn::parse2(tokens).map_err(|e| Errors(vec![format!("{path}: {e}")]))?;
     Ok(prettyplease::unparse(&file))
 }
