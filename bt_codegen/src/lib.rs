@@ -125,7 +125,7 @@ pub fn describe(
 }
 
 /// Appends `name`'s nodes, then its subtrees' (those of the same file),
-/// as `bt::__private::Nodes` does at compile time.
+/// as the runtime's `Nodes` does at compile time.
 fn splice(
     trees: &std::collections::HashMap<String, &lower::Tree>,
     name: &str,
@@ -231,5 +231,16 @@ fn generate(source: &dyn Source, tokens: Option<&TokenStream>) -> Generated {
         items: out,
         errors,
         trees,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn generated_code_names_the_runtime_of_its_own_version() {
+        let rust = super::expand_text("tree T(c: C) { always_success }", "t.bt").to_string();
+        let module = format!("__private_{}", env!("CARGO_PKG_VERSION").replace('.', "_"));
+        assert!(rust.contains(&module), "{rust}");
+        assert!(!rust.contains("__private ::"), "{rust}");
     }
 }

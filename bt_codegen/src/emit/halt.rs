@@ -101,10 +101,10 @@ impl Emitter<'_> {
             }
             Kind::Control(Control::Parallel { .. } | Control::ParallelAll { .. }) => {
                 let bits = super::state::mask_type(node.children.len());
-                let ty = quote!(::bt::__private::Masks<#bits>);
+                let ty = quote!(::bt::__private_0_1_0::Masks<#bits>);
                 let get = Self::get_slot(&f, &ty);
                 let halt = self.halt_masked(id);
-                let clear = Self::set_slot(&f, &ty, quote!(::bt::__private::Zero::ZERO));
+                let clear = Self::set_slot(&f, &ty, quote!(::bt::__private_0_1_0::Zero::ZERO));
                 quote! {
                     let __bt_m = #get;
                     #halt
@@ -168,7 +168,7 @@ impl Emitter<'_> {
                     let halt = first();
                     quote! {
                         if self.#f.child_running { #halt }
-                        self.#f = ::bt::__private::DelayState { start: ::core::option::Option::None, child_running: false };
+                        self.#f = ::bt::__private_0_1_0::DelayState { start: ::core::option::Option::None, child_running: false };
                     }
                 }
                 Decorator::Timeout(_) => {

@@ -364,7 +364,7 @@ impl Emitter<'_> {
                         fn #f(#ctx: &mut #ty) -> #ret {
                             #expr
                         }
-                        const #gate: bool = ::bt::__private::can_run(&#name::#f);
+                        const #gate: bool = ::bt::__private_0_1_0::can_run(&#name::#f);
                     });
                 }
                 (Kind::Subtree { tree, .. }, _) => {
@@ -392,7 +392,7 @@ impl Emitter<'_> {
         quote! {
             const _: () = {
                 #[allow(unused_imports)]
-                use ::bt::{NodeKind as __BtKind, __private as __bt};
+                use ::bt::{NodeKind as __BtKind, __private_0_1_0 as __bt};
                 #[allow(unused_imports)]
                 use ::bt::Status::{
                     Failure as __BtFailure, Running as __BtRunning, Skipped as __BtSkipped, Success as __BtSuccess,

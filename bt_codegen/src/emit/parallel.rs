@@ -1,7 +1,7 @@
 //! `parallel` (PAR-1 to PAR-3, DIV-2, DIV-3) and `parallel_all` (PALL-1):
 //! three bit masks of the children remember, within one activation, which
 //! completed, which succeeded and which are running. The masks' own methods
-//! (`bt::__private::Masks`) record each child and decide; the generated code
+//! (`bt::__private_0_1_0::Masks`) record each child and decide; the generated code
 //! only ticks the children and halts the running ones once, at the end.
 
 use super::state::mask_type;
@@ -13,7 +13,7 @@ use quote::quote;
 impl Emitter<'_> {
     fn masks_type(&self, id: usize) -> TokenStream {
         let bits = mask_type(self.node(id).children.len());
-        quote!(::bt::__private::Masks<#bits>)
+        quote!(::bt::__private_0_1_0::Masks<#bits>)
     }
 
     /// Halts every child whose bit is set in `__bt_m.running`.
@@ -102,7 +102,7 @@ impl Emitter<'_> {
         let (f, ty) = (self.field(id), self.masks_type(id));
         let get = Self::get_slot(&f, &ty);
         let store = Self::set_slot(&f, &ty, quote!(__bt_m));
-        let clear = Self::set_slot(&f, &ty, quote!(::bt::__private::Zero::ZERO));
+        let clear = Self::set_slot(&f, &ty, quote!(::bt::__private_0_1_0::Zero::ZERO));
         let halt = self.halt_masked(id);
         quote! {{
             let mut __bt_m = #get;

@@ -23,8 +23,8 @@ impl Field {
     fn slot(name: Ident, int: TokenStream, gate: TokenStream) -> Field {
         Field {
             name,
-            ty: quote!(::bt::__private::Slot<#int, { #gate }>),
-            init: quote!(::bt::__private::idle::<#int, _>()),
+            ty: quote!(::bt::__private_0_1_0::Slot<#int, { #gate }>),
+            init: quote!(::bt::__private_0_1_0::idle::<#int, _>()),
             held_while_idle: false,
         }
     }
@@ -111,7 +111,7 @@ impl Emitter<'_> {
                     let masks = mask_type(node.children.len());
                     out.push(Field::slot(
                         field,
-                        quote!(::bt::__private::Masks<#masks>),
+                        quote!(::bt::__private_0_1_0::Masks<#masks>),
                         gate,
                     ));
                 }
@@ -148,8 +148,8 @@ impl Emitter<'_> {
                 }
                 Kind::Decorator(Decorator::Delay(_)) => out.push(Field::plain(
                     field,
-                    quote!(::bt::__private::DelayState),
-                    quote!(::bt::__private::DelayState {
+                    quote!(::bt::__private_0_1_0::DelayState),
+                    quote!(::bt::__private_0_1_0::DelayState {
                         start: ::core::option::Option::None,
                         child_running: false
                     }),
@@ -170,8 +170,8 @@ impl Emitter<'_> {
                     let span = crate::lower::first_span(expr);
                     out.push(Field::plain(
                         field,
-                        quote!(::bt::__private::TaskSlot<#ty>),
-                        quote_spanned!(span=> ::bt::__private::TaskSlot::<#ty>::new(#expr)),
+                        quote!(::bt::__private_0_1_0::TaskSlot<#ty>),
+                        quote_spanned!(span=> ::bt::__private_0_1_0::TaskSlot::<#ty>::new(#expr)),
                     ));
                 }
                 Kind::Subtree { tree, .. } => out.push(Field::plain(

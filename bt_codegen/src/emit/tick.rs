@@ -181,7 +181,7 @@ impl Emitter<'_> {
         let ty = &self.tree.context;
         let mut ctx = self.ctx().clone();
         ctx.set_span(span);
-        quote_spanned!(span=> ::bt::__private::TaskSlot::run::<#ty>(&mut self.#f, #ctx, #halt))
+        quote_spanned!(span=> ::bt::__private_0_1_0::TaskSlot::run::<#ty>(&mut self.#f, #ctx, #halt))
     }
 
     /// LEAF-4: `sleep(D)` is running until D has passed since it started.
