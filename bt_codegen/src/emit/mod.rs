@@ -320,7 +320,7 @@ impl Emitter<'_> {
                 }
 
                 #[inline]
-                #[allow(unused_mut, unused_variables, unused_assignments, unreachable_code, clippy::all)]
+                #[allow(unused_mut, unused_variables, unused_assignments, unreachable_code, clippy::assign_op_pattern, clippy::blocks_in_conditions, clippy::let_and_return, clippy::no_effect, clippy::single_match)]
                 fn __pass<O: ::bt::Observer>(
                     &mut self,
                     #ctx: &mut #ty,
@@ -400,8 +400,12 @@ impl Emitter<'_> {
 
                 #tree_impl
 
+                // Node code is written for every shape of node, so some of
+                // it is trivial for a given tree: these are the lints that
+                // fire on it (a `match` on one status, a block that only
+                // returns its binding), nothing broader.
                 #[doc(hidden)]
-                #[allow(dead_code, unused_variables, unused_mut, unused_assignments, unreachable_code, non_upper_case_globals, clippy::all)]
+                #[allow(dead_code, unused_variables, unused_mut, unused_assignments, unreachable_code, non_upper_case_globals, clippy::assign_op_pattern, clippy::blocks_in_conditions, clippy::let_and_return, clippy::no_effect, clippy::single_match)]
                 impl #name {
                     #(#items)*
                     #(#contexts)*
