@@ -5,6 +5,26 @@ use crate::{Error, Fragment, Ident, Label, Span};
 use pest::Parser as _;
 use pest::iterators::Pair;
 
+/// The parts of a rule that `bt.pest` makes mandatory. The parser reads
+/// pest's pairs by position, and pest only produces a pair for a rule that
+/// matched whole, so a missing part means the parser and the grammar
+/// disagree: a bug here, never a user's mistake. This is the one place the
+/// parser may panic; bt_codegen's property tests feed it random input to
+/// keep it unreachable.
+trait Required<T> {
+    fn required(self, what: &'static str) -> T;
+}
+
+impl<T> Required<T> for Option<T> {
+    #[track_caller]
+    fn required(self, what: &'static str) -> T {
+        match self {
+            Some(part) => part,
+            None => panic!("bt.pest guarantees that {what}; the parser disagrees with it"),
+        }
+    }
+}
+
 #[derive(pest_derive::Parser)]
 #[grammar = "bt.pest"]
 struct Grammar;
@@ -132,13 +152,13 @@ fn raw_tree(pair: Pair<'_, Rule>) -> RawTree {
             _ => {}
         }
     }
-    let name = name.expect("grammar: a tree has a name");
+    let name = name.required("a tree has a name");
     let body_span = Span::new(body_start.unwrap_or(context.end), whole.end);
     RawTree {
         docs,
         vis,
         name,
-        binding: binding.expect("grammar: a tree has a binding"),
+        binding: binding.required("a tree has a binding"),
         context,
         body,
         body_span,
@@ -170,7 +190,7 @@ fn doc(pair: Pair<'_, Rule>) -> crate::Doc {
             let lit = pair
                 .into_inner()
                 .next()
-                .expect("grammar: doc attribute has a string");
+                .required("doc attribute has a string");
             match lit.as_rule() {
                 Rule::raw_str => raw(lit.as_str()),
                 _ => unescape(lit.as_str()),
@@ -194,7 +214,7 @@ fn raw_node(pair: Pair<'_, Rule>) -> RawNode {
             Rule::doc_attr | Rule::doc_comment => docs.push(doc(p)),
             Rule::hook => hooks.push(raw_hook(p)),
             Rule::label => {
-                let lit = p.into_inner().next().expect("grammar: label has a string");
+                let lit = p.into_inner().next().required("label has a string");
                 label = Some(Label {
                     text: unescape(lit.as_str()),
                     span: span(&lit),
@@ -204,11 +224,11 @@ fn raw_node(pair: Pair<'_, Rule>) -> RawNode {
             _ => {}
         }
     }
-    let body = body.expect("grammar: a node has a body");
+    let body = body.required("a node has a body");
     let whole = tight(&body);
     let rule = body.as_rule();
     let mut inner = body.into_inner();
-    let keyword = ident(inner.next().expect("grammar: a node starts with a keyword"));
+    let keyword = ident(inner.next().required("a node starts with a keyword"));
     let mut form = match rule {
         Rule::leaf | Rule::subtree => Form::Leaf(Fragment {
             inner: whole,
@@ -226,8 +246,8 @@ fn raw_node(pair: Pair<'_, Rule>) -> RawNode {
             Rule::rust_group if rule == Rule::switch => switch_expr = Some(fragment(p)),
             Rule::arm => {
                 let mut parts = p.into_inner();
-                let pattern = parts.next().expect("grammar: an arm has a pattern");
-                let node = parts.next().expect("grammar: an arm has a node");
+                let pattern = parts.next().required("an arm has a pattern");
+                let node = parts.next().required("an arm has a node");
                 arms.push((trimmed(text_span(&pattern)), raw_node(node)));
             }
             Rule::rust_group if rule == Rule::leaf => form = Form::Leaf(fragment(p)),
@@ -255,12 +275,12 @@ fn raw_node(pair: Pair<'_, Rule>) -> RawNode {
     }
     if rule == Rule::subtree {
         form = Form::Subtree {
-            tree: tree.expect("grammar: subtree has a name"),
+            tree: tree.required("subtree has a name"),
             place,
         };
     }
     if rule == Rule::switch {
-        let expr = switch_expr.expect("grammar: switch has an expression");
+        let expr = switch_expr.required("switch has an expression");
         form = Form::Switch { expr, arms };
     }
     RawNode {
@@ -277,7 +297,7 @@ fn raw_node(pair: Pair<'_, Rule>) -> RawNode {
 fn raw_hook(pair: Pair<'_, Rule>) -> RawHook {
     let s = tight(&pair);
     let mut inner = pair.into_inner();
-    let name = ident(inner.next().expect("grammar: a hook has a name"));
+    let name = ident(inner.next().required("a hook has a name"));
     let expr = inner.next().map(fragment);
     RawHook {
         name,

@@ -159,7 +159,7 @@ fn node_kind(raw: RawNode, errors: &mut Vec<Error>) -> Option<NodeKind> {
         "always_failure" => builtin(&raw, errors, Builtin::AlwaysFailure),
         "sleep" => {
             let params = Params::of(&raw, errors, &["duration"]);
-            let d = params.duration(errors, 0)?;
+            let d = params.duration(errors)?;
             builtin(&raw, errors, Builtin::Sleep(d))
         }
         _ => {
@@ -598,7 +598,7 @@ fn decorator_with_params(raw: RawNode, errors: &mut Vec<Error>) -> Option<NodeKi
     let d = match word.as_str() {
         "repeat" | "retry" => {
             let params = Params::of(&raw, errors, &["count"]);
-            let count = params.count(errors, &word)?;
+            let count = params.count(errors)?;
             if word == "repeat" {
                 Decorator::Repeat(count)
             } else {
@@ -611,8 +611,8 @@ fn decorator_with_params(raw: RawNode, errors: &mut Vec<Error>) -> Option<NodeKi
                 then_skip: params.boolean(errors, "then_skip", true)?,
             }
         }
-        "delay" => Decorator::Delay(Params::of(&raw, errors, &["duration"]).duration(errors, 0)?),
-        _ => Decorator::Timeout(Params::of(&raw, errors, &["duration"]).duration(errors, 0)?),
+        "delay" => Decorator::Delay(Params::of(&raw, errors, &["duration"]).duration(errors)?),
+        _ => Decorator::Timeout(Params::of(&raw, errors, &["duration"]).duration(errors)?),
     };
     decorator_node(d, raw, errors)
 }
@@ -734,7 +734,7 @@ impl Params {
         }
     }
 
-    fn duration(&self, errors: &mut Vec<Error>, _: usize) -> Option<u64> {
+    fn duration(&self, errors: &mut Vec<Error>) -> Option<u64> {
         if !self.valid {
             return None;
         }
@@ -751,7 +751,7 @@ impl Params {
         }
     }
 
-    fn count(&self, errors: &mut Vec<Error>, word: &str) -> Option<Count> {
+    fn count(&self, errors: &mut Vec<Error>) -> Option<Count> {
         if !self.valid {
             return None;
         }
@@ -760,11 +760,9 @@ impl Params {
             Some((_, Value::Integer(i), _)) if *i >= 0 => Some(Count::Times(*i as u64)),
             Some((_, Value::Word(w), _)) if w == "forever" => Some(Count::Forever),
             Some((_, _, at)) => self.wrong(errors, *at, expected).map(|_| Count::Forever),
-            None => {
-                let _ = word;
-                self.wrong(errors, self.keyword_span, expected)
-                    .map(|_| Count::Forever)
-            }
+            None => self
+                .wrong(errors, self.keyword_span, expected)
+                .map(|_| Count::Forever),
         }
     }
 }

@@ -1,7 +1,7 @@
 //! Conditional controls: `if_then_else` (ITE-1, ITE-2), `while_do_else`
 //! (WDE-1) and `switch` (SW-1), with DIV-1 for a skipped condition.
 
-use super::{Emitter, label};
+use super::{Emitter, block_label};
 use proc_macro2::TokenStream;
 use quote::quote;
 
@@ -9,7 +9,7 @@ impl Emitter<'_> {
     /// The slot holds 0 while the condition is being ticked, else the
     /// branch: 1 for `then`, 2 for `else`.
     pub(super) fn if_then_else(&self, id: usize) -> TokenStream {
-        let l = label("", id);
+        let l = block_label("", id);
         let children = &self.node(id).children;
         let f = self.field(id);
         let ty = quote!(u8);
@@ -55,7 +55,7 @@ impl Emitter<'_> {
     /// The slot's low two bits name the running branch (1 `do`, 2 `else`);
     /// bit 2 says the condition is running.
     pub(super) fn while_do_else(&self, id: usize) -> TokenStream {
-        let l = label("", id);
+        let l = block_label("", id);
         let children = &self.node(id).children;
         let f = self.field(id);
         let ty = quote!(u8);

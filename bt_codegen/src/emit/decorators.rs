@@ -1,6 +1,6 @@
 //! Decorators: INV, FORCE, REP, RETRY, KRUF, ONCE, DELAY, TIMEOUT.
 
-use super::{Emitter, label, status};
+use super::{Emitter, block_label, status};
 use bt_grammar::{Count, Decorator};
 use proc_macro2::TokenStream;
 use quote::quote;
@@ -44,7 +44,7 @@ impl Emitter<'_> {
     /// counted result resets the child and goes round again in the same
     /// tick, except after a synchronous one, where the node yields.
     fn repeat(&self, id: usize, count: Count, repeat: bool) -> TokenStream {
-        let l = label("", id);
+        let l = block_label("", id);
         let node = self.node(id);
         let c = self.tick(node.children[0]);
         let yields = crate::lower::yields(node);
@@ -185,7 +185,7 @@ impl Emitter<'_> {
     /// DELAY-1: the first tick records the time; the child is ticked once
     /// the delay has passed, until it completes.
     fn delay(&self, id: usize, ms: u64) -> TokenStream {
-        let l = label("", id);
+        let l = block_label("", id);
         let c = self.tick(self.node(id).children[0]);
         let f = self.field(id);
         let now = self.now(id);
@@ -217,7 +217,7 @@ impl Emitter<'_> {
     /// TIMEOUT-1: on the first tick at or after the deadline the running
     /// child is halted and the node fails, without ticking the child.
     fn timeout(&self, id: usize, ms: u64) -> TokenStream {
-        let l = label("", id);
+        let l = block_label("", id);
         let child = self.node(id).children[0];
         let c = self.tick(child);
         let halt = self.halt_child(child);

@@ -64,7 +64,7 @@ fn typed_slot(ty: &TokenStream) -> Option<&'static str> {
 }
 
 /// A labelled block's lifetime, so a node's code can `break` out with its status.
-fn label(prefix: &str, id: usize) -> syn::Lifetime {
+fn block_label(prefix: &str, id: usize) -> syn::Lifetime {
     syn::Lifetime::new(
         &format!("'__bt_{prefix}{id}"),
         proc_macro2::Span::call_site(),

@@ -5,7 +5,7 @@
 //! only ticks the children and halts the running ones once, at the end.
 
 use super::state::mask_type;
-use super::{Emitter, label};
+use super::{Emitter, block_label};
 use crate::lower::Runs;
 use proc_macro2::{Literal, TokenStream};
 use quote::quote;
@@ -63,7 +63,7 @@ impl Emitter<'_> {
         failure: usize,
         relative: bool,
     ) -> TokenStream {
-        let l = label("", id);
+        let l = block_label("", id);
         let n = self.node(id).children.len();
         let check = quote! {
             if let ::core::option::Option::Some(__bt_r) = __bt_m.verdict(#n, #success, #failure, #relative, __bt_skipped) {
@@ -81,7 +81,7 @@ impl Emitter<'_> {
     /// PALL-1: every child not yet completed is ticked each tick; the node
     /// finishes once every child has completed or been skipped.
     pub(super) fn parallel_all(&self, id: usize, max_failures: usize) -> TokenStream {
-        let l = label("", id);
+        let l = block_label("", id);
         let n = self.node(id).children.len();
         let children = self.parallel_children(id, &TokenStream::new());
         let finish = quote! {
@@ -97,7 +97,7 @@ impl Emitter<'_> {
     /// break out with a result), else run. A result halts the running
     /// children once and clears the masks; otherwise they are stored.
     fn masks_block(&self, id: usize, children: TokenStream, finish: TokenStream) -> TokenStream {
-        let l = label("", id);
+        let l = block_label("", id);
         let n = self.node(id).children.len();
         let (f, ty) = (self.field(id), self.masks_type(id));
         let get = Self::get_slot(&f, &ty);

@@ -1,7 +1,7 @@
 //! Sequences and fallbacks: SEQ, SEQM, RSEQ, FB, RFB. Cursor reads and
 //! `Running` paths behind children that cannot run fold away.
 
-use super::{Emitter, label, status};
+use super::{Emitter, block_label, status};
 use crate::lower::Runs;
 use bt_grammar::Control;
 use proc_macro2::TokenStream;
@@ -30,7 +30,7 @@ impl Emitter<'_> {
     /// success moves on and a failure stops; mirrored otherwise.
     fn sequence(&self, id: usize, seq: bool) -> TokenStream {
         let node = self.node(id);
-        let l = label("", id);
+        let l = block_label("", id);
         let cursor = node.runs != Runs::Never;
         let go = status(seq);
         let f = self.field(id);
@@ -82,7 +82,7 @@ impl Emitter<'_> {
     /// succeeded synchronously while more remain.
     fn sequence_with_memory(&self, id: usize) -> TokenStream {
         let node = self.node(id);
-        let l = label("", id);
+        let l = block_label("", id);
         let f = self.field(id);
         let yields = crate::lower::yields(node);
         let running_flag = self.field_of(id, "child_running");
@@ -163,7 +163,7 @@ impl Emitter<'_> {
     /// stopped the node (RSEQ-2's order).
     fn reactive(&self, id: usize, seq: bool) -> TokenStream {
         let node = self.node(id);
-        let l = label("", id);
+        let l = block_label("", id);
         let go = status(seq);
         let typed = node.runs != Runs::Never;
         let children = node.children.iter().enumerate().map(|(i, &c)| {

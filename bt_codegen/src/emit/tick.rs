@@ -2,7 +2,7 @@
 //! at run time, no allocation. Each node's code is wrapped in its observer
 //! events, guards and completion hooks.
 
-use super::{Emitter, label};
+use super::{Emitter, block_label};
 use crate::lower::{Kind, Runs};
 use bt_grammar::Builtin;
 use proc_macro2::{Literal, TokenStream};
@@ -213,7 +213,7 @@ impl Emitter<'_> {
         if !h.has_guards() && !h.has_completion_hooks() {
             return body;
         }
-        let l = label("guard_", id);
+        let l = block_label("guard_", id);
         let runs = node.runs != Runs::Never;
         let flag = self.field_of(id, "guarded_running");
         let guards = h.has_guards().then(|| {
