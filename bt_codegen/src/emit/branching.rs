@@ -5,6 +5,26 @@ use super::{Emitter, block_label};
 use proc_macro2::TokenStream;
 use quote::quote;
 
+/// The state byte of `while_do_else`: the low two bits name the running
+/// branch, one more bit says the condition is running.
+pub(super) mod wde {
+    use proc_macro2::Literal;
+
+    /// The mask of the branch bits.
+    pub const BRANCH: u8 = 3;
+    /// The `do` branch runs.
+    pub const DO: u8 = 1;
+    /// The `else` branch runs.
+    pub const ELSE: u8 = 2;
+    /// The condition runs.
+    pub const CONDITION: u8 = 4;
+
+    /// A state value as a literal for generated code.
+    pub fn lit(bits: u8) -> Literal {
+        Literal::u8_unsuffixed(bits)
+    }
+}
+
 impl Emitter<'_> {
     /// The slot holds 0 while the condition is being ticked, else the
     /// branch: 1 for `then`, 2 for `else`.
@@ -56,6 +76,12 @@ impl Emitter<'_> {
     /// bit 2 says the condition is running.
     pub(super) fn while_do_else(&self, id: usize) -> TokenStream {
         let l = block_label("", id);
+        let (branch, doing, other, condition) = (
+            wde::lit(wde::BRANCH),
+            wde::lit(wde::DO),
+            wde::lit(wde::ELSE),
+            wde::lit(wde::CONDITION),
+        );
         let children = &self.node(id).children;
         let f = self.field(id);
         let ty = quote!(u8);
@@ -71,22 +97,22 @@ impl Emitter<'_> {
             Some(&e) => {
                 let otherwise = self.tick(e);
                 quote! {{
-                    if __bt_branch == 1 { #halt_do }
-                    (2u8, #otherwise)
+                    if __bt_branch == #doing { #halt_do }
+                    (#other, #otherwise)
                 }}
             }
             None => quote! {{
-                if __bt_branch == 1 { #halt_do }
+                if __bt_branch == #doing { #halt_do }
                 #reset
                 break #l __BtFailure;
             }},
         };
         let get = Self::get_slot(&f, &ty);
-        let mark_cond = Self::set_slot(&f, &ty, quote!(__bt_branch | 4));
+        let mark_cond = Self::set_slot(&f, &ty, quote!(__bt_branch | #condition));
         let keep = Self::set_slot(&f, &ty, quote!(__bt_which));
         quote! {
             #l: {
-                let __bt_branch: u8 = #get & 3;
+                let __bt_branch: u8 = #get & #branch;
                 let (__bt_which, __bt_b): (u8, ::bt::Status) = match #cond {
                     __BtRunning => {
                         #mark_cond
@@ -94,16 +120,16 @@ impl Emitter<'_> {
                     }
                     __BtSkipped => {
                         match __bt_branch {
-                            1 => { #halt_do }
-                            2 => { #halt_else }
+                            #doing => { #halt_do }
+                            #other => { #halt_else }
                             _ => {}
                         }
                         #reset
                         break #l __BtSkipped;
                     }
                     __BtSuccess => {
-                        if __bt_branch == 2 { #halt_else }
-                        (1u8, #body)
+                        if __bt_branch == #other { #halt_else }
+                        (#doing, #body)
                     }
                     __BtFailure => #on_failure,
                 };

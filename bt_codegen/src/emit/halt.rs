@@ -54,20 +54,11 @@ impl Emitter<'_> {
             .collect()
     }
 
+    /// What halting node `id` does to its children and its own state, by
+    /// kind.
     fn halt_body(&self, id: usize) -> TokenStream {
-        let node = self.node(id);
         let f = self.field(id);
-        let first = || self.halt_child(node.children[0]);
-        // Halts the first child only if the flag says it is running, then
-        // clears the flag.
-        let flagged = || {
-            let flag = self.field_of(id, "child_running");
-            let get = Self::get_slot(&flag, &quote!(bool));
-            let clear = Self::set_slot(&flag, &quote!(bool), quote!(false));
-            let halt = first();
-            quote!(if #get { #halt } #clear)
-        };
-        match &node.kind {
+        match &self.node(id).kind {
             // LEAF-4: halting forgets the start.
             Kind::Builtin(Builtin::Sleep(1..)) => quote!(self.#f = ::core::option::Option::None;),
             Kind::Condition(_) | Kind::Action { .. } | Kind::Builtin(_) => TokenStream::new(),
@@ -76,7 +67,13 @@ impl Emitter<'_> {
                 quote!(#run;)
             }
             Kind::Subtree { .. } => self.halt_subtree(id),
-            Kind::Control(Control::Sequence | Control::Fallback) => {
+            Kind::Control(
+                Control::Sequence
+                | Control::Fallback
+                | Control::ReactiveSequence
+                | Control::ReactiveFallback,
+            )
+            | Kind::Switch { .. } => {
                 let running = self.halt_running_child(id, 1, self.get(id), None);
                 let reset = self.set(id, quote!(0));
                 quote!(#running #reset)
@@ -84,100 +81,118 @@ impl Emitter<'_> {
             // SEQM-2: keeps its place.
             Kind::Control(Control::SequenceWithMemory) => {
                 let halt = self.halt_running_child(id, 0, quote!(self.#f), None);
-                if crate::lower::yields(node) {
-                    let flag = self.field_of(id, "child_running");
-                    let get = Self::get_slot(&flag, &quote!(bool));
-                    let clear = Self::set_slot(&flag, &quote!(bool), quote!(false));
-                    quote!(if #get { #halt } #clear)
-                } else {
-                    halt
-                }
-            }
-            Kind::Control(Control::ReactiveSequence | Control::ReactiveFallback)
-            | Kind::Switch { .. } => {
-                let running = self.halt_running_child(id, 1, self.get(id), None);
-                let reset = self.set(id, quote!(0));
-                quote!(#running #reset)
+                self.if_child_running(id, halt)
             }
             Kind::Control(Control::Parallel { .. } | Control::ParallelAll { .. }) => {
-                let bits = super::state::mask_type(node.children.len());
-                let ty = quote!(::bt::__private_0_1_0::Masks<#bits>);
-                let get = Self::get_slot(&f, &ty);
-                let halt = self.halt_masked(id);
-                let clear = Self::set_slot(&f, &ty, quote!(::bt::__private_0_1_0::Zero::ZERO));
-                quote! {
-                    let __bt_m = #get;
-                    #halt
-                    #clear
-                }
+                self.halt_parallel(id)
             }
-            Kind::Control(Control::IfThenElse) => {
-                let arms = node.children.iter().enumerate().map(|(i, &c)| {
-                    let i = Literal::u8_unsuffixed(i as u8);
-                    let halt = self.halt_child(c);
-                    quote!(#i => { #halt })
-                });
-                let get = Self::get_slot(&f, &quote!(u8));
-                let reset = Self::set_slot(&f, &quote!(u8), quote!(0));
-                quote! {
-                    match #get {
-                        #(#arms)*
-                        _ => {}
-                    }
-                    #reset
-                }
+            Kind::Control(Control::IfThenElse) => self.halt_if_then_else(id),
+            Kind::Control(Control::WhileDoElse) => self.halt_while_do_else(id),
+            Kind::Decorator(d) => self.halt_decorator(id, *d),
+        }
+    }
+
+    /// `halt` behind the node's "child is running" flag where it keeps one
+    /// (a yielding node: the cursor alone cannot say), then the flag cleared.
+    fn if_child_running(&self, id: usize, halt: TokenStream) -> TokenStream {
+        if !crate::lower::yields(self.node(id)) {
+            return halt;
+        }
+        let flag = self.field_of(id, "child_running");
+        let get = Self::get_slot(&flag, &quote!(bool));
+        let clear = Self::set_slot(&flag, &quote!(bool), quote!(false));
+        quote!(if #get { #halt } #clear)
+    }
+
+    fn halt_parallel(&self, id: usize) -> TokenStream {
+        let f = self.field(id);
+        let bits = super::state::mask_type(self.node(id).children.len());
+        let ty = quote!(::bt::__private_0_1_0::Masks<#bits>);
+        let get = Self::get_slot(&f, &ty);
+        let halt = self.halt_masked(id);
+        let clear = Self::set_slot(&f, &ty, quote!(::bt::__private_0_1_0::Zero::ZERO));
+        quote! {
+            let __bt_m = #get;
+            #halt
+            #clear
+        }
+    }
+
+    /// ITE-2: the slot names the child being ticked (0 the condition).
+    fn halt_if_then_else(&self, id: usize) -> TokenStream {
+        let f = self.field(id);
+        let arms = self.node(id).children.iter().enumerate().map(|(i, &c)| {
+            let i = Literal::u8_unsuffixed(i as u8);
+            let halt = self.halt_child(c);
+            quote!(#i => { #halt })
+        });
+        let get = Self::get_slot(&f, &quote!(u8));
+        let reset = Self::set_slot(&f, &quote!(u8), quote!(0));
+        quote! {
+            match #get {
+                #(#arms)*
+                _ => {}
             }
-            Kind::Control(Control::WhileDoElse) => {
-                let cond = self.halt_child(node.children[0]);
-                let body = self.halt_child(node.children[1]);
-                let otherwise = node.children.get(2).map(|&c| self.halt_child(c));
-                let get = Self::get_slot(&f, &quote!(u8));
-                let reset = Self::set_slot(&f, &quote!(u8), quote!(0));
-                quote! {
-                    let __bt_st: u8 = #get;
-                    if __bt_st & 4 != 0 { #cond }
-                    match __bt_st & 3 {
-                        1 => { #body }
-                        2 => { #otherwise }
-                        _ => {}
-                    }
-                    #reset
-                }
+            #reset
+        }
+    }
+
+    fn halt_while_do_else(&self, id: usize) -> TokenStream {
+        use super::branching::wde;
+        let (f, children) = (self.field(id), &self.node(id).children);
+        let cond = self.halt_child(children[0]);
+        let body = self.halt_child(children[1]);
+        let otherwise = children.get(2).map(|&c| self.halt_child(c));
+        let get = Self::get_slot(&f, &quote!(u8));
+        let reset = Self::set_slot(&f, &quote!(u8), quote!(0));
+        let (branch, doing, other, condition) = (
+            wde::lit(wde::BRANCH),
+            wde::lit(wde::DO),
+            wde::lit(wde::ELSE),
+            wde::lit(wde::CONDITION),
+        );
+        quote! {
+            let __bt_st: u8 = #get;
+            if __bt_st & #condition != 0 { #cond }
+            match __bt_st & #branch {
+                #doing => { #body }
+                #other => { #otherwise }
+                _ => {}
             }
-            Kind::Decorator(d) => match d {
-                Decorator::Inverter
-                | Decorator::ForceSuccess
-                | Decorator::ForceFailure
-                | Decorator::RunOnce { .. } => first(),
-                Decorator::Repeat(_) | Decorator::Retry(_) => {
-                    let clear = matches!(
-                        d,
-                        Decorator::Repeat(bt_grammar::Count::Times(2..))
-                            | Decorator::Retry(bt_grammar::Count::Times(2..))
-                    )
-                    .then(|| quote!(self.#f = 0;));
-                    let halt = if crate::lower::yields(node) {
-                        flagged()
-                    } else {
-                        first()
-                    };
-                    quote!(#halt #clear)
-                }
-                Decorator::KeepRunningUntilFailure => flagged(),
-                Decorator::Delay(_) => {
-                    let halt = first();
-                    quote! {
-                        if self.#f.child_running { #halt }
-                        self.#f = ::bt::__private_0_1_0::DelayState { start: ::core::option::Option::None, child_running: false };
-                    }
-                }
-                Decorator::Timeout(_) => {
-                    let halt = first();
-                    let ty = quote!(::core::option::Option<::core::time::Duration>);
-                    let reset = Self::set_slot(&f, &ty, quote!(::core::option::Option::None));
-                    quote!(#halt #reset)
-                }
+            #reset
+        }
+    }
+
+    fn halt_decorator(&self, id: usize, d: Decorator) -> TokenStream {
+        let f = self.field(id);
+        let first = self.halt_child(self.node(id).children[0]);
+        match d {
+            Decorator::Inverter
+            | Decorator::ForceSuccess
+            | Decorator::ForceFailure
+            | Decorator::RunOnce { .. } => first,
+            Decorator::Repeat(c) | Decorator::Retry(c) => {
+                let clear =
+                    matches!(c, bt_grammar::Count::Times(2..)).then(|| quote!(self.#f = 0;));
+                let halt = self.if_child_running(id, first);
+                quote!(#halt #clear)
+            }
+            Decorator::KeepRunningUntilFailure => {
+                // KRUF-1: the flag is kept whether or not the node yields.
+                let flag = self.field_of(id, "child_running");
+                let get = Self::get_slot(&flag, &quote!(bool));
+                let clear = Self::set_slot(&flag, &quote!(bool), quote!(false));
+                quote!(if #get { #first } #clear)
+            }
+            Decorator::Delay(_) => quote! {
+                if self.#f.child_running { #first }
+                self.#f = ::bt::__private_0_1_0::DelayState { start: ::core::option::Option::None, child_running: false };
             },
+            Decorator::Timeout(_) => {
+                let ty = quote!(::core::option::Option<::core::time::Duration>);
+                let reset = Self::set_slot(&f, &ty, quote!(::core::option::Option::None));
+                quote!(#first #reset)
+            }
         }
     }
 
