@@ -147,63 +147,63 @@ fn validate_node(raw: RawNode, errors: &mut Vec<Error>) -> Option<Node> {
     })
 }
 
+/// The node a raw node is: its keyword names a kind of the catalogue, whose
+/// entry says which parameters and how many children it takes.
 fn node_kind(raw: RawNode, errors: &mut Vec<Error>) -> Option<NodeKind> {
-    let word = raw.keyword.text.clone();
-    match word.as_str() {
-        "condition" => leaf(&raw, errors).map(NodeKind::Condition),
-        "action" => leaf(&raw, errors).map(NodeKind::Action),
-        "task" => leaf(&raw, errors).map(NodeKind::Task),
-        "subtree" => subtree(&raw, errors),
-        "switch" => switch(raw, errors),
-        "always_success" => builtin(&raw, errors, Builtin::AlwaysSuccess),
-        "always_failure" => builtin(&raw, errors, Builtin::AlwaysFailure),
-        "sleep" => {
-            let params = Params::of(&raw, errors, &["duration"]);
-            let d = params.duration(errors)?;
+    use bt_nodes::{Family, NodeKind as K};
+    let Some(kind) = K::from_keyword(&raw.keyword.text) else {
+        errors.push(unknown_keyword(&raw.keyword.text, raw.keyword.span));
+        return None;
+    };
+    let info = kind.info();
+    match kind {
+        K::Condition => leaf(&raw, errors).map(NodeKind::Condition),
+        K::Action => leaf(&raw, errors).map(NodeKind::Action),
+        K::Task => leaf(&raw, errors).map(NodeKind::Task),
+        K::Subtree => subtree(&raw, errors),
+        K::Switch => switch(raw, errors),
+        K::AlwaysSuccess => builtin(&raw, errors, Builtin::AlwaysSuccess),
+        K::AlwaysFailure => builtin(&raw, errors, Builtin::AlwaysFailure),
+        K::Sleep => {
+            let d = Params::of(&raw, errors, kind).duration(errors)?;
             builtin(&raw, errors, Builtin::Sleep(d))
         }
+        K::Parallel | K::ParallelAll | K::IfThenElse | K::WhileDoElse => {
+            control_with_params(kind, raw, errors)
+        }
+        _ if !info.params.is_empty() => decorator_with_params(kind, raw, errors),
         _ => {
-            if let Some(c) = simple_control(&word) {
-                no_params(&raw, errors);
-                return control_node(c, raw, errors);
-            }
-            if let Some(d) = simple_decorator(&word) {
-                no_params(&raw, errors);
-                return decorator_node(d, raw, errors);
-            }
-            match word.as_str() {
-                "parallel" | "parallel_all" | "if_then_else" | "while_do_else" => {
-                    control_with_params(raw, errors)
-                }
-                "repeat" | "retry" | "run_once" | "delay" | "timeout" => {
-                    decorator_with_params(raw, errors)
-                }
-                _ => {
-                    errors.push(unknown_keyword(&word, raw.keyword.span));
-                    None
-                }
+            no_params(&raw, errors);
+            match (info.family, simple_control(kind), simple_decorator(kind)) {
+                (Family::Control, Some(c), _) => control_node(c, raw, errors),
+                (_, _, Some(d)) => decorator_node(d, raw, errors),
+                _ => None,
             }
         }
     }
 }
 
-fn simple_control(word: &str) -> Option<Control> {
-    Some(match word {
-        "sequence" => Control::Sequence,
-        "sequence_with_memory" => Control::SequenceWithMemory,
-        "reactive_sequence" => Control::ReactiveSequence,
-        "fallback" | "selector" => Control::Fallback,
-        "reactive_fallback" => Control::ReactiveFallback,
+/// The AST's control for a kind without parameters.
+fn simple_control(kind: bt_nodes::NodeKind) -> Option<Control> {
+    use bt_nodes::NodeKind as K;
+    Some(match kind {
+        K::Sequence => Control::Sequence,
+        K::SequenceWithMemory => Control::SequenceWithMemory,
+        K::ReactiveSequence => Control::ReactiveSequence,
+        K::Fallback => Control::Fallback,
+        K::ReactiveFallback => Control::ReactiveFallback,
         _ => return None,
     })
 }
 
-fn simple_decorator(word: &str) -> Option<Decorator> {
-    Some(match word {
-        "inverter" => Decorator::Inverter,
-        "force_success" => Decorator::ForceSuccess,
-        "force_failure" => Decorator::ForceFailure,
-        "keep_running_until_failure" => Decorator::KeepRunningUntilFailure,
+/// The AST's decorator for a kind without parameters.
+fn simple_decorator(kind: bt_nodes::NodeKind) -> Option<Decorator> {
+    use bt_nodes::NodeKind as K;
+    Some(match kind {
+        K::Inverter => Decorator::Inverter,
+        K::ForceSuccess => Decorator::ForceSuccess,
+        K::ForceFailure => Decorator::ForceFailure,
+        K::KeepRunningUntilFailure => Decorator::KeepRunningUntilFailure,
         _ => return None,
     })
 }
@@ -423,22 +423,24 @@ fn control_node(c: Control, raw: RawNode, errors: &mut Vec<Error>) -> Option<Nod
 }
 
 /// `parallel`, `parallel_all`, `if_then_else`, `while_do_else`.
-fn control_with_params(raw: RawNode, errors: &mut Vec<Error>) -> Option<NodeKind> {
-    let word = raw.keyword.text.clone();
+fn control_with_params(
+    kind: bt_nodes::NodeKind,
+    raw: RawNode,
+    errors: &mut Vec<Error>,
+) -> Option<NodeKind> {
+    let word = kind.keyword();
     let keyword = raw.keyword.span;
-    let params = match word.as_str() {
-        "parallel" => Params::of(&raw, errors, &["success", "failure"]),
-        "parallel_all" => Params::of(&raw, errors, &["max_failures"]),
-        _ => {
-            no_params(&raw, errors);
-            Params::default()
-        }
+    let params = if kind.info().params.is_empty() {
+        no_params(&raw, errors);
+        Params::default()
+    } else {
+        Params::of(&raw, errors, kind)
     };
     let NodeKind::Control(_, children) = control_node(Control::Sequence, raw, errors)? else {
         return None;
     };
     let n = children.len();
-    let control = match word.as_str() {
+    let control = match word {
         "parallel" => {
             check_parallel_width(n, keyword, errors)?;
             let success = params.integer(errors, "success", -1)?;
@@ -593,26 +595,21 @@ fn decorator_node(d: Decorator, raw: RawNode, errors: &mut Vec<Error>) -> Option
 }
 
 /// `repeat(N)`, `retry(N)`, `run_once(..)`, `delay(D)`, `timeout(D)`.
-fn decorator_with_params(raw: RawNode, errors: &mut Vec<Error>) -> Option<NodeKind> {
-    let word = raw.keyword.text.clone();
-    let d = match word.as_str() {
-        "repeat" | "retry" => {
-            let params = Params::of(&raw, errors, &["count"]);
-            let count = params.count(errors)?;
-            if word == "repeat" {
-                Decorator::Repeat(count)
-            } else {
-                Decorator::Retry(count)
-            }
-        }
-        "run_once" => {
-            let params = Params::of(&raw, errors, &["then_skip"]);
-            Decorator::RunOnce {
-                then_skip: params.boolean(errors, "then_skip", true)?,
-            }
-        }
-        "delay" => Decorator::Delay(Params::of(&raw, errors, &["duration"]).duration(errors)?),
-        _ => Decorator::Timeout(Params::of(&raw, errors, &["duration"]).duration(errors)?),
+fn decorator_with_params(
+    kind: bt_nodes::NodeKind,
+    raw: RawNode,
+    errors: &mut Vec<Error>,
+) -> Option<NodeKind> {
+    use bt_nodes::NodeKind as K;
+    let params = Params::of(&raw, errors, kind);
+    let d = match kind {
+        K::Repeat => Decorator::Repeat(params.count(errors)?),
+        K::Retry => Decorator::Retry(params.count(errors)?),
+        K::RunOnce => Decorator::RunOnce {
+            then_skip: params.boolean(errors, "then_skip", true)?,
+        },
+        K::Delay => Decorator::Delay(params.duration(errors)?),
+        _ => Decorator::Timeout(params.duration(errors)?),
     };
     decorator_node(d, raw, errors)
 }
@@ -628,7 +625,11 @@ struct Params {
 }
 
 impl Params {
-    fn of(raw: &RawNode, errors: &mut Vec<Error>, names: &[&str]) -> Params {
+    /// The parameters of `raw`, checked against those the catalogue gives
+    /// `kind`.
+    fn of(raw: &RawNode, errors: &mut Vec<Error>, kind: bt_nodes::NodeKind) -> Params {
+        let names: Vec<&str> = kind.info().params.iter().map(|p| p.name).collect();
+        let names = names.as_slice();
         let mut out = Params {
             keyword: raw.keyword.text.clone(),
             keyword_span: raw.keyword.span,
