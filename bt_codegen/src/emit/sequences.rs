@@ -100,7 +100,6 @@ impl Emitter<'_> {
             let child = self.tick(c);
             let idx = self.index(id, i);
             let next = self.index(id, i + 1);
-            let (on_running, on_stop) = (set_running(true), set_running(false));
             let on_success = (yields && i < last).then(|| {
                 let idle = set_running(false);
                 quote! {
@@ -114,25 +113,28 @@ impl Emitter<'_> {
                     }
                 }
             });
+            // A running or failed child keeps the place; only a running one
+            // sets the flag.
+            let flag = yields.then(|| {
+                Self::set_slot(
+                    &running_flag,
+                    &quote!(bool),
+                    quote!(::core::matches!(__bt_c, __BtRunning)),
+                )
+            });
             quote! {
                 if __bt_from <= #idx {
-                    let __bt_c = #child;
-                    match __bt_c {
-                        __BtRunning => {
-                            self.#f = #idx;
-                            #on_running
-                            break #l __bt_c;
-                        }
-                        __BtFailure => {
-                            self.#f = #idx;
-                            #on_stop
-                            break #l __bt_c;
-                        }
+                    match #child {
                         __BtSuccess => {
                             __bt_skipped = false;
                             #on_success
                         }
                         __BtSkipped => {}
+                        __bt_c => {
+                            self.#f = #idx;
+                            #flag
+                            break #l __bt_c;
+                        }
                     }
                 }
             }
