@@ -62,7 +62,7 @@ impl Emitter<'_> {
                     }
                 }
                 let __bt_b: ::bt::Status = #branch;
-                if ::core::matches!(__bt_b, __BtRunning) {
+                if __bt_b == __BtRunning {
                     #keep
                 } else {
                     #reset
@@ -133,7 +133,7 @@ impl Emitter<'_> {
                     }
                     __BtFailure => #on_failure,
                 };
-                if ::core::matches!(__bt_b, __BtRunning) {
+                if __bt_b == __BtRunning {
                     #keep
                 } else {
                     #reset
@@ -179,7 +179,7 @@ impl Emitter<'_> {
             let (__bt_arm, __bt_b) = match #expr {
                 #(#arms)*
             };
-            if ::core::matches!(__bt_b, __BtRunning) {
+            if __bt_b == __BtRunning {
                 #keep
             } else {
                 #reset

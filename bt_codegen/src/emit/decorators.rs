@@ -140,11 +140,7 @@ impl Emitter<'_> {
     fn keep_running_until_failure(&self, id: usize) -> TokenStream {
         let c = self.tick(self.node(id).children[0]);
         let flag = self.field_of(id, "child_running");
-        let set = Self::set_slot(
-            &flag,
-            &quote!(bool),
-            quote!(::core::matches!(__bt_c, __BtRunning)),
-        );
+        let set = Self::set_slot(&flag, &quote!(bool), quote!(__bt_c == __BtRunning));
         quote! {{
             let __bt_c = #c;
             #set
@@ -205,7 +201,7 @@ impl Emitter<'_> {
                     ::core::option::Option::Some(_) => {}
                 }
                 let __bt_c = #c;
-                self.#f.child_running = ::core::matches!(__bt_c, __BtRunning);
+                self.#f.child_running = __bt_c == __BtRunning;
                 if !self.#f.child_running {
                     self.#f.start = ::core::option::Option::None;
                 }
@@ -241,7 +237,7 @@ impl Emitter<'_> {
                     }
                 }
                 let __bt_c = #c;
-                if !::core::matches!(__bt_c, __BtRunning) {
+                if __bt_c != __BtRunning {
                     #reset
                 }
                 __bt_c

@@ -107,7 +107,7 @@ impl Emitter<'_> {
     fn halt_parallel(&self, id: usize) -> TokenStream {
         let f = self.field(id);
         let bits = super::state::mask_type(self.node(id).children.len());
-        let ty = quote!(::bt::__private_0_1_0::Masks<#bits>);
+        let ty = quote!(__bt::Masks<#bits>);
         let get = Self::get_slot(&f, &ty);
         let halt = self.halt_masked(id);
         let clear = Self::set_slot(&f, &ty, quote!(::bt::__private_0_1_0::Zero::ZERO));

@@ -394,6 +394,8 @@ impl Emitter<'_> {
                 #[allow(unused_imports)]
                 use ::bt::{NodeKind as __BtKind, __private_0_1_0 as __bt};
                 #[allow(unused_imports)]
+                use ::core::option::Option::Some as __BtSome;
+                #[allow(unused_imports)]
                 use ::bt::Status::{
                     Failure as __BtFailure, Running as __BtRunning, Skipped as __BtSkipped, Success as __BtSuccess,
                 };

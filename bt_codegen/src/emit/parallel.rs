@@ -13,7 +13,7 @@ use quote::quote;
 impl Emitter<'_> {
     fn masks_type(&self, id: usize) -> TokenStream {
         let bits = mask_type(self.node(id).children.len());
-        quote!(::bt::__private_0_1_0::Masks<#bits>)
+        quote!(__bt::Masks<#bits>)
     }
 
     /// Halts every child whose bit is set in `__bt_m.running`.
@@ -43,7 +43,8 @@ impl Emitter<'_> {
                 let bit = Literal::u32_unsuffixed(i as u32);
                 quote! {
                     if __bt_m.pending(#bit) {
-                        __bt_skipped += __bt_m.record(#bit, #child);
+                        let __bt_c = #child;
+                        __bt_skipped += __bt_m.record(#bit, __bt_c);
                     }
                     #check
                 }
@@ -66,7 +67,7 @@ impl Emitter<'_> {
         let l = block_label("", id);
         let n = self.node(id).children.len();
         let check = quote! {
-            if let ::core::option::Option::Some(__bt_r) = __bt_m.verdict(#n, #success, #failure, #relative, __bt_skipped) {
+            if let __BtSome(__bt_r) = __bt_m.verdict(#n, #success, #failure, #relative, __bt_skipped) {
                 break #l __bt_r;
             }
         };
@@ -85,7 +86,7 @@ impl Emitter<'_> {
         let n = self.node(id).children.len();
         let children = self.parallel_children(id, &TokenStream::new());
         let finish = quote! {
-            if let ::core::option::Option::Some(__bt_r) = __bt_m.all_done(#n, #max_failures, __bt_skipped) {
+            if let __BtSome(__bt_r) = __bt_m.all_done(#n, #max_failures, __bt_skipped) {
                 break #l __bt_r;
             }
         };

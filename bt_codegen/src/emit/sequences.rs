@@ -116,11 +116,7 @@ impl Emitter<'_> {
             // A running or failed child keeps the place; only a running one
             // sets the flag.
             let flag = yields.then(|| {
-                Self::set_slot(
-                    &running_flag,
-                    &quote!(bool),
-                    quote!(::core::matches!(__bt_c, __BtRunning)),
-                )
+                Self::set_slot(&running_flag, &quote!(bool), quote!(__bt_c == __BtRunning))
             });
             quote! {
                 if __bt_from <= #idx {
@@ -201,14 +197,7 @@ impl Emitter<'_> {
         let int = self.int(id);
         let get = self.get(id);
         let halt = self.halt_running_child(id, 1, quote!(__bt_running), None);
-        let store = self.set(
-            id,
-            quote!(if ::core::matches!(__bt_r, __BtRunning) {
-                __bt_at
-            } else {
-                0
-            }),
-        );
+        let store = self.set(id, quote!(if __bt_r == __BtRunning { __bt_at } else { 0 }));
         quote! {{
             let mut __bt_running: #int = #get;
             let mut __bt_at: #int = 0;

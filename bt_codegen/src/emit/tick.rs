@@ -253,13 +253,8 @@ impl Emitter<'_> {
                 if !#was { #idle } #while_running
             }
         });
-        let record = (h.has_guards() && runs).then(|| {
-            Self::set_slot(
-                &flag,
-                &quote!(bool),
-                quote!(::core::matches!(__bt_g, __BtRunning)),
-            )
-        });
+        let record = (h.has_guards() && runs)
+            .then(|| Self::set_slot(&flag, &quote!(bool), quote!(__bt_g == __BtRunning)));
         let on_success = h.on_success.as_ref().map(|e| quote!(#e;));
         let on_failure = h.on_failure.as_ref().map(|e| quote!(#e;));
         let post = h.post.as_ref().map(|e| quote!(#e;));
