@@ -1,6 +1,10 @@
 //! Ticking and halting allocate nothing: a counting global allocator sees
 //! every allocation made while a tree with running actions, reactive
 //! preemption and subtrees is ticked many times.
+//!
+//! The allocator counts every thread's allocations, so this test runs
+//! without libtest's harness (`harness = false`): no other thread can
+//! allocate while the tree ticks.
 
 use bt::{Status, bt};
 use stats_alloc::{INSTRUMENTED_SYSTEM, Region, StatsAlloc};
@@ -43,7 +47,11 @@ bt! {
     }
 }
 
-#[test]
+fn main() {
+    ticking_allocates_nothing();
+    println!("test ticking_allocates_nothing ... ok");
+}
+
 fn ticking_allocates_nothing() {
     let mut w = World {
         step: 0,

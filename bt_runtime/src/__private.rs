@@ -175,6 +175,26 @@ impl Zero for DelayState {
     };
 }
 
+/// INV-1: success and failure swapped; running and skipped pass through.
+#[inline(always)]
+pub fn invert(status: Status) -> Status {
+    match status {
+        Status::Success => Status::Failure,
+        Status::Failure => Status::Success,
+        other => other,
+    }
+}
+
+/// FORCE-1: a completed child gives `forced`; running and skipped pass
+/// through.
+#[inline(always)]
+pub fn force(status: Status, forced: Status) -> Status {
+    match status {
+        Status::Success | Status::Failure => forced,
+        other => other,
+    }
+}
+
 /// A leaf being ticked: its `on_enter` is reported, its result will be.
 pub struct Entered<'a, O> {
     obs: &'a mut O,

@@ -33,7 +33,7 @@ impl Emitter<'_> {
         let children = &self.node(id).children;
         let f = self.field(id);
         let ty = quote!(u8);
-        let cond = self.tick(children[0]);
+        let (bind, scrutinee) = self.bind(children[0], self.tick(children[0]));
         let then = self.tick(children[1]);
         let on_failure = if children.len() == 3 {
             quote!(__bt_phase = 2)
@@ -54,7 +54,8 @@ impl Emitter<'_> {
             #l: {
                 let mut __bt_phase: u8 = #get;
                 if __bt_phase == 0 {
-                    match #cond {
+                    #bind
+                    match #scrutinee {
                         __BtRunning => break #l __BtRunning,
                         __BtSuccess => __bt_phase = 1,
                         __BtFailure => #on_failure,
@@ -85,7 +86,7 @@ impl Emitter<'_> {
         let children = &self.node(id).children;
         let f = self.field(id);
         let ty = quote!(u8);
-        let cond = self.tick(children[0]);
+        let (bind, scrutinee) = self.bind(children[0], self.tick(children[0]));
         let body = self.tick(children[1]);
         let halt_do = self.halt_child(children[1]);
         let halt_else = children
@@ -113,7 +114,8 @@ impl Emitter<'_> {
         quote! {
             #l: {
                 let __bt_branch: u8 = #get & #branch;
-                let (__bt_which, __bt_b): (u8, ::bt::Status) = match #cond {
+                #bind
+                let (__bt_which, __bt_b): (u8, ::bt::Status) = match #scrutinee {
                     __BtRunning => {
                         #mark_cond
                         break #l __BtRunning;

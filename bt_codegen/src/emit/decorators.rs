@@ -11,23 +11,12 @@ impl Emitter<'_> {
         match d {
             Decorator::Inverter => {
                 let c = self.tick(child);
-                quote! {
-                    match #c {
-                        __BtSuccess => __BtFailure,
-                        __BtFailure => __BtSuccess,
-                        __bt_other => __bt_other,
-                    }
-                }
+                quote!(__bt::invert(#c))
             }
             Decorator::ForceSuccess | Decorator::ForceFailure => {
                 let c = self.tick(child);
                 let forced = status(d == Decorator::ForceSuccess);
-                quote! {
-                    match #c {
-                        __BtSuccess | __BtFailure => #forced,
-                        __bt_other => __bt_other,
-                    }
-                }
+                quote!(__bt::force(#c, #forced))
             }
             Decorator::Repeat(Count::Times(0)) => quote!(__BtSuccess),
             Decorator::Retry(Count::Times(0)) => quote!(__BtFailure),
@@ -47,6 +36,7 @@ impl Emitter<'_> {
         let l = block_label("", id);
         let node = self.node(id);
         let c = self.tick(node.children[0]);
+        let (bind, scrutinee) = self.bind(node.children[0], c);
         let yields = crate::lower::yields(node);
         let (counted, other) = (status(repeat), status(!repeat));
         let (counted_value, other_value) = (status(repeat), status(!repeat));
@@ -110,7 +100,8 @@ impl Emitter<'_> {
                 #read
                 #resumed
                 loop {
-                    match #c {
+                    #bind
+                    match #scrutinee {
                         #counted => {
                             #finish
                             #yield_now

@@ -37,7 +37,7 @@ impl Emitter<'_> {
         // The cursor holds the running child plus one, 0 when idle, so that
         // the node itself knows whether it is running.
         let children = node.children.iter().enumerate().map(|(i, &c)| {
-            let child = self.tick(c);
+            let (bind, scrutinee) = self.bind(c, self.tick(c));
             let mark = self.index(id, i + 1);
             let stop = if cursor {
                 quote!(__bt::stop(&mut self.#f, __bt_c, #mark))
@@ -45,7 +45,8 @@ impl Emitter<'_> {
                 quote!(__bt_c)
             };
             let arm = quote! {
-                match #child {
+                #bind
+                match #scrutinee {
                     #go => __bt_skipped = false,
                     __BtSkipped => {}
                     __bt_c => break #l #stop,
@@ -97,7 +98,7 @@ impl Emitter<'_> {
         };
         let last = node.children.len() - 1;
         let children = node.children.iter().enumerate().map(|(i, &c)| {
-            let child = self.tick(c);
+            let (bind, scrutinee) = self.bind(c, self.tick(c));
             let idx = self.index(id, i);
             let next = self.index(id, i + 1);
             let on_success = (yields && i < last).then(|| {
@@ -120,7 +121,8 @@ impl Emitter<'_> {
             });
             quote! {
                 if __bt_from <= #idx {
-                    match #child {
+                    #bind
+                    match #scrutinee {
                         __BtSuccess => {
                             __bt_skipped = false;
                             #on_success
@@ -165,14 +167,15 @@ impl Emitter<'_> {
         let go = status(seq);
         let typed = node.runs != Runs::Never;
         let children = node.children.iter().enumerate().map(|(i, &c)| {
-            let child = self.tick(c);
+            let (bind, scrutinee) = self.bind(c, self.tick(c));
             let mark = self.index(id, i + 1);
             // A running child that finished is no longer the one to halt.
             let finished = (typed && self.node(c).runs != Runs::Never)
                 .then(|| quote!(if __bt_running == #mark { __bt_running = 0; }));
             let at = typed.then(|| quote!(__bt_at = #mark;));
             quote! {
-                match #child {
+                #bind
+                match #scrutinee {
                     #go => {
                         #finished
                         __bt_skipped = false;

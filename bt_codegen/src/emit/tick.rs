@@ -57,6 +57,17 @@ impl Emitter<'_> {
         quote!(self.#f(#ctx, __bt_obs, __bt_wake))
     }
 
+    /// Child `c`'s code as a `match` scrutinee: a plain leaf is bound to a
+    /// local first (its one long expression would otherwise be spread over
+    /// the `match` line), other children are matched as they are.
+    pub(super) fn bind(&self, c: usize, child: TokenStream) -> (TokenStream, TokenStream) {
+        if self.plain_leaf(c).is_some() {
+            (quote!(let __bt_c = #child;), quote!(__bt_c))
+        } else {
+            (TokenStream::new(), child)
+        }
+    }
+
     /// A condition or action without guards or hooks, as one expression:
     /// its `on_enter` is reported before the user's code runs.
     fn plain_leaf(&self, id: usize) -> Option<TokenStream> {
