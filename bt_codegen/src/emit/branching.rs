@@ -19,9 +19,11 @@ pub(super) mod wde {
     /// The condition runs.
     pub const CONDITION: u8 = 4;
 
-    /// A state value as a literal for generated code.
-    pub fn lit(bits: u8) -> Literal {
-        Literal::u8_unsuffixed(bits)
+    /// The branch mask, `do`, `else` and condition bits as literals for
+    /// generated code.
+    pub fn literals() -> (Literal, Literal, Literal, Literal) {
+        let lit = Literal::u8_unsuffixed;
+        (lit(BRANCH), lit(DO), lit(ELSE), lit(CONDITION))
     }
 }
 
@@ -77,12 +79,7 @@ impl Emitter<'_> {
     /// bit 2 says the condition is running.
     pub(super) fn while_do_else(&self, id: usize) -> TokenStream {
         let l = block_label("", id);
-        let (branch, doing, other, condition) = (
-            wde::lit(wde::BRANCH),
-            wde::lit(wde::DO),
-            wde::lit(wde::ELSE),
-            wde::lit(wde::CONDITION),
-        );
+        let (branch, doing, other, condition) = wde::literals();
         let children = &self.node(id).children;
         let f = self.field(id);
         let ty = quote!(u8);

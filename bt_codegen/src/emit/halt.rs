@@ -93,11 +93,18 @@ impl Emitter<'_> {
     }
 
     /// `halt` behind the node's "child is running" flag where it keeps one
-    /// (a yielding node: the cursor alone cannot say), then the flag cleared.
+    /// (a yielding node: the cursor alone cannot say).
     fn if_child_running(&self, id: usize, halt: TokenStream) -> TokenStream {
-        if !crate::lower::yields(self.node(id)) {
-            return halt;
+        if crate::lower::yields(self.node(id)) {
+            self.flagged(id, halt)
+        } else {
+            halt
         }
+    }
+
+    /// `halt` if the node's "child is running" flag is set, then the flag
+    /// cleared.
+    fn flagged(&self, id: usize, halt: TokenStream) -> TokenStream {
         let flag = self.field_of(id, "child_running");
         let get = Self::get_slot(&flag, &quote!(bool));
         let clear = Self::set_slot(&flag, &quote!(bool), quote!(false));
@@ -110,7 +117,7 @@ impl Emitter<'_> {
         let ty = quote!(__bt::Masks<#bits>);
         let get = Self::get_slot(&f, &ty);
         let halt = self.halt_masked(id);
-        let clear = Self::set_slot(&f, &ty, quote!(::bt::__private_0_1_0::Zero::ZERO));
+        let clear = Self::set_slot(&f, &ty, quote!(__bt::Zero::ZERO));
         quote! {
             let __bt_m = #get;
             #halt
@@ -145,12 +152,7 @@ impl Emitter<'_> {
         let otherwise = children.get(2).map(|&c| self.halt_child(c));
         let get = Self::get_slot(&f, &quote!(u8));
         let reset = Self::set_slot(&f, &quote!(u8), quote!(0));
-        let (branch, doing, other, condition) = (
-            wde::lit(wde::BRANCH),
-            wde::lit(wde::DO),
-            wde::lit(wde::ELSE),
-            wde::lit(wde::CONDITION),
-        );
+        let (branch, doing, other, condition) = wde::literals();
         quote! {
             let __bt_st: u8 = #get;
             if __bt_st & #condition != 0 { #cond }
@@ -177,16 +179,11 @@ impl Emitter<'_> {
                 let halt = self.if_child_running(id, first);
                 quote!(#halt #clear)
             }
-            Decorator::KeepRunningUntilFailure => {
-                // KRUF-1: the flag is kept whether or not the node yields.
-                let flag = self.field_of(id, "child_running");
-                let get = Self::get_slot(&flag, &quote!(bool));
-                let clear = Self::set_slot(&flag, &quote!(bool), quote!(false));
-                quote!(if #get { #first } #clear)
-            }
+            // KRUF-1: the flag is kept whether or not the node yields.
+            Decorator::KeepRunningUntilFailure => self.flagged(id, first),
             Decorator::Delay(_) => quote! {
                 if self.#f.child_running { #first }
-                self.#f = ::bt::__private_0_1_0::DelayState { start: ::core::option::Option::None, child_running: false };
+                self.#f = __bt::DelayState { start: ::core::option::Option::None, child_running: false };
             },
             Decorator::Timeout(_) => {
                 let ty = quote!(::core::option::Option<::core::time::Duration>);

@@ -26,7 +26,7 @@ impl Emitter<'_> {
         });
         let own = Literal::usize_unsuffixed(self.tree.nodes.len());
         quote! {
-            const __BT_OWN: [::bt::NodeInfo; #own] = ::bt::__private_0_1_0::numbered(#tree_name, [#(#infos),*]);
+            const __BT_OWN: [::bt::NodeInfo; #own] = __bt::numbered(#tree_name, [#(#infos),*]);
         }
     }
 
@@ -65,7 +65,7 @@ impl Emitter<'_> {
             #table
             const __BT_LEN: usize = #own #(+ #lens)*;
             const __BT_SPLICED: [::bt::NodeInfo; #name::__BT_LEN] =
-                ::bt::__private_0_1_0::Nodes::<{ #name::__BT_LEN }>::new().own(&#name::__BT_OWN) #(#splices)* .finish();
+                __bt::Nodes::<{ #name::__BT_LEN }>::new().own(&#name::__BT_OWN) #(#splices)* .finish();
         }
     }
 

@@ -53,6 +53,21 @@ fn status(success: bool) -> TokenStream {
     }
 }
 
+/// The clippy lints node code can trigger: it is written for every shape
+/// of node, so some of it is trivial for a given tree (a `match` on one
+/// status, a block that only returns its binding). Nothing broader.
+fn allowed_lints() -> TokenStream {
+    quote! {
+        #[allow(
+            clippy::assign_op_pattern,
+            clippy::blocks_in_conditions,
+            clippy::let_and_return,
+            clippy::no_effect,
+            clippy::single_match
+        )]
+    }
+}
+
 /// The name of a slot type the runtime has short accessors for.
 fn typed_slot(ty: &TokenStream) -> Option<&'static str> {
     match ty.to_string().as_str() {
@@ -284,6 +299,7 @@ impl Emitter<'_> {
             ),
         };
         let reset = self.reset_idle();
+        let allowed = allowed_lints();
         let can_run = self.gate(0);
         let yields = self.yields();
         // A private context type in a `pub tree` is reported at the type.
@@ -320,7 +336,8 @@ impl Emitter<'_> {
                 }
 
                 #[inline]
-                #[allow(unused_mut, unused_variables, unused_assignments, unreachable_code, clippy::assign_op_pattern, clippy::blocks_in_conditions, clippy::let_and_return, clippy::no_effect, clippy::single_match)]
+                #[allow(unused_mut, unused_variables, unused_assignments, unreachable_code)]
+                #allowed
                 fn __pass<O: ::bt::Observer>(
                     &mut self,
                     #ctx: &mut #ty,
@@ -364,7 +381,7 @@ impl Emitter<'_> {
                         fn #f(#ctx: &mut #ty) -> #ret {
                             #expr
                         }
-                        const #gate: bool = ::bt::__private_0_1_0::can_run(&#name::#f);
+                        const #gate: bool = __bt::can_run(&#name::#f);
                     });
                 }
                 (Kind::Subtree { tree, .. }, _) => {
@@ -384,6 +401,7 @@ impl Emitter<'_> {
             .map(|s| self.subtree_context_method(s.id));
         let halts = self.halt_methods();
         let meta = self.nodes_tables();
+        let allowed = allowed_lints();
         let ticks = self.methods.borrow();
         let ticks = ticks.values();
         // In an anonymous const, so that the short names (of the statuses,
@@ -402,12 +420,9 @@ impl Emitter<'_> {
 
                 #tree_impl
 
-                // Node code is written for every shape of node, so some of
-                // it is trivial for a given tree: these are the lints that
-                // fire on it (a `match` on one status, a block that only
-                // returns its binding), nothing broader.
                 #[doc(hidden)]
-                #[allow(dead_code, unused_variables, unused_mut, unused_assignments, unreachable_code, non_upper_case_globals, clippy::assign_op_pattern, clippy::blocks_in_conditions, clippy::let_and_return, clippy::no_effect, clippy::single_match)]
+                #[allow(dead_code, unused_variables, unused_mut, unused_assignments, unreachable_code, non_upper_case_globals)]
+                #allowed
                 impl #name {
                     #(#items)*
                     #(#contexts)*

@@ -1,7 +1,7 @@
 //! `parallel` (PAR-1 to PAR-3, DIV-2, DIV-3) and `parallel_all` (PALL-1):
 //! three bit masks of the children remember, within one activation, which
 //! completed, which succeeded and which are running. The masks' own methods
-//! (`bt::__private_0_1_0::Masks`) record each child and decide; the generated code
+//! (the runtime's `Masks`) record each child and decide; the generated code
 //! only ticks the children and halts the running ones once, at the end.
 
 use super::state::mask_type;
@@ -103,7 +103,7 @@ impl Emitter<'_> {
         let (f, ty) = (self.field(id), self.masks_type(id));
         let get = Self::get_slot(&f, &ty);
         let store = Self::set_slot(&f, &ty, quote!(__bt_m));
-        let clear = Self::set_slot(&f, &ty, quote!(::bt::__private_0_1_0::Zero::ZERO));
+        let clear = Self::set_slot(&f, &ty, quote!(__bt::Zero::ZERO));
         let halt = self.halt_masked(id);
         quote! {{
             let mut __bt_m = #get;

@@ -12,14 +12,14 @@ use quote::{format_ident, quote, quote_spanned};
 const METHOD_MIN_NODES: usize = 8;
 
 impl Emitter<'_> {
-    /// How many nodes the subtree at `id` has, itself included.
+    /// How many nodes the subtree at `id` has, itself included: nodes are
+    /// numbered in pre-order, so the subtree ends at its last descendant.
     fn subtree_size(&self, id: usize) -> usize {
-        1 + self
-            .node(id)
-            .children
-            .iter()
-            .map(|&c| self.subtree_size(c))
-            .sum::<usize>()
+        let mut last = id;
+        while let Some(&c) = self.node(last).children.last() {
+            last = c;
+        }
+        last - id + 1
     }
 
     /// The expression that ticks node `id` and evaluates to its status: a
@@ -192,7 +192,7 @@ impl Emitter<'_> {
         let ty = &self.tree.context;
         let mut ctx = self.ctx().clone();
         ctx.set_span(span);
-        quote_spanned!(span=> ::bt::__private_0_1_0::TaskSlot::run::<#ty>(&mut self.#f, #ctx, #halt))
+        quote_spanned!(span=> __bt::TaskSlot::run::<#ty>(&mut self.#f, #ctx, #halt))
     }
 
     /// LEAF-4: `sleep(D)` is running until D has passed since it started.
