@@ -102,59 +102,67 @@ fn matching_close(tokens: &[lex::Token]) -> Option<usize> {
     None
 }
 
+/// Splits a BT.CPP script into common tokens.
 fn script_tokens(code: &str) -> Result<Vec<T>, String> {
     let mut out = Vec::new();
     let chars: Vec<char> = code.chars().collect();
     let mut i = 0;
     while i < chars.len() {
-        let c = chars[i];
-        let rest: String = chars[i..chars.len().min(i + 2)].iter().collect();
-        if c.is_whitespace() {
+        if chars[i].is_whitespace() {
             i += 1;
-        } else if c == '\'' || c == '"' {
-            let end = chars[i + 1..]
-                .iter()
-                .position(|&d| d == c)
-                .ok_or("a string is not closed")?;
-            out.push(T::Str(chars[i + 1..i + 1 + end].iter().collect()));
-            i += end + 2;
-        } else if c == '{' {
-            let end = chars[i + 1..]
-                .iter()
-                .position(|&d| d == '}')
-                .ok_or("`{` is not closed")?;
-            let key: String = chars[i + 1..i + 1 + end].iter().collect();
-            out.push(T::Key(key.trim().to_owned()));
-            i += end + 2;
-        } else if c.is_ascii_digit()
-            || (c == '.' && chars.get(i + 1).is_some_and(char::is_ascii_digit))
-        {
-            let len = chars[i..]
-                .iter()
-                .take_while(|d| d.is_ascii_alphanumeric() || **d == '.')
-                .count();
-            let text: String = chars[i..i + len].iter().collect();
-            out.push(number(&text)?);
-            i += len;
-        } else if c.is_alphabetic() || c == '_' || c == '@' {
-            let len = chars[i..]
-                .iter()
-                .take_while(|d| d.is_alphanumeric() || **d == '_' || **d == '@')
-                .count();
-            let word: String = chars[i..i + len].iter().collect();
-            out.push(match word.as_str() {
-                "true" => T::Bool(true),
-                "false" => T::Bool(false),
-                _ => T::Key(word),
-            });
-            i += len;
-        } else {
-            let (t, len) = script_op(&rest, c)?;
-            out.push(t);
-            i += len;
+            continue;
         }
+        let (t, len) = script_token(&chars[i..])?;
+        out.push(t);
+        i += len;
     }
     Ok(out)
+}
+
+/// The token `rest` starts with (not whitespace), and how many chars it takes.
+fn script_token(rest: &[char]) -> Result<(T, usize), String> {
+    let c = rest[0];
+    if c == '\'' || c == '"' {
+        let end = rest[1..]
+            .iter()
+            .position(|&d| d == c)
+            .ok_or("a string is not closed")?;
+        Ok((T::Str(rest[1..1 + end].iter().collect()), end + 2))
+    } else if c == '{' {
+        braced_key(rest)
+    } else if c.is_ascii_digit() || (c == '.' && rest.get(1).is_some_and(char::is_ascii_digit)) {
+        let len = run(rest, |d| d.is_ascii_alphanumeric() || d == '.');
+        let text: String = rest[..len].iter().collect();
+        Ok((number(&text)?, len))
+    } else if c.is_alphabetic() || c == '_' || c == '@' {
+        let len = run(rest, |d| d.is_alphanumeric() || d == '_' || d == '@');
+        let word: String = rest[..len].iter().collect();
+        let t = match word.as_str() {
+            "true" => T::Bool(true),
+            "false" => T::Bool(false),
+            _ => T::Key(word),
+        };
+        Ok((t, len))
+    } else {
+        let two: String = rest[..rest.len().min(2)].iter().collect();
+        script_op(&two, c)
+    }
+}
+
+/// `{key}`, the older spelling of a key in a script: the key runs to the
+/// first `}`, trimmed.
+fn braced_key(rest: &[char]) -> Result<(T, usize), String> {
+    let end = rest[1..]
+        .iter()
+        .position(|&d| d == '}')
+        .ok_or("`{` is not closed")?;
+    let key: String = rest[1..1 + end].iter().collect();
+    Ok((T::Key(key.trim().to_owned()), end + 2))
+}
+
+/// How many chars at the start of `rest` satisfy `f`.
+fn run(rest: &[char], f: impl Fn(char) -> bool) -> usize {
+    rest.iter().take_while(|d| f(**d)).count()
 }
 
 fn script_op(two: &str, c: char) -> Result<(T, usize), String> {
@@ -203,74 +211,100 @@ fn number(text: &str) -> Result<T, String> {
 /// Rust tokens to common ones; `B.key[.clone()]`, `"s"[.into()]` and friends
 /// become single tokens.
 fn rust_tokens(tokens: &[lex::Token], binding: &str) -> Result<Vec<T>, String> {
+    let r = RustTokens(tokens);
     let mut out = Vec::new();
     let mut i = 0;
-    let is = |i: usize, t: &Tok| tokens.get(i).is_some_and(|x| &x.tok == t);
-    let ident = |i: usize| match tokens.get(i).map(|t| &t.tok) {
-        Some(Tok::Ident(s)) => Some(s.clone()),
-        _ => None,
-    };
-    // `.name()` at `i`, for the given names.
-    let call = |i: usize, names: &[&str]| {
-        is(i, &Tok::Punct("."))
-            && ident(i + 1).is_some_and(|n| names.contains(&n.as_str()))
-            && is(i + 2, &Tok::Open('('))
-            && is(i + 3, &Tok::Close(')'))
-    };
     while i < tokens.len() {
-        let t = match &tokens[i].tok {
-            Tok::Ident(b) if b == binding && is(i + 1, &Tok::Punct(".")) => {
-                let key = ident(i + 2).ok_or("expected a field after the context")?;
-                i += 3;
-                if call(i, &["clone"]) {
-                    i += 4;
-                }
-                if is(i, &Tok::Open('(')) || is(i, &Tok::Punct(".")) {
-                    return Err(format!(
-                        "`{key}` is called or has fields: not a blackboard key"
-                    ));
-                }
-                out.push(T::Key(crate::names::unraw(&key).to_owned()));
-                continue;
-            }
-            Tok::Ident(s) if s == "String" && is(i + 1, &Tok::Punct("::")) => {
-                let ok = ident(i + 2).as_deref() == Some("from") && is(i + 3, &Tok::Open('('));
-                match (ok, tokens.get(i + 4).map(|t| &t.tok)) {
-                    (true, Some(Tok::Str(s))) if is(i + 5, &Tok::Close(')')) => {
-                        out.push(T::Str(s.clone()));
-                        i += 6;
-                        continue;
-                    }
-                    _ => return Err("a path is not a blackboard key or literal".into()),
-                }
-            }
+        let (t, next) = match &tokens[i].tok {
+            Tok::Ident(b) if b == binding && r.is(i + 1, &Tok::Punct(".")) => r.context_key(i)?,
+            Tok::Ident(s) if s == "String" && r.is(i + 1, &Tok::Punct("::")) => r.string_from(i)?,
             Tok::Str(s) => {
-                i += 1;
-                if call(i, &["into", "to_owned", "to_string"]) {
-                    i += 4;
-                }
-                out.push(T::Str(s.clone()));
-                continue;
+                let conversion = r.call(i + 1, &["into", "to_owned", "to_string"]);
+                (T::Str(s.clone()), if conversion { i + 5 } else { i + 1 })
             }
-            Tok::Ident(s) if s == "true" => T::Bool(true),
-            Tok::Ident(s) if s == "false" => T::Bool(false),
-            Tok::Int(s) => T::Int(s.clone()),
-            Tok::Float(s) => T::Float(s.clone()),
-            Tok::Open('(') => T::Open,
-            Tok::Close(')') => T::Close,
-            Tok::Punct(";") => T::Semi,
-            Tok::Punct(p @ ("=" | "+=" | "-=" | "*=" | "/=")) => T::Assign(p),
-            Tok::Punct(p) if op(p) != "?" => T::Op(op(p)),
-            Tok::Ident(s) => return Err(format!("`{s}` is not a blackboard key of the context")),
-            _ => {
-                let text = "this Rust";
-                return Err(format!("{text} has no BT.CPP script equivalent"));
-            }
+            other => (rust_token(other)?, i + 1),
         };
         out.push(t);
-        i += 1;
+        i = next;
     }
     Ok(out)
+}
+
+/// Rust tokens, looked at by index: the multi-token forms of [`rust_tokens`].
+struct RustTokens<'a>(&'a [lex::Token]);
+
+impl RustTokens<'_> {
+    /// Whether token `i` is `t`.
+    fn is(&self, i: usize, t: &Tok) -> bool {
+        self.0.get(i).is_some_and(|x| &x.tok == t)
+    }
+
+    /// The identifier at `i`, if it is one.
+    fn ident(&self, i: usize) -> Option<String> {
+        match self.0.get(i).map(|t| &t.tok) {
+            Some(Tok::Ident(s)) => Some(s.clone()),
+            _ => None,
+        }
+    }
+
+    /// Whether `.name()` is at `i`, for one of `names`.
+    fn call(&self, i: usize, names: &[&str]) -> bool {
+        self.is(i, &Tok::Punct("."))
+            && self
+                .ident(i + 1)
+                .is_some_and(|n| names.contains(&n.as_str()))
+            && self.is(i + 2, &Tok::Open('('))
+            && self.is(i + 3, &Tok::Close(')'))
+    }
+
+    /// `B.key` or `B.key.clone()` at `i`: the key, and the index after it.
+    /// Anything called or with fields is the context's code, not a key.
+    fn context_key(&self, i: usize) -> Result<(T, usize), String> {
+        let key = self
+            .ident(i + 2)
+            .ok_or("expected a field after the context")?;
+        let mut next = i + 3;
+        if self.call(next, &["clone"]) {
+            next += 4;
+        }
+        if self.is(next, &Tok::Open('(')) || self.is(next, &Tok::Punct(".")) {
+            return Err(format!(
+                "`{key}` is called or has fields: not a blackboard key"
+            ));
+        }
+        Ok((T::Key(crate::names::unraw(&key).to_owned()), next))
+    }
+
+    /// `String::from("s")` at `i`: the string, and the index after it.
+    fn string_from(&self, i: usize) -> Result<(T, usize), String> {
+        let ok = self.ident(i + 2).as_deref() == Some("from") && self.is(i + 3, &Tok::Open('('));
+        match (ok, self.0.get(i + 4).map(|t| &t.tok)) {
+            (true, Some(Tok::Str(s))) if self.is(i + 5, &Tok::Close(')')) => {
+                Ok((T::Str(s.clone()), i + 6))
+            }
+            _ => Err("a path is not a blackboard key or literal".into()),
+        }
+    }
+}
+
+/// A Rust token that is one common token by itself.
+fn rust_token(tok: &Tok) -> Result<T, String> {
+    Ok(match tok {
+        Tok::Ident(s) if s == "true" => T::Bool(true),
+        Tok::Ident(s) if s == "false" => T::Bool(false),
+        Tok::Int(s) => T::Int(s.clone()),
+        Tok::Float(s) => T::Float(s.clone()),
+        Tok::Open('(') => T::Open,
+        Tok::Close(')') => T::Close,
+        Tok::Punct(";") => T::Semi,
+        Tok::Punct(p @ ("=" | "+=" | "-=" | "*=" | "/=")) => T::Assign(p),
+        Tok::Punct(p) if op(p) != "?" => T::Op(op(p)),
+        Tok::Ident(s) => return Err(format!("`{s}` is not a blackboard key of the context")),
+        _ => {
+            let text = "this Rust";
+            return Err(format!("{text} has no BT.CPP script equivalent"));
+        }
+    })
 }
 
 fn statements(tokens: &[T]) -> Result<Vec<Stmt>, String> {
