@@ -30,31 +30,8 @@ pub fn is_builtin(id: &str) -> bool {
 pub fn import(xml: &str, opts: &ImportOptions) -> Result<Imported, Vec<XmlError>> {
     let mut errors = Errors::default();
     check_options(opts, &mut errors);
-    if let Some(at) = depth::too_deep(xml) {
-        let message = format!(
-            "elements are nested more than {} deep; split the tree into subtrees",
-            depth::MAX_NESTING
-        );
-        errors.push(Pos::of(xml, at), message);
+    let Some(doc) = parse(xml, &mut errors) else {
         return errors.finish(Imported::default());
-    }
-    let options = ParsingOptions {
-        allow_dtd: false,
-        nodes_limit: MAX_XML_NODES,
-    };
-    let doc = match Document::parse_with_options(xml, options) {
-        Ok(doc) => doc,
-        Err(e) => {
-            let p = e.pos();
-            errors.push(
-                Pos {
-                    line: p.row,
-                    column: p.col,
-                },
-                format!("malformed XML: {e}"),
-            );
-            return errors.finish(Imported::default());
-        }
     };
     let pos = |offset: usize| {
         let p = doc.text_pos_at(offset);
@@ -75,9 +52,83 @@ pub fn import(xml: &str, opts: &ImportOptions) -> Result<Imported, Vec<XmlError>
         return errors.finish(Imported::default());
     }
     let main_attr = root_attributes(root, &pos, &mut errors);
-    let mut decls = BTreeMap::new();
-    let mut tree_elems: Vec<(X, String, Vec<String>)> = Vec::new();
-    let mut ids = BTreeSet::new();
+    let parts = root_children(root, &pos, &mut errors);
+    if parts.trees.is_empty() && errors.len() == 0 {
+        errors.push(
+            pos(root.range().start),
+            "the document has no <BehaviorTree>",
+        );
+    }
+    let mut reader = read::Reader::new(&doc, parts.decls, parts.ids, errors);
+    let mut trees: Vec<ir::Tree> = parts
+        .trees
+        .into_iter()
+        .map(|(e, id, d)| reader.tree(e, id, d))
+        .collect();
+    let read::Reader {
+        decls, mut errors, ..
+    } = reader;
+    main_first(&mut trees, main_attr, &mut errors);
+    if errors.len() > 0 {
+        return errors.finish(Imported::default());
+    }
+    emit(opts, trees, &decls, errors)
+}
+
+/// The parsed document; `None` after an error. Nesting is checked before
+/// parsing, so a hostile input cannot make the parser recurse deeply.
+fn parse<'x>(xml: &'x str, errors: &mut Errors) -> Option<Document<'x>> {
+    if let Some(at) = depth::too_deep(xml) {
+        let message = format!(
+            "elements are nested more than {} deep; split the tree into subtrees",
+            depth::MAX_NESTING
+        );
+        errors.push(Pos::of(xml, at), message);
+        return None;
+    }
+    let options = ParsingOptions {
+        allow_dtd: false,
+        nodes_limit: MAX_XML_NODES,
+    };
+    match Document::parse_with_options(xml, options) {
+        Ok(doc) => Some(doc),
+        Err(e) => {
+            let p = e.pos();
+            errors.push(
+                Pos {
+                    line: p.row,
+                    column: p.col,
+                },
+                format!("malformed XML: {e}"),
+            );
+            None
+        }
+    }
+}
+
+/// What `<root>`'s children declare.
+struct RootParts<'a, 'input> {
+    /// The leaves of `<TreeNodesModel>`.
+    decls: BTreeMap<String, model::LeafDecl>,
+    /// Each `<BehaviorTree>` with its ID and the doc comments before it.
+    trees: Vec<(X<'a, 'input>, String, Vec<String>)>,
+    /// The trees' IDs.
+    ids: BTreeSet<String>,
+}
+
+/// Reads `<root>`'s children: the trees (still unread) and the model.
+fn root_children<'a, 'input>(
+    root: X<'a, 'input>,
+    pos: &dyn Fn(usize) -> Pos,
+    errors: &mut Errors,
+) -> RootParts<'a, 'input> {
+    let mut parts = RootParts {
+        decls: BTreeMap::new(),
+        trees: Vec::new(),
+        ids: BTreeSet::new(),
+    };
+    // The comments right before a tree document it; a blank line or any
+    // other element in between cuts them off.
     let mut docs = Vec::new();
     for child in root.children() {
         if child.is_comment() {
@@ -96,37 +147,40 @@ pub fn import(xml: &str, opts: &ImportOptions) -> Result<Imported, Vec<XmlError>
         }
         let at = pos(child.range().start);
         match child.tag_name().name() {
-            "BehaviorTree" => match child.attribute("ID") {
-                Some(id) if !crate::names::is_ident(id) || crate::names::is_keyword(id) => {
-                    errors.push(at, format!("tree ID `{id}` is not a Rust identifier, which a DSL tree's name must be"));
-                }
-                Some(id) if !ids.insert(id.to_owned()) => {
-                    errors.push(at, format!("two trees have the ID `{id}`"));
-                }
-                Some(id) => tree_elems.push((child, id.to_owned(), std::mem::take(&mut docs))),
-                None => errors.push(at, "<BehaviorTree> needs an `ID`"),
-            },
-            "TreeNodesModel" => model::read(child, &pos, &mut decls, &mut errors),
+            "BehaviorTree" => parts.tree(child, at, std::mem::take(&mut docs), errors),
+            "TreeNodesModel" => model::read(child, pos, &mut parts.decls, errors),
             "include" => errors.push(at, "<include> has no DSL equivalent: put the included trees in this document"),
             other => errors.push(at, format!("unknown element <{other}> in <root>; expected <BehaviorTree> or <TreeNodesModel>")),
         }
         docs.clear();
     }
-    if tree_elems.is_empty() && errors.len() == 0 {
-        errors.push(
-            pos(root.range().start),
-            "the document has no <BehaviorTree>",
-        );
+    parts
+}
+
+impl<'a, 'input> RootParts<'a, 'input> {
+    /// Records a `<BehaviorTree>`, whose ID names a DSL tree: a Rust
+    /// identifier, unique in the document.
+    fn tree(&mut self, e: X<'a, 'input>, at: Pos, docs: Vec<String>, errors: &mut Errors) {
+        match e.attribute("ID") {
+            Some(id) if !crate::names::is_ident(id) || crate::names::is_keyword(id) => {
+                errors.push(
+                    at,
+                    format!(
+                        "tree ID `{id}` is not a Rust identifier, which a DSL tree's name must be"
+                    ),
+                );
+            }
+            Some(id) if !self.ids.insert(id.to_owned()) => {
+                errors.push(at, format!("two trees have the ID `{id}`"));
+            }
+            Some(id) => self.trees.push((e, id.to_owned(), docs)),
+            None => errors.push(at, "<BehaviorTree> needs an `ID`"),
+        }
     }
-    let mut reader = read::Reader::new(&doc, decls, ids, errors);
-    let mut trees: Vec<ir::Tree> = tree_elems
-        .into_iter()
-        .map(|(e, id, d)| reader.tree(e, id, d))
-        .collect();
-    let read::Reader {
-        decls, mut errors, ..
-    } = reader;
-    // The main tree comes first: export makes the first tree the main one.
+}
+
+/// Moves the main tree first: export makes the first tree the main one.
+fn main_first(trees: &mut Vec<ir::Tree>, main_attr: Option<(String, Pos)>, errors: &mut Errors) {
     let main = match &main_attr {
         Some((name, at)) => match trees.iter().position(|t| &t.id == name) {
             Some(i) => i,
@@ -141,14 +195,20 @@ pub fn import(xml: &str, opts: &ImportOptions) -> Result<Imported, Vec<XmlError>
         let t = trees.remove(main);
         trees.insert(0, t);
     }
-    if errors.len() > 0 {
-        return errors.finish(Imported::default());
-    }
+}
+
+/// Analyses trees read without errors and writes the `.bt` and Rust texts.
+fn emit(
+    opts: &ImportOptions,
+    mut trees: Vec<ir::Tree>,
+    decls: &BTreeMap<String, model::LeafDecl>,
+    mut errors: Errors,
+) -> Result<Imported, Vec<XmlError>> {
     let (used, timed) = used_leaves(&trees);
-    let Some(analysis) = analyze::analyze(&mut trees, &used, &decls, &mut errors) else {
+    let Some(analysis) = analyze::analyze(&mut trees, &used, decls, &mut errors) else {
         return errors.finish(Imported::default());
     };
-    let mut emitter = emit_bt::Emitter::new(opts, &decls, &analysis, &mut errors);
+    let mut emitter = emit_bt::Emitter::new(opts, decls, &analysis, &mut errors);
     emitter
         .out
         .push_str("// Generated by bt_xml from BehaviorTree.CPP XML.\n");
@@ -157,7 +217,7 @@ pub fn import(xml: &str, opts: &ImportOptions) -> Result<Imported, Vec<XmlError>
         emitter.tree(i, t);
     }
     let bt = std::mem::take(&mut emitter.out);
-    let rust = emit_rust::rust(opts, &decls, &used, &analysis, timed);
+    let rust = emit_rust::rust(opts, decls, &used, &analysis, timed);
     errors.finish(Imported { bt, rust })
 }
 
