@@ -58,10 +58,9 @@ impl<'a> Emitter<'a> {
             self.out.push_str(&format!("///{d}\n"));
         }
         let o = self.opts;
-        self.out.push_str(&format!(
-            "pub tree {}({}: {}) {{\n",
-            t.id, o.binding, o.context
-        ));
+        self.out
+            .push_str(&format!("pub tree {}({}: {})", t.id, o.binding, o.context));
+        self.out.push_str(" {\n");
         if let Some(root) = &t.root {
             self.out.push_str(INDENT);
             self.node(root, 1);
@@ -131,16 +130,7 @@ impl<'a> Emitter<'a> {
     fn body(&mut self, node: &Node, depth: usize) -> String {
         match &node.kind {
             Kind::Branch { head, children } => {
-                let saved = std::mem::take(&mut self.out);
-                self.out.push_str(head);
-                self.out.push_str(" {");
-                for c in children {
-                    self.newline(depth + 1);
-                    self.node(c, depth + 1);
-                }
-                self.newline(depth);
-                self.out.push('}');
-                std::mem::replace(&mut self.out, saved)
+                self.block(head, children.iter().map(|c| (None, c)), depth)
             }
             Kind::Switch {
                 key,
@@ -172,6 +162,31 @@ impl<'a> Emitter<'a> {
         }
     }
 
+    /// `head { .. }` with an arm per line at `depth + 1`, a pattern (if
+    /// any) before its node. Written aside and returned: the node's label
+    /// goes before it.
+    fn block<'n>(
+        &mut self,
+        head: &str,
+        arms: impl Iterator<Item = (Option<&'n str>, &'n Node)>,
+        depth: usize,
+    ) -> String {
+        let saved = std::mem::take(&mut self.out);
+        self.out.push_str(head);
+        self.out.push_str(" {");
+        for (pattern, child) in arms {
+            self.newline(depth + 1);
+            if let Some(pattern) = pattern {
+                self.out.push_str(pattern);
+                self.out.push_str(" => ");
+            }
+            self.node(child, depth + 1);
+        }
+        self.newline(depth);
+        self.out.push('}');
+        std::mem::replace(&mut self.out, saved)
+    }
+
     fn switch(
         &mut self,
         node: &Node,
@@ -181,67 +196,68 @@ impl<'a> Emitter<'a> {
         depth: usize,
     ) -> String {
         let (f, ty) = self.key(key);
-        let b = &self.opts.binding;
-        let (scrutinee, patterns): (String, Vec<String>) = match ty {
+        let place = format!("{}.{f}", self.opts.binding);
+        let (scrutinee, patterns): (String, Vec<String>) = match &ty {
             Ty::Str => (
-                format!("{b}.{f}.as_str()"),
+                format!("{place}.as_str()"),
                 cases.iter().map(|c| rust_string(c)).collect(),
             ),
-            Ty::Int | Ty::UInt => {
-                let mut pats = Vec::new();
-                for c in cases {
-                    match c.trim().parse::<i64>() {
-                        Ok(v) if v >= 0 || ty == Ty::Int => pats.push(v.to_string()),
-                        _ => {
-                            self.errors.push(
-                                node.pos,
-                                format!(
-                                    "case `{c}` is not a value of key `{key}`, which is {}",
-                                    ty.describe()
-                                ),
-                            );
-                            pats.push("_".into());
-                        }
-                    }
-                }
-                (format!("{b}.{f}"), pats)
-            }
-            Ty::User(t) => {
-                // Export writes an enum switch's cases as its variants' names.
-                let mut pats = Vec::new();
-                for c in cases {
-                    match rust_ident(c.trim()) {
-                        Some(v) if c.trim().starts_with(|ch: char| ch.is_ascii_uppercase()) => {
-                            pats.push(format!("{t}::{v}"))
-                        }
-                        _ => {
-                            self.errors.push(node.pos, format!("case `{c}` is not a variant's name of `{t}`, the type of key `{key}`"));
-                            pats.push("_".into());
-                        }
-                    }
-                }
-                (format!("{b}.{f}"), pats)
-            }
+            Ty::Int | Ty::UInt => (place, self.int_patterns(node.pos, key, &ty, cases)),
+            Ty::User(t) => (place, self.enum_patterns(node.pos, key, t, cases)),
             other => {
                 self.errors.push(node.pos, format!("a switch on key `{key}`, which is {}, has no Rust match; switch on a string, an integer or an enum", other.describe()));
-                (
-                    format!("{b}.{f}"),
-                    cases.iter().map(|_| "_".to_owned()).collect(),
-                )
+                (place, cases.iter().map(|_| "_".to_owned()).collect())
             }
         };
-        let saved = std::mem::take(&mut self.out);
-        self.out.push_str(&format!("switch({scrutinee}) {{"));
         let arms = patterns.iter().map(String::as_str).chain(["_"]);
-        for (pattern, child) in arms.zip(children) {
-            self.newline(depth + 1);
-            self.out.push_str(pattern);
-            self.out.push_str(" => ");
-            self.node(child, depth + 1);
+        let head = format!("switch({scrutinee})");
+        self.block(&head, arms.map(Some).zip(children), depth)
+    }
+
+    /// A switch's cases as patterns of an integer key of type `ty`; `_`,
+    /// after an error, for a case that is not such a value.
+    fn int_patterns(&mut self, pos: Pos, key: &str, ty: &Ty, cases: &[String]) -> Vec<String> {
+        let mut pats = Vec::new();
+        for c in cases {
+            match c.trim().parse::<i64>() {
+                Ok(v) if v >= 0 || *ty == Ty::Int => pats.push(v.to_string()),
+                _ => {
+                    self.errors.push(
+                        pos,
+                        format!(
+                            "case `{c}` is not a value of key `{key}`, which is {}",
+                            ty.describe()
+                        ),
+                    );
+                    pats.push("_".into());
+                }
+            }
         }
-        self.newline(depth);
-        self.out.push('}');
-        std::mem::replace(&mut self.out, saved)
+        pats
+    }
+
+    /// A switch's cases as `t::Variant` patterns: export writes an enum
+    /// switch's cases as its variants' names. `_`, after an error, for
+    /// anything else.
+    fn enum_patterns(&mut self, pos: Pos, key: &str, t: &str, cases: &[String]) -> Vec<String> {
+        let mut pats = Vec::new();
+        for c in cases {
+            match rust_ident(c.trim()) {
+                Some(v) if c.trim().starts_with(|ch: char| ch.is_ascii_uppercase()) => {
+                    pats.push(format!("{t}::{v}"))
+                }
+                _ => {
+                    self.errors.push(
+                        pos,
+                        format!(
+                            "case `{c}` is not a variant's name of `{t}`, the type of key `{key}`"
+                        ),
+                    );
+                    pats.push("_".into());
+                }
+            }
+        }
+        pats
     }
 
     fn leaf(&mut self, node: &Node, id: &str, ports: &[PortArg]) -> String {
