@@ -163,39 +163,16 @@ fn collect(
     calls: &mut Vec<Call>,
     keys: &mut BTreeMap<String, Pos>,
 ) {
-    let mut add = |k: &str, pos: Pos| {
-        keys.entry(k.to_owned()).or_insert(pos);
-    };
     for h in &node.hooks {
         match &h.body {
-            HookBody::Script(stmts) => {
-                for k in script_keys(stmts) {
-                    add(&k, h.pos);
-                }
-            }
-            HookBody::Call { ports, .. } => {
-                for p in ports {
-                    if let Value::Key(k) = &p.value {
-                        add(k, p.pos);
-                    }
-                }
-            }
+            HookBody::Script(stmts) => add_script_keys(keys, stmts, h.pos),
+            HookBody::Call { ports, .. } => add_port_keys(keys, ports),
         }
     }
     match &node.kind {
-        Kind::Leaf { ports, .. } => {
-            for p in ports {
-                if let Value::Key(k) = &p.value {
-                    add(k, p.pos);
-                }
-            }
-        }
-        Kind::Script { stmts, pos, .. } => {
-            for k in script_keys(stmts) {
-                add(&k, *pos);
-            }
-        }
-        Kind::Switch { key, .. } => add(key, node.pos),
+        Kind::Leaf { ports, .. } => add_port_keys(keys, ports),
+        Kind::Script { stmts, pos, .. } => add_script_keys(keys, stmts, *pos),
+        Kind::Switch { key, .. } => add_key(keys, key, node.pos),
         Kind::Subtree {
             id,
             remaps,
@@ -203,7 +180,7 @@ fn collect(
             ..
         } => {
             for (_, p) in remaps {
-                add(p, node.pos);
+                add_key(keys, p, node.pos);
             }
             if let Some(&callee) = index.get(id.as_str()) {
                 calls.push(Call {
@@ -216,6 +193,28 @@ fn collect(
             }
         }
         _ => {}
+    }
+}
+
+/// Records `k`, at its first use.
+fn add_key(keys: &mut BTreeMap<String, Pos>, k: &str, pos: Pos) {
+    keys.entry(k.to_owned()).or_insert(pos);
+}
+
+/// Records the keys ports are given, each at its port.
+fn add_port_keys(keys: &mut BTreeMap<String, Pos>, ports: &[PortArg]) {
+    for p in ports {
+        if let Value::Key(k) = &p.value {
+            add_key(keys, k, p.pos);
+        }
+    }
+}
+
+/// Records the keys a script uses, all at the script: its parts have no
+/// positions of their own.
+fn add_script_keys(keys: &mut BTreeMap<String, Pos>, stmts: &[expr::Stmt], pos: Pos) {
+    for k in script_keys(stmts) {
+        add_key(keys, &k, pos);
     }
 }
 
@@ -282,6 +281,9 @@ fn share_methods(
     }
 }
 
+/// Types every field and port: the model's types first, then what ports
+/// given keys and methods shared by IDs unify, then the trees' own model
+/// entries as defaults, then the scripts' and switches' hints.
 fn infer(
     trees: &[Tree],
     used: &[String],
@@ -290,56 +292,8 @@ fn infer(
     fields: &BTreeMap<String, Pos>,
     errors: &mut Errors,
 ) -> Option<Inferred> {
-    let mut types = Types::default();
-    for (id, d) in decls {
-        for p in &d.ports {
-            if let Some(ty) = p.type_text.as_deref().and_then(Ty::from_cpp) {
-                let _ = types.set(&Var::Port(id.clone(), p.name.clone()), ty, d.pos);
-            }
-        }
-    }
-    let mut hints: Vec<(Hint, Pos, usize)> = Vec::new();
-    let mut switches: Vec<(String, Pos)> = Vec::new();
-    for (i, t) in trees.iter().enumerate() {
-        let Some(root) = &t.root else { continue };
-        visit(root, &mut |n| {
-            let mut bind = |id: &str, ports: &[PortArg]| {
-                for p in ports {
-                    if let Value::Key(k) = &p.value {
-                        let key = Var::Key(global(maps, i, k));
-                        let port = Var::Port(id.to_owned(), p.name.clone());
-                        if let Err(e) = types.union(&port, &key, p.pos) {
-                            errors.push(p.pos, e);
-                        }
-                    }
-                }
-            };
-            for h in &n.hooks {
-                match &h.body {
-                    HookBody::Script(stmts) => {
-                        let mut hs = Vec::new();
-                        rustify::hints(stmts, h.kind.is_guard(), &mut hs);
-                        hints.extend(hs.into_iter().map(|x| (x, h.pos, i)));
-                    }
-                    HookBody::Call { id, ports } => bind(id, ports),
-                }
-            }
-            match &n.kind {
-                Kind::Leaf { id, ports } => bind(id, ports),
-                Kind::Script {
-                    condition,
-                    stmts,
-                    pos,
-                } => {
-                    let mut hs = Vec::new();
-                    rustify::hints(stmts, *condition, &mut hs);
-                    hints.extend(hs.into_iter().map(|x| (x, *pos, i)));
-                }
-                Kind::Switch { key, .. } => switches.push((global(maps, i, key), n.pos)),
-                _ => {}
-            }
-        });
-    }
+    let mut types = model_types(decls);
+    let (hints, switches) = bind_and_hint(trees, maps, &mut types, errors);
     share_methods(used, decls, &mut types, errors);
     for (h, pos, tree) in &hints {
         if let Hint::Same(a, b) = h {
@@ -348,8 +302,116 @@ fn infer(
             let _ = types.union(&Var::Key(a), &Var::Key(b), *pos);
         }
     }
-    // A tree's own model entry types its keys (export declares a switch's
-    // key there); a leaf's port type wins, as BT.CPP checks only those.
+    tree_model_types(trees, decls, maps, &mut types);
+    for (h, pos, tree) in hints {
+        if let Hint::Is(k, ty) = h {
+            types.hint(&Var::Key(global(maps, tree, &k)), ty, pos);
+        }
+    }
+    for (k, pos) in switches {
+        types.hint(&Var::Key(k), Ty::Str, pos);
+    }
+    if errors.len() > 0 {
+        return None;
+    }
+    Some(solved(fields, decls, &mut types))
+}
+
+/// A script's hint, with where the script is and its tree's index.
+type Placed = (Hint, Pos, usize);
+
+/// The ports' types `<TreeNodesModel>` states.
+fn model_types(decls: &BTreeMap<String, LeafDecl>) -> Types {
+    let mut types = Types::default();
+    for (id, d) in decls {
+        for p in &d.ports {
+            if let Some(ty) = p.type_text.as_deref().and_then(Ty::from_cpp) {
+                let _ = types.set(&Var::Port(id.clone(), p.name.clone()), ty, d.pos);
+            }
+        }
+    }
+    types
+}
+
+/// Unifies every port given a key with that key, and gathers what only
+/// hints at types, to apply after: the scripts' hints and the switches' keys.
+fn bind_and_hint(
+    trees: &[Tree],
+    maps: &Maps,
+    types: &mut Types,
+    errors: &mut Errors,
+) -> (Vec<Placed>, Vec<(String, Pos)>) {
+    let mut hints: Vec<Placed> = Vec::new();
+    let mut switches: Vec<(String, Pos)> = Vec::new();
+    for (i, t) in trees.iter().enumerate() {
+        let Some(root) = &t.root else { continue };
+        visit(root, &mut |n| {
+            for h in &n.hooks {
+                match &h.body {
+                    HookBody::Script(stmts) => {
+                        place_hints(&mut hints, stmts, h.kind.is_guard(), h.pos, i)
+                    }
+                    HookBody::Call { id, ports } => bind(types, errors, maps, i, id, ports),
+                }
+            }
+            match &n.kind {
+                Kind::Leaf { id, ports } => bind(types, errors, maps, i, id, ports),
+                Kind::Script {
+                    condition,
+                    stmts,
+                    pos,
+                } => place_hints(&mut hints, stmts, *condition, *pos, i),
+                Kind::Switch { key, .. } => switches.push((global(maps, i, key), n.pos)),
+                _ => {}
+            }
+        });
+    }
+    (hints, switches)
+}
+
+/// Unifies each of a node's ports given a key with the key (as the field
+/// it is in tree `tree`).
+fn bind(
+    types: &mut Types,
+    errors: &mut Errors,
+    maps: &Maps,
+    tree: usize,
+    id: &str,
+    ports: &[PortArg],
+) {
+    for p in ports {
+        if let Value::Key(k) = &p.value {
+            let key = Var::Key(global(maps, tree, k));
+            let port = Var::Port(id.to_owned(), p.name.clone());
+            if let Err(e) = types.union(&port, &key, p.pos) {
+                errors.push(p.pos, e);
+            }
+        }
+    }
+}
+
+/// Adds a script's hints to `out`, placed at the script in tree `tree`.
+fn place_hints(
+    out: &mut Vec<Placed>,
+    stmts: &[expr::Stmt],
+    condition: bool,
+    pos: Pos,
+    tree: usize,
+) {
+    let mut hs = Vec::new();
+    rustify::hints(stmts, condition, &mut hs);
+    out.extend(hs.into_iter().map(|x| (x, pos, tree)));
+}
+
+/// A tree's own model entry types its keys (export declares a switch's
+/// key there), as a default only: a leaf's port type wins, as BT.CPP
+/// checks only those.
+fn tree_model_types(
+    trees: &[Tree],
+    decls: &BTreeMap<String, LeafDecl>,
+    maps: &Maps,
+    types: &mut Types,
+) {
     let index: HashMap<&str, usize> = trees
         .iter()
         .enumerate()
@@ -369,17 +431,14 @@ fn infer(
             }
         }
     }
-    for (h, pos, tree) in hints {
-        if let Hint::Is(k, ty) = h {
-            types.hint(&Var::Key(global(maps, tree, &k)), ty, pos);
-        }
-    }
-    for (k, pos) in switches {
-        types.hint(&Var::Key(k), Ty::Str, pos);
-    }
-    if errors.len() > 0 {
-        return None;
-    }
+}
+
+/// The types found: every field's and every declared port's.
+fn solved(
+    fields: &BTreeMap<String, Pos>,
+    decls: &BTreeMap<String, LeafDecl>,
+    types: &mut Types,
+) -> Inferred {
     let keys: BTreeMap<String, Ty> = fields
         .keys()
         .map(|k| (k.clone(), types.get(&Var::Key(k.clone()))))
@@ -391,5 +450,5 @@ fn infer(
             ports.insert((id.clone(), p.name.clone()), types.get(&v));
         }
     }
-    Some((keys, ports))
+    (keys, ports)
 }
