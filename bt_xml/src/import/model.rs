@@ -98,16 +98,8 @@ pub fn read(
 ) {
     for entry in model.children().filter(X::is_element) {
         let at = pos(entry.range().start);
-        let category = match entry.tag_name().name() {
-            "Action" => Category::Action,
-            "Condition" => Category::Condition,
-            "Control" => Category::Custom,
-            "Decorator" => Category::Decorator,
-            "SubTree" => Category::SubTree,
-            other => {
-                errors.push(at, format!("unknown element <{other}> in <TreeNodesModel>; expected <Action>, <Condition>, <Control>, <Decorator> or <SubTree>"));
-                continue;
-            }
+        let Some(category) = category(entry, at, errors) else {
+            continue;
         };
         let Some(id) = entry.attribute("ID") else {
             errors.push(
@@ -123,45 +115,7 @@ pub fn read(
             errors.push(at, format!("`{id}` is declared twice in <TreeNodesModel>"));
             continue;
         }
-        let mut ports: Vec<PortDecl> = Vec::new();
-        for port in entry.children().filter(X::is_element) {
-            let p_at = pos(port.range().start);
-            let dir = match port.tag_name().name() {
-                "input_port" => Dir::In,
-                "output_port" => Dir::Out,
-                "inout_port" => Dir::InOut,
-                "description" | "MetadataFields" => continue,
-                other => {
-                    errors.push(p_at, format!("unknown element <{other}> in the model of `{id}`; expected <input_port>, <output_port> or <inout_port>"));
-                    continue;
-                }
-            };
-            let Some(name) = port.attribute("name") else {
-                errors.push(p_at, format!("a port of `{id}` has no name"));
-                continue;
-            };
-            if ports.iter().any(|p| p.name == name) {
-                errors.push(p_at, format!("`{id}` declares port `{name}` twice"));
-                continue;
-            }
-            let type_text = port
-                .attribute("type")
-                .map(str::trim)
-                .filter(|t| !t.is_empty() && !matches!(*t, "BT::AnyTypeAllowed" | "AnyTypeAllowed"))
-                .map(str::to_owned);
-            let description = port
-                .text()
-                .map(str::trim)
-                .filter(|t| !t.is_empty())
-                .map(str::to_owned);
-            ports.push(PortDecl {
-                name: name.to_owned(),
-                dir,
-                type_text,
-                default: port.attribute("default").map(str::to_owned),
-                description,
-            });
-        }
+        let ports = ports(entry, id, pos, errors);
         decls.insert(
             id.to_owned(),
             LeafDecl {
@@ -171,5 +125,75 @@ pub fn read(
                 pos: at,
             },
         );
+    }
+}
+
+/// What a model entry's element declares; `None` after an error.
+fn category(entry: X<'_, '_>, at: Pos, errors: &mut Errors) -> Option<Category> {
+    Some(match entry.tag_name().name() {
+        "Action" => Category::Action,
+        "Condition" => Category::Condition,
+        "Control" => Category::Custom,
+        "Decorator" => Category::Decorator,
+        "SubTree" => Category::SubTree,
+        other => {
+            errors.push(at, format!("unknown element <{other}> in <TreeNodesModel>; expected <Action>, <Condition>, <Control>, <Decorator> or <SubTree>"));
+            return None;
+        }
+    })
+}
+
+/// The ports of entry `id`, in order; one in error is left out.
+fn ports(
+    entry: X<'_, '_>,
+    id: &str,
+    pos: &dyn Fn(usize) -> Pos,
+    errors: &mut Errors,
+) -> Vec<PortDecl> {
+    let mut ports: Vec<PortDecl> = Vec::new();
+    for port in entry.children().filter(X::is_element) {
+        let p_at = pos(port.range().start);
+        let dir = match port.tag_name().name() {
+            "input_port" => Dir::In,
+            "output_port" => Dir::Out,
+            "inout_port" => Dir::InOut,
+            "description" | "MetadataFields" => continue,
+            other => {
+                errors.push(p_at, format!("unknown element <{other}> in the model of `{id}`; expected <input_port>, <output_port> or <inout_port>"));
+                continue;
+            }
+        };
+        let Some(name) = port.attribute("name") else {
+            errors.push(p_at, format!("a port of `{id}` has no name"));
+            continue;
+        };
+        if ports.iter().any(|p| p.name == name) {
+            errors.push(p_at, format!("`{id}` declares port `{name}` twice"));
+            continue;
+        }
+        ports.push(port_decl(port, name, dir));
+    }
+    ports
+}
+
+/// A port element's declaration. A type that allows anything is no type,
+/// as an untyped port is.
+fn port_decl(port: X<'_, '_>, name: &str, dir: Dir) -> PortDecl {
+    let type_text = port
+        .attribute("type")
+        .map(str::trim)
+        .filter(|t| !t.is_empty() && !matches!(*t, "BT::AnyTypeAllowed" | "AnyTypeAllowed"))
+        .map(str::to_owned);
+    let description = port
+        .text()
+        .map(str::trim)
+        .filter(|t| !t.is_empty())
+        .map(str::to_owned);
+    PortDecl {
+        name: name.to_owned(),
+        dir,
+        type_text,
+        default: port.attribute("default").map(str::to_owned),
+        description,
     }
 }
