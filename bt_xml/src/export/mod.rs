@@ -22,6 +22,67 @@ pub fn export(
     options: &crate::ExportOptions,
 ) -> Result<String, Vec<XmlError>> {
     let mut errors = Errors::default();
+    let main = check_file(file, text, options, &mut errors);
+    if errors.len() > 0 {
+        return errors.finish(String::new());
+    }
+    let index: HashMap<String, usize> = file
+        .trees
+        .iter()
+        .enumerate()
+        .map(|(i, t)| (t.name.text.clone(), i))
+        .collect();
+    let (keys, calls) = keys_and_calls(file, text, &index, &mut errors);
+    let relevant = |tree: usize, _: &str, global: &str| keys[tree].contains(global);
+    let maps = remap::resolve(file.trees.len(), &calls, &relevant, &mut errors);
+    let to_local = inverses(file, text, &maps, &mut errors);
+    let mut ex = Exporter {
+        text,
+        index,
+        to_local,
+        registry: Registry::new(file.trees.iter().map(|t| t.name.text.clone()).collect()),
+        errors,
+        tree: 0,
+        binding: String::new(),
+        used: Cell::new(false),
+        uses_keys: vec![false; file.trees.len()],
+        contexts: file
+            .trees
+            .iter()
+            .map(|t| slice(text, t.context).trim().to_owned())
+            .collect(),
+        declared: vec![Vec::new(); file.trees.len()],
+    };
+    let mut trees = ex.trees(file);
+    // A subtree that touches the blackboard shares the caller's, as the DSL does.
+    let mut uses = ex.uses_keys.clone();
+    for _ in 0..uses.len() {
+        for c in calls.iter().filter(|c| c.autoremap) {
+            uses[c.caller] |= uses[c.callee];
+        }
+    }
+    for t in &mut trees {
+        mark_autoremap(t, &uses);
+    }
+    let Exporter {
+        registry,
+        errors,
+        declared,
+        ..
+    } = ex;
+    let names: Vec<String> = file.trees.iter().map(|t| t.name.text.clone()).collect();
+    let model = model(&registry, &names, &declared);
+    document(&main, &trees, &model, errors)
+}
+
+/// The main tree's name, after checking that there is one and that every
+/// tree parsed: export works on whole trees only.
+fn check_file(
+    file: &File,
+    text: &str,
+    options: &crate::ExportOptions,
+    errors: &mut Errors,
+) -> String {
     if file.trees.is_empty() {
         errors.push(Pos { line: 1, column: 1 }, "there is no tree to export");
     }
@@ -51,15 +112,17 @@ pub fn export(
             );
         }
     }
-    if errors.len() > 0 {
-        return errors.finish(String::new());
-    }
-    let index: HashMap<String, usize> = file
-        .trees
-        .iter()
-        .enumerate()
-        .map(|(i, t)| (t.name.text.clone(), i))
-        .collect();
+    main
+}
+
+/// Each tree's fields, and the subtree calls that remap them: what
+/// [`remap::resolve`] needs to give each tree's fields their local keys.
+fn keys_and_calls(
+    file: &File,
+    text: &str,
+    index: &HashMap<String, usize>,
+    errors: &mut Errors,
+) -> (Vec<BTreeSet<String>>, Vec<Call>) {
     let mut keys: Vec<BTreeSet<String>> = Vec::new();
     let mut calls = Vec::new();
     for (i, t) in file.trees.iter().enumerate() {
@@ -76,25 +139,33 @@ pub fn export(
                 if let NodeKind::Subtree { tree, place: None } = &n.kind
                     && let Some(&callee) = index.get(&tree.text)
                 {
+                    let pos = Pos::of(text, n.span.start);
                     match remapping(slice(text, n.span)) {
-                        Ok((remaps, autoremap)) => {
-                            calls.push(Call {
-                                caller: i,
-                                callee,
-                                remaps,
-                                autoremap,
-                                pos: Pos::of(text, n.span.start),
-                            });
-                        }
-                        Err(why) => errors.push(Pos::of(text, n.span.start), why),
+                        Ok((remaps, autoremap)) => calls.push(Call {
+                            caller: i,
+                            callee,
+                            remaps,
+                            autoremap,
+                            pos,
+                        }),
+                        Err(why) => errors.push(pos, why),
                     }
                 }
             });
         }
         keys.push(set);
     }
-    let relevant = |tree: usize, _: &str, global: &str| keys[tree].contains(global);
-    let maps = remap::resolve(file.trees.len(), &calls, &relevant, &mut errors);
+    (keys, calls)
+}
+
+/// Each tree's map from field to local key, the inverse of `maps`; a field
+/// two local keys map to is an error, since the XML can name it only once.
+fn inverses(
+    file: &File,
+    text: &str,
+    maps: &remap::Maps,
+    errors: &mut Errors,
+) -> Vec<HashMap<String, String>> {
     let mut to_local = Vec::new();
     for (i, map) in maps.iter().enumerate() {
         let mut inverse = HashMap::new();
@@ -106,57 +177,21 @@ pub fn export(
         }
         to_local.push(inverse);
     }
-    let mut ex = Exporter {
-        text,
-        index,
-        to_local,
-        registry: Registry::new(file.trees.iter().map(|t| t.name.text.clone()).collect()),
-        errors,
-        tree: 0,
-        binding: String::new(),
-        used: Cell::new(false),
-        uses_keys: vec![false; file.trees.len()],
-        contexts: file
-            .trees
-            .iter()
-            .map(|t| slice(text, t.context).trim().to_owned())
-            .collect(),
-        declared: vec![Vec::new(); file.trees.len()],
-    };
-    let mut trees = Vec::new();
-    for (i, t) in file.trees.iter().enumerate() {
-        ex.tree = i;
-        ex.binding = t.binding.text.clone();
-        ex.used.set(false);
-        let root = t.root.as_ref().and_then(|r| ex.node(r));
-        ex.uses_keys[i] = ex.used.get();
-        let mut e = Element::new("BehaviorTree");
-        e.attr("ID", t.name.text.clone());
-        e.comments = t.docs.iter().map(|d| d.text.clone()).collect();
-        e.children.extend(root);
-        trees.push(e);
-    }
-    // A subtree that touches the blackboard shares the caller's, as the DSL does.
-    let mut uses = ex.uses_keys.clone();
-    for _ in 0..uses.len() {
-        for c in calls.iter().filter(|c| c.autoremap) {
-            uses[c.caller] |= uses[c.callee];
-        }
-    }
-    for t in &mut trees {
-        mark_autoremap(t, &uses);
-    }
-    let Exporter {
-        registry,
-        mut errors,
-        declared,
-        ..
-    } = ex;
+    to_local
+}
+
+/// The XML document: `<root>` with the trees and the model.
+fn document(
+    main: &str,
+    trees: &[Element],
+    model: &Element,
+    mut errors: Errors,
+) -> Result<String, Vec<XmlError>> {
     let mut out = String::from("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     out.push_str(&format!(
         "<root BTCPP_format=\"4\" main_tree_to_execute=\"{main}\">\n"
     ));
-    for t in &trees {
+    for t in trees {
         if let Err(bad) = t.write(1, &mut out) {
             errors.push(
                 Pos { line: 1, column: 1 },
@@ -164,8 +199,7 @@ pub fn export(
             );
         }
     }
-    let names: Vec<String> = file.trees.iter().map(|t| t.name.text.clone()).collect();
-    if let Err(bad) = model(&registry, &names, &declared).write(1, &mut out) {
+    if let Err(bad) = model.write(1, &mut out) {
         errors.push(
             Pos { line: 1, column: 1 },
             format!("port name {bad:?} holds a character XML cannot carry"),
@@ -270,6 +304,24 @@ struct Exporter<'a> {
 }
 
 impl Exporter<'_> {
+    /// Each tree as a `<BehaviorTree>`, noting which trees use keys.
+    fn trees(&mut self, file: &File) -> Vec<Element> {
+        let mut trees = Vec::new();
+        for (i, t) in file.trees.iter().enumerate() {
+            self.tree = i;
+            self.binding = t.binding.text.clone();
+            self.used.set(false);
+            let root = t.root.as_ref().and_then(|r| self.node(r));
+            self.uses_keys[i] = self.used.get();
+            let mut e = Element::new("BehaviorTree");
+            e.attr("ID", t.name.text.clone());
+            e.comments = t.docs.iter().map(|d| d.text.clone()).collect();
+            e.children.extend(root);
+            trees.push(e);
+        }
+        trees
+    }
+
     /// The key a field is in the current tree.
     fn rename(&self, field: &str) -> String {
         self.used.set(true);
