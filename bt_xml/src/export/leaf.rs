@@ -2,7 +2,7 @@
 //! an expression over keys a script, anything else a node named after it.
 //! Rust hooks go the same way, as decorators named after the hook.
 
-use super::args::{Arg, argument, first_name, group_end, meta, split_args, task_name};
+use super::args::{Arg, Meta, argument, first_name, group_end, meta, split_args, task_name};
 use crate::expr::{self, Stmt};
 use crate::lex::{self, Tok, Token};
 use crate::names::{hook_prefix, id_for, unraw};
@@ -218,59 +218,12 @@ impl Registry {
         binding: &str,
         rename: &dyn Fn(&str) -> String,
     ) -> Result<Option<LeafNode>, String> {
-        let method = match code {
-            [
-                Token {
-                    tok: Tok::Ident(b), ..
-                },
-                Token {
-                    tok: Tok::Punct("."),
-                    ..
-                },
-                Token {
-                    tok: Tok::Ident(m), ..
-                },
-                open,
-                ..,
-                close,
-            ] if b == binding
-                && open.tok == Tok::Open('(')
-                && close.tok == Tok::Close(')')
-                && group_end(&code[3..]) == Some(code.len() - 4) =>
-            {
-                m.clone()
-            }
-            _ => return Ok(None),
+        let Some(method) = called_method(code, binding) else {
+            return Ok(None);
         };
-        let (start, end) = (code[3].end, code[code.len() - 1].start);
-        let inner: Vec<Token> = tokens
-            .iter()
-            .filter(|t| t.start >= start && t.end <= end)
-            .cloned()
-            .collect();
-        let mut args = Vec::new();
-        for part in split_args(&inner) {
-            let comment = part
-                .iter()
-                .take_while(|t| matches!(t.tok, Tok::Comment(_)))
-                .filter_map(|t| match &t.tok {
-                    Tok::Comment(c) => Some(c.clone()),
-                    _ => None,
-                })
-                .last();
-            let code_part = lex::code(part);
-            if code_part.is_empty() {
-                return Ok(None);
-            }
-            let meta = match comment {
-                Some(c) => Some(meta(&c).ok_or_else(|| {
-                    format!("the comment `/*{c}*/` should name a port, as in `/* goal: Pose2D */`")
-                })?),
-                None => None,
-            };
-            let arg_text = &text[code_part[0].start..code_part[code_part.len() - 1].end];
-            args.push((meta, argument(&code_part, arg_text, binding)));
-        }
+        let Some(args) = call_args(text, tokens, code, binding)? else {
+            return Ok(None);
+        };
         let origin = format!("method:{}", unraw(&method));
         let i = self.entry(&id_for(&method), &origin, kind.entry(), Vec::new());
         let entry = &mut self.entries[i];
@@ -282,72 +235,193 @@ impl Registry {
                 entry.ports.len()
             ));
         }
+        let call = Called {
+            method: &method,
+            fresh,
+            rename,
+        };
         let mut attrs = Vec::new();
         let mut exact = true;
         for (n, (meta, arg)) in args.into_iter().enumerate() {
             exact &= !matches!(arg, Arg::Rust(_));
-            let (value, dir, implied) = match &arg {
-                Arg::Literal(v, t) => (v.clone(), Dir::In, *t),
-                Arg::Key(k) => (format!("{{{}}}", rename(k)), Dir::In, None),
-                Arg::Out(k) => (format!("{{{}}}", rename(k)), Dir::Out, None),
-                Arg::Rust(t) => (t.clone(), Dir::In, None),
-            };
-            let dir = match (&meta, dir) {
-                (Some(m), Dir::Out) if m.inout => Dir::InOut,
-                (_, d) => d,
-            };
-            let name = match (&meta, &arg) {
-                (Some(m), _) => m.name.clone(),
-                (None, _) if !fresh => entry.ports[n].name.clone(),
-                (None, Arg::Key(k) | Arg::Out(k)) if !entry.ports.iter().any(|p| p.name == *k) => {
-                    rename(k)
-                }
-                _ => format!("arg{n}"),
-            };
-            if fresh {
-                if entry.ports.iter().any(|p| p.name == name) {
-                    return Err(format!("two arguments of `{method}` are port `{name}`"));
-                }
-                entry.ports.push(PortModel {
-                    name: name.clone(),
-                    dir,
-                    stated: None,
-                    implied: None,
-                });
-            }
-            let port = &mut entry.ports[n];
-            if port.name != name {
-                return Err(format!(
-                    "argument {} of `{method}` is port `{name}` here but `{}` elsewhere",
-                    n + 1,
-                    port.name
-                ));
-            }
-            if port.dir != dir {
-                return Err(format!(
-                    "port `{name}` of `{method}` is written here but read elsewhere (or the other way round)"
-                ));
-            }
-            if let Some(ty) = meta.and_then(|m| m.ty) {
-                match &port.stated {
-                    Some(t) if *t != ty => {
-                        let show = |t: &Option<String>| t.clone().unwrap_or_else(|| "_".into());
-                        return Err(format!(
-                            "port `{name}` of `{method}` has type `{}` here but `{}` elsewhere",
-                            show(&ty),
-                            show(t)
-                        ));
-                    }
-                    _ => port.stated = Some(ty),
-                }
-            }
-            port.implied = port.implied.or(implied);
-            attrs.push((name, value));
+            attrs.push(call.port(entry, n, meta, &arg)?);
         }
         Ok(Some(LeafNode {
             tag: entry.id.clone(),
             attrs,
             exact,
         }))
+    }
+}
+
+/// The method of `B.method(..)`, when `code` is that whole call.
+fn called_method(code: &[Token], binding: &str) -> Option<String> {
+    match code {
+        [
+            Token {
+                tok: Tok::Ident(b), ..
+            },
+            Token {
+                tok: Tok::Punct("."),
+                ..
+            },
+            Token {
+                tok: Tok::Ident(m), ..
+            },
+            open,
+            ..,
+            close,
+        ] if b == binding
+            && open.tok == Tok::Open('(')
+            && close.tok == Tok::Close(')')
+            && group_end(&code[3..]) == Some(code.len() - 4) =>
+        {
+            Some(m.clone())
+        }
+        _ => None,
+    }
+}
+
+/// A call's arguments, each with the port its comment names.
+type Args = Vec<(Option<Meta>, Arg)>;
+
+/// The arguments of the call `code` is, each with the port its comment
+/// names; `None` when an argument has no code (a lone comment): then the
+/// leaf is not such a call.
+fn call_args(
+    text: &str,
+    tokens: &[Token],
+    code: &[Token],
+    binding: &str,
+) -> Result<Option<Args>, String> {
+    // From `tokens`, not `code`: the port comments are among them.
+    let (start, end) = (code[3].end, code[code.len() - 1].start);
+    let inner: Vec<Token> = tokens
+        .iter()
+        .filter(|t| t.start >= start && t.end <= end)
+        .cloned()
+        .collect();
+    let mut args = Vec::new();
+    for part in split_args(&inner) {
+        let comment = part
+            .iter()
+            .take_while(|t| matches!(t.tok, Tok::Comment(_)))
+            .filter_map(|t| match &t.tok {
+                Tok::Comment(c) => Some(c.clone()),
+                _ => None,
+            })
+            .last();
+        let code_part = lex::code(part);
+        if code_part.is_empty() {
+            return Ok(None);
+        }
+        let meta = match comment {
+            Some(c) => Some(meta(&c).ok_or_else(|| {
+                format!("the comment `/*{c}*/` should name a port, as in `/* goal: Pose2D */`")
+            })?),
+            None => None,
+        };
+        let arg_text = &text[code_part[0].start..code_part[code_part.len() - 1].end];
+        args.push((meta, argument(&code_part, arg_text, binding)));
+    }
+    Ok(Some(args))
+}
+
+/// One call of a method, whose arguments are matched to its entry's ports.
+struct Called<'a> {
+    /// The method's name, for messages.
+    method: &'a str,
+    /// Whether this call makes the entry's ports (no call has yet).
+    fresh: bool,
+    /// A field's key in the current tree.
+    rename: &'a dyn Fn(&str) -> String,
+}
+
+impl Called<'_> {
+    /// Argument `n` as the attribute `(port, value)`; a fresh entry gets the
+    /// port, else the port must be the one other calls gave.
+    fn port(
+        &self,
+        entry: &mut Entry,
+        n: usize,
+        meta: Option<Meta>,
+        arg: &Arg,
+    ) -> Result<(String, String), String> {
+        let rename = self.rename;
+        let (value, dir, implied) = match arg {
+            Arg::Literal(v, t) => (v.clone(), Dir::In, *t),
+            Arg::Key(k) => (format!("{{{}}}", rename(k)), Dir::In, None),
+            Arg::Out(k) => (format!("{{{}}}", rename(k)), Dir::Out, None),
+            Arg::Rust(t) => (t.clone(), Dir::In, None),
+        };
+        let dir = match (&meta, dir) {
+            (Some(m), Dir::Out) if m.inout => Dir::InOut,
+            (_, d) => d,
+        };
+        let name = match (&meta, arg) {
+            (Some(m), _) => m.name.clone(),
+            (None, _) if !self.fresh => entry.ports[n].name.clone(),
+            (None, Arg::Key(k) | Arg::Out(k)) if !entry.ports.iter().any(|p| p.name == *k) => {
+                rename(k)
+            }
+            _ => format!("arg{n}"),
+        };
+        if self.fresh {
+            if entry.ports.iter().any(|p| p.name == name) {
+                return Err(format!(
+                    "two arguments of `{}` are port `{name}`",
+                    self.method
+                ));
+            }
+            entry.ports.push(PortModel {
+                name: name.clone(),
+                dir,
+                stated: None,
+                implied: None,
+            });
+        }
+        let port = &mut entry.ports[n];
+        self.agree(port, n, &name, dir, meta.and_then(|m| m.ty))?;
+        port.implied = port.implied.or(implied);
+        Ok((name, value))
+    }
+
+    /// Checks that port `n` is used here as everywhere else: the same name,
+    /// direction and stated type; the first stated type is kept.
+    fn agree(
+        &self,
+        port: &mut PortModel,
+        n: usize,
+        name: &str,
+        dir: Dir,
+        stated: Option<Option<String>>,
+    ) -> Result<(), String> {
+        let method = self.method;
+        if port.name != name {
+            return Err(format!(
+                "argument {} of `{method}` is port `{name}` here but `{}` elsewhere",
+                n + 1,
+                port.name
+            ));
+        }
+        if port.dir != dir {
+            return Err(format!(
+                "port `{name}` of `{method}` is written here but read elsewhere (or the other way round)"
+            ));
+        }
+        if let Some(ty) = stated {
+            match &port.stated {
+                Some(t) if *t != ty => {
+                    let show = |t: &Option<String>| t.clone().unwrap_or_else(|| "_".into());
+                    return Err(format!(
+                        "port `{name}` of `{method}` has type `{}` here but `{}` elsewhere",
+                        show(&ty),
+                        show(t)
+                    ));
+                }
+                _ => port.stated = Some(ty),
+            }
+        }
+        Ok(())
     }
 }
