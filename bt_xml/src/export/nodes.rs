@@ -13,7 +13,23 @@ impl Exporter<'_> {
     /// node, its children and its hooks is recorded before giving up, so one
     /// run reports them all.
     pub(super) fn node(&mut self, node: &Node) -> Option<Element> {
-        let element = match &node.kind {
+        let element = self.kind(node);
+        let mut hooks: Vec<&bt_grammar::Hook> = node.hooks.iter().collect();
+        hooks.sort_by_key(|h| HookKind::ALL.iter().position(|k| *k == h.kind));
+        let hooks: Vec<(HookKind, Option<Hooked>)> =
+            hooks.into_iter().map(|h| (h.kind, self.hook(h))).collect();
+        let mut e = element?;
+        if let Some(label) = &node.label {
+            // `ID` stays first where there is one.
+            let at = usize::from(e.attrs.first().is_some_and(|(n, _)| n == "ID"));
+            e.attrs.insert(at, ("name".into(), label.text.clone()));
+        }
+        wrap(e, hooks)
+    }
+
+    /// The element for what `node` is, without its label and hooks.
+    fn kind(&mut self, node: &Node) -> Option<Element> {
+        match &node.kind {
             NodeKind::Control(c, children) => {
                 let mut e = self.control(node, *c, children.len());
                 self.children(children).map(|c| {
@@ -41,39 +57,7 @@ impl Exporter<'_> {
                 Some(e)
             }
             NodeKind::Subtree { tree, place } => self.subtree(node, &tree.text, place.as_ref()),
-        };
-        let mut hooks: Vec<&bt_grammar::Hook> = node.hooks.iter().collect();
-        hooks.sort_by_key(|h| HookKind::ALL.iter().position(|k| *k == h.kind));
-        let hooks: Vec<(HookKind, Option<Hooked>)> =
-            hooks.into_iter().map(|h| (h.kind, self.hook(h))).collect();
-        let mut e = element?;
-        if let Some(label) = &node.label {
-            // `ID` stays first where there is one.
-            let at = usize::from(e.attrs.first().is_some_and(|(n, _)| n == "ID"));
-            e.attrs.insert(at, ("name".into(), label.text.clone()));
         }
-        // A completion script after a Rust hook goes on that hook's
-        // decorator, so the two run in the DSL's order (HOOK-1). Guards and
-        // `_onHalted` stay on the node: a decorator would see neither a guard's
-        // result as the node's nor a halt from the node's own `_while`.
-        let mut layers: Vec<Element> = Vec::new();
-        for (kind, hooked) in hooks {
-            match hooked? {
-                Hooked::Script(attr, code) => {
-                    let target = match layers.last_mut() {
-                        Some(outer) if !kind.is_guard() && kind != HookKind::OnHalted => outer,
-                        _ => &mut e,
-                    };
-                    target.attrs.push((attr, code));
-                }
-                Hooked::Decorator(d) => layers.push(d),
-            }
-        }
-        for mut outer in layers {
-            outer.children = vec![e];
-            e = outer;
-        }
-        Some(e)
     }
 
     fn children(&mut self, children: &[Node]) -> Option<Vec<Element>> {
@@ -200,27 +184,7 @@ impl Exporter<'_> {
         let mut e = Element::new("SubTree");
         e.attr("ID", name);
         if let Some(place) = place {
-            // The subtree runs on another context: its keys are its own, and
-            // a port named after the place says which part of ours it is.
-            let code = lex::code(&lex::lex(slice(self.text, place.inner)));
-            let Some(key) = path_key(&code, &self.binding) else {
-                self.error(place.inner.start, format!(
-                    "`subtree({name}, {})`: BT.CPP's SubTree remaps blackboard keys, so the place must be a field of `{}` (`{}.inventory`), which names the port",
-                    lex::tidy(slice(self.text, place.inner)),
-                    self.binding,
-                    self.binding
-                ));
-                return None;
-            };
-            let local = self.rename(&key);
-            e.attr(key.clone(), format!("{{{local}}}"));
-            self.declare(
-                callee,
-                &key,
-                Dir::InOut,
-                Some(self.contexts[callee].clone()),
-            );
-            return Some(e);
+            return self.subtree_on(e, name, callee, place);
         }
         let comment = lex::lex(slice(self.text, node.span))
             .into_iter()
@@ -244,6 +208,37 @@ impl Exporter<'_> {
         Some(e)
     }
 
+    /// `subtree(Name, place)`: the subtree runs on another context, so its
+    /// keys are its own, and a port named after the place says which part of
+    /// ours it is.
+    fn subtree_on(
+        &mut self,
+        mut e: Element,
+        name: &str,
+        callee: usize,
+        place: &bt_grammar::Fragment,
+    ) -> Option<Element> {
+        let code = lex::code(&lex::lex(slice(self.text, place.inner)));
+        let Some(key) = path_key(&code, &self.binding) else {
+            self.error(place.inner.start, format!(
+                "`subtree({name}, {})`: BT.CPP's SubTree remaps blackboard keys, so the place must be a field of `{}` (`{}.inventory`), which names the port",
+                lex::tidy(slice(self.text, place.inner)),
+                self.binding,
+                self.binding
+            ));
+            return None;
+        };
+        let local = self.rename(&key);
+        e.attr(key.clone(), format!("{{{local}}}"));
+        self.declare(
+            callee,
+            &key,
+            Dir::InOut,
+            Some(self.contexts[callee].clone()),
+        );
+        Some(e)
+    }
+
     fn switch(
         &mut self,
         node: &Node,
@@ -257,6 +252,35 @@ impl Exporter<'_> {
             let b = &self.binding;
             self.error(expr.start, format!("BT.CPP's SwitchN reads a blackboard key: switch on a field of `{b}` (`{b}.mood`, `{b}.mode.as_str()`), which names the key"));
         }
+        let (cases, mut children, default) = self.arms(arms);
+        self.check_default(node, arms);
+        if self.errors.len() > before {
+            return None;
+        }
+        let key = key?;
+        let local = self.rename(&key);
+        // The key's type goes in the tree's model, so import gives back an
+        // integer or the enum rather than a string.
+        let ty = key_type(&cases);
+        if ty.is_some() {
+            self.declare(self.tree, &local, Dir::In, ty);
+        }
+        let mut e = Element::new(format!("Switch{}", cases.len()));
+        e.attr("variable", format!("{{{local}}}"));
+        for (i, (c, _)) in cases.iter().enumerate() {
+            e.attr(format!("case_{}", i + 1), c.clone());
+        }
+        children.push(default?);
+        e.children = children;
+        Some(e)
+    }
+
+    /// A switch's cases with their children, and the default child: the
+    /// last arm's, when it is `_`.
+    fn arms(
+        &mut self,
+        arms: &[bt_grammar::Arm],
+    ) -> (Vec<(String, Case)>, Vec<Element>, Option<Element>) {
         let mut cases: Vec<(String, Case)> = Vec::new();
         let mut children = Vec::new();
         let mut default = None;
@@ -279,6 +303,12 @@ impl Exporter<'_> {
                 ),
             }
         }
+        (cases, children, default)
+    }
+
+    /// Errors for a switch without a default arm, or with a number of cases
+    /// no `SwitchN` has.
+    fn check_default(&mut self, node: &Node, arms: &[bt_grammar::Arm]) {
         let wild =
             |a: &bt_grammar::Arm| matches!(case(slice(self.text, a.pattern).trim()), Ok(None));
         let last_is_default = arms.last().is_some_and(wild);
@@ -296,84 +326,18 @@ impl Exporter<'_> {
                 ),
             );
         }
-        if self.errors.len() > before {
-            return None;
-        }
-        let key = key?;
-        let local = self.rename(&key);
-        // The key's type goes in the tree's model, so import gives back an
-        // integer or the enum rather than a string.
-        let ty = match cases.first().map(|c| &c.1) {
-            Some(Case::Int) if cases.iter().all(|c| c.1 == Case::Int) => Some("int".to_owned()),
-            Some(Case::Variant(Some(t)))
-                if cases.iter().all(|c| c.1 == Case::Variant(Some(t.clone()))) =>
-            {
-                Some(t.clone())
-            }
-            _ => None,
-        };
-        if ty.is_some() {
-            self.declare(self.tree, &local, Dir::In, ty);
-        }
-        let mut e = Element::new(format!("Switch{}", cases.len()));
-        e.attr("variable", format!("{{{local}}}"));
-        for (i, (c, _)) in cases.iter().enumerate() {
-            e.attr(format!("case_{}", i + 1), c.clone());
-        }
-        children.push(default?);
-        e.children = children;
-        Some(e)
     }
 
     /// A hook as a script attribute, or, when its expression is Rust
     /// outside the script subset, as a decorator that runs it (BT.CPP's
     /// scripts cannot call anything, and a halt ticks no node).
     fn hook(&mut self, h: &bt_grammar::Hook) -> Option<Hooked> {
-        let attr = match h.kind {
-            HookKind::FailureIf => "_failureIf",
-            HookKind::SuccessIf => "_successIf",
-            HookKind::SkipIf => "_skipIf",
-            HookKind::While => "_while",
-            HookKind::OnSuccess => "_onSuccess",
-            HookKind::OnFailure => "_onFailure",
-            HookKind::Post => "_post",
-            HookKind::OnHalted => "_onHalted",
-        };
+        let attr = hook_attr(h.kind);
         let text = slice(self.text, h.expr.inner);
         let name = h.kind.name();
         let parsed = expr::parse_rust(text, &self.binding);
         if !h.kind.is_guard() {
-            let assigns = parsed
-                .as_ref()
-                .is_ok_and(|s| s.iter().all(|s| matches!(s, Stmt::Assign(..))));
-            let script = parsed
-                .as_ref()
-                .ok()
-                .filter(|_| assigns)
-                .map(|stmts| expr::script(stmts, &|f: &str| self.rename(f)));
-            return match script {
-                Some(Ok(code)) => Some(Hooked::Script(attr.to_owned(), code)),
-                Some(Err(why)) => {
-                    self.error(
-                        h.span.start,
-                        format!("`#[{name}({})]`: {why}", lex::tidy(text)),
-                    );
-                    None
-                }
-                None => match self.registered(LeafKind::Hook(h.kind), text) {
-                    Ok(mut d) => {
-                        d.comments = vec![format!("#[{name}({})]", lex::tidy(text))];
-                        Some(Hooked::Decorator(d))
-                    }
-                    Err(why) => {
-                        self.error(
-                            h.span.start,
-                            format!("`#[{name}({})]`: {why}", lex::tidy(text)),
-                        );
-                        None
-                    }
-                },
-            };
+            return self.completion(h, attr, parsed);
         }
         let script = parsed.and_then(|stmts| match stmts.as_slice() {
             [Stmt::Expr(e)] => expr::script_expr(e, &|f: &str| self.rename(f)),
@@ -389,6 +353,99 @@ impl Exporter<'_> {
                 None
             }
         }
+    }
+
+    /// A completion hook: a script when it only assigns keys, else a
+    /// registered decorator with the Rust in its comment.
+    fn completion(
+        &mut self,
+        h: &bt_grammar::Hook,
+        attr: &str,
+        parsed: Result<Vec<Stmt>, String>,
+    ) -> Option<Hooked> {
+        let text = slice(self.text, h.expr.inner);
+        let name = h.kind.name();
+        let assigns = parsed
+            .as_ref()
+            .is_ok_and(|s| s.iter().all(|s| matches!(s, Stmt::Assign(..))));
+        let script = parsed
+            .as_ref()
+            .ok()
+            .filter(|_| assigns)
+            .map(|stmts| expr::script(stmts, &|f: &str| self.rename(f)));
+        let decorator = match script {
+            Some(Ok(code)) => return Some(Hooked::Script(attr.to_owned(), code)),
+            Some(Err(why)) => Err(why),
+            None => self.registered(LeafKind::Hook(h.kind), text),
+        };
+        match decorator {
+            Ok(mut d) => {
+                d.comments = vec![format!("#[{name}({})]", lex::tidy(text))];
+                Some(Hooked::Decorator(d))
+            }
+            Err(why) => {
+                self.error(
+                    h.span.start,
+                    format!("`#[{name}({})]`: {why}", lex::tidy(text)),
+                );
+                None
+            }
+        }
+    }
+}
+
+/// The node attribute BT.CPP gives a hook.
+fn hook_attr(kind: HookKind) -> &'static str {
+    match kind {
+        HookKind::FailureIf => "_failureIf",
+        HookKind::SuccessIf => "_successIf",
+        HookKind::SkipIf => "_skipIf",
+        HookKind::While => "_while",
+        HookKind::OnSuccess => "_onSuccess",
+        HookKind::OnFailure => "_onFailure",
+        HookKind::Post => "_post",
+        HookKind::OnHalted => "_onHalted",
+    }
+}
+
+/// Wraps `e` in its hooks' decorators, in the hooks' order, the first
+/// innermost; script hooks become attributes. `None` if a hook failed.
+fn wrap(mut e: Element, hooks: Vec<(HookKind, Option<Hooked>)>) -> Option<Element> {
+    // A completion script after a Rust hook goes on that hook's
+    // decorator, so the two run in the DSL's order (HOOK-1). Guards and
+    // `_onHalted` stay on the node: a decorator would see neither a guard's
+    // result as the node's nor a halt from the node's own `_while`.
+    let mut layers: Vec<Element> = Vec::new();
+    for (kind, hooked) in hooks {
+        match hooked? {
+            Hooked::Script(attr, code) => {
+                let target = match layers.last_mut() {
+                    Some(outer) if !kind.is_guard() && kind != HookKind::OnHalted => outer,
+                    _ => &mut e,
+                };
+                target.attrs.push((attr, code));
+            }
+            Hooked::Decorator(d) => layers.push(d),
+        }
+    }
+    for mut outer in layers {
+        outer.children = vec![e];
+        e = outer;
+    }
+    Some(e)
+}
+
+/// The type a switch's cases give its key: `int` for integers, the enum
+/// for variants all of one named enum; `None`, nothing to declare, otherwise.
+fn key_type(cases: &[(String, Case)]) -> Option<String> {
+    match cases.first().map(|c| &c.1) {
+        Some(Case::Int) if cases.iter().all(|c| c.1 == Case::Int) => Some("int".to_owned()),
+        Some(Case::Variant(Some(t)))
+            if cases.iter().all(|c| c.1 == Case::Variant(Some(t.clone()))) =>
+        {
+            Some(t.clone())
+        }
+        _ => None,
     }
 }
 
