@@ -97,40 +97,14 @@ pub fn split_args(tokens: &[Token]) -> Vec<&[Token]> {
     out
 }
 
+/// What a call's argument is, from its code tokens and its text.
 pub fn argument(code: &[Token], text: &str, binding: &str) -> Arg {
     let toks: Vec<&Tok> = code.iter().map(|t| &t.tok).collect();
-    let ident = |t: &Tok, s: &str| matches!(t, Tok::Ident(i) if i == s);
-    let field = |t: &[&Tok]| match t {
-        [b, Tok::Punct("."), Tok::Ident(k)] if ident(b, binding) => Some(unraw(k).to_owned()),
-        [
-            b,
-            Tok::Punct("."),
-            Tok::Ident(k),
-            Tok::Punct("."),
-            c,
-            Tok::Open('('),
-            Tok::Close(')'),
-        ] if ident(b, binding) && ident(c, "clone") => Some(unraw(k).to_owned()),
-        _ => None,
-    };
+    if let Some(literal) = literal(&toks, text) {
+        return literal;
+    }
+    let field = |t: &[&Tok]| context_field(t, binding);
     match toks.as_slice() {
-        [Tok::Int(i)] => return Arg::Literal(i.clone(), Some("int")),
-        [Tok::Punct("-"), Tok::Int(i)] => return Arg::Literal(format!("-{i}"), Some("int")),
-        [Tok::Float(f)] => return Arg::Literal(f.clone(), Some("double")),
-        [Tok::Punct("-"), Tok::Float(f)] => return Arg::Literal(format!("-{f}"), Some("double")),
-        [b] if ident(b, "true") || ident(b, "false") => {
-            return Arg::Literal(text.to_owned(), Some("bool"));
-        }
-        [Tok::Str(s)] => return Arg::Literal(s.clone(), Some("std::string")),
-        [
-            Tok::Str(s),
-            Tok::Punct("."),
-            Tok::Ident(m),
-            Tok::Open('('),
-            Tok::Close(')'),
-        ] if matches!(m.as_str(), "into" | "to_owned" | "to_string") => {
-            return Arg::Literal(s.clone(), None);
-        }
         [
             Tok::Punct("|"),
             Tok::Ident(x),
@@ -160,6 +134,51 @@ pub fn argument(code: &[Token], text: &str, binding: &str) -> Arg {
         }
     }
     Arg::Rust(lex::tidy(text))
+}
+
+/// A literal argument, with the model type it implies: a string converted
+/// with `.into()` and the like implies none, since its type is the port's.
+fn literal(toks: &[&Tok], text: &str) -> Option<Arg> {
+    Some(match toks {
+        [Tok::Int(i)] => Arg::Literal(i.clone(), Some("int")),
+        [Tok::Punct("-"), Tok::Int(i)] => Arg::Literal(format!("-{i}"), Some("int")),
+        [Tok::Float(f)] => Arg::Literal(f.clone(), Some("double")),
+        [Tok::Punct("-"), Tok::Float(f)] => Arg::Literal(format!("-{f}"), Some("double")),
+        [b] if ident(b, "true") || ident(b, "false") => Arg::Literal(text.to_owned(), Some("bool")),
+        [Tok::Str(s)] => Arg::Literal(s.clone(), Some("std::string")),
+        [
+            Tok::Str(s),
+            Tok::Punct("."),
+            Tok::Ident(m),
+            Tok::Open('('),
+            Tok::Close(')'),
+        ] if matches!(m.as_str(), "into" | "to_owned" | "to_string") => {
+            Arg::Literal(s.clone(), None)
+        }
+        _ => return None,
+    })
+}
+
+/// Whether `t` is the identifier `s`.
+fn ident(t: &Tok, s: &str) -> bool {
+    matches!(t, Tok::Ident(i) if i == s)
+}
+
+/// `B.key` or `B.key.clone()`: the key.
+fn context_field(t: &[&Tok], binding: &str) -> Option<String> {
+    match t {
+        [b, Tok::Punct("."), Tok::Ident(k)] if ident(b, binding) => Some(unraw(k).to_owned()),
+        [
+            b,
+            Tok::Punct("."),
+            Tok::Ident(k),
+            Tok::Punct("."),
+            c,
+            Tok::Open('('),
+            Tok::Close(')'),
+        ] if ident(b, binding) && ident(c, "clone") => Some(unraw(k).to_owned()),
+        _ => None,
+    }
 }
 
 /// The ID a leaf's first name gives: `ctx.battery() < 0.2` → `Battery`.
