@@ -51,17 +51,7 @@ impl Reader<'_> {
                 self.only_attributes(e, id, &[]);
                 kw.to_owned()
             }
-            Builtin::Parallel => {
-                self.only_attributes(e, id, &["success_count", "failure_count"]);
-                let mut params = Vec::new();
-                for (attr, name) in [("success_count", "success"), ("failure_count", "failure")] {
-                    if let Some(v) = self.int(e, id, attr)? {
-                        self.threshold(e, attr, v, n)?;
-                        params.push(format!("{name} = {v}"));
-                    }
-                }
-                with_params("parallel", &params)
-            }
+            Builtin::Parallel => self.parallel(e, id, n)?,
             Builtin::ParallelAll => {
                 self.only_attributes(e, id, &["max_failures"]);
                 let mut params = Vec::new();
@@ -71,48 +61,8 @@ impl Reader<'_> {
                 }
                 with_params("parallel_all", &params)
             }
-            Builtin::Repeat | Builtin::Retry => {
-                let (attr, kw) = if b == Builtin::Repeat {
-                    ("num_cycles", "repeat")
-                } else {
-                    ("num_attempts", "retry")
-                };
-                self.only_attributes(e, id, &[attr]);
-                match self.int(e, id, attr)? {
-                    Some(-1) => format!("{kw}(forever)"),
-                    Some(v) if v >= 0 => format!("{kw}({v})"),
-                    Some(v) => {
-                        self.error(
-                            self.attr_at(e, attr),
-                            format!("`{attr}=\"{v}\"`: expected a count, or -1 for forever"),
-                        );
-                        return None;
-                    }
-                    None => {
-                        self.error(
-                            self.at(e),
-                            format!("`{id}` needs `{attr}`, a count or -1 for forever"),
-                        );
-                        return None;
-                    }
-                }
-            }
-            Builtin::RunOnce => {
-                self.only_attributes(e, id, &["then_skip"]);
-                match e.attribute("then_skip").map(str::trim) {
-                    None => "run_once".to_owned(),
-                    Some(v) => match parse_bool(v) {
-                        Some(b) => format!("run_once(then_skip = {b})"),
-                        None => {
-                            self.error(
-                                self.attr_at(e, "then_skip"),
-                                format!("`then_skip=\"{v}\"`: expected `true` or `false`"),
-                            );
-                            return None;
-                        }
-                    },
-                }
-            }
+            Builtin::Repeat | Builtin::Retry => self.count(e, id, b)?,
+            Builtin::RunOnce => self.run_once(e, id)?,
             Builtin::Delay => {
                 self.only_attributes(e, id, &["delay_msec"]);
                 format!("delay({}ms)", self.millis(e, id, "delay_msec")?)
@@ -123,6 +73,65 @@ impl Reader<'_> {
             }
             _ => return None,
         })
+    }
+
+    /// `parallel(success = S, failure = F)`, each threshold only if written.
+    fn parallel(&mut self, e: X<'_, '_>, id: &str, n: usize) -> Option<String> {
+        self.only_attributes(e, id, &["success_count", "failure_count"]);
+        let mut params = Vec::new();
+        for (attr, name) in [("success_count", "success"), ("failure_count", "failure")] {
+            if let Some(v) = self.int(e, id, attr)? {
+                self.threshold(e, attr, v, n)?;
+                params.push(format!("{name} = {v}"));
+            }
+        }
+        Some(with_params("parallel", &params))
+    }
+
+    /// `repeat(N)` or `retry(N)`, `-1` being `forever`; the count is required.
+    fn count(&mut self, e: X<'_, '_>, id: &str, b: Builtin) -> Option<String> {
+        let (attr, kw) = if b == Builtin::Repeat {
+            ("num_cycles", "repeat")
+        } else {
+            ("num_attempts", "retry")
+        };
+        self.only_attributes(e, id, &[attr]);
+        match self.int(e, id, attr)? {
+            Some(-1) => Some(format!("{kw}(forever)")),
+            Some(v) if v >= 0 => Some(format!("{kw}({v})")),
+            Some(v) => {
+                self.error(
+                    self.attr_at(e, attr),
+                    format!("`{attr}=\"{v}\"`: expected a count, or -1 for forever"),
+                );
+                None
+            }
+            None => {
+                self.error(
+                    self.at(e),
+                    format!("`{id}` needs `{attr}`, a count or -1 for forever"),
+                );
+                None
+            }
+        }
+    }
+
+    /// `run_once`, with `then_skip` only if written.
+    fn run_once(&mut self, e: X<'_, '_>, id: &str) -> Option<String> {
+        self.only_attributes(e, id, &["then_skip"]);
+        match e.attribute("then_skip").map(str::trim) {
+            None => Some("run_once".to_owned()),
+            Some(v) => match parse_bool(v) {
+                Some(b) => Some(format!("run_once(then_skip = {b})")),
+                None => {
+                    self.error(
+                        self.attr_at(e, "then_skip"),
+                        format!("`then_skip=\"{v}\"`: expected `true` or `false`"),
+                    );
+                    None
+                }
+            },
+        }
     }
 
     fn children(
@@ -187,35 +196,8 @@ impl Reader<'_> {
         let mut allowed: Vec<&str> = names.iter().map(String::as_str).collect();
         allowed.push("variable");
         self.only_attributes(e, id, &allowed);
-        let key = match e.attribute("variable").map(|v| Value::parse(v, "variable")) {
-            Some(Value::Key(k)) => k,
-            Some(Value::Literal(v)) => {
-                self.error(
-                    self.attr_at(e, "variable"),
-                    format!(
-                        "`variable=\"{v}\"` of `{id}` must be a blackboard key such as `{{mode}}`"
-                    ),
-                );
-                return None;
-            }
-            None => {
-                self.error(
-                    self.at(e),
-                    format!("`{id}` needs `variable`, the blackboard key it switches on"),
-                );
-                return None;
-            }
-        };
-        let mut values = Vec::new();
-        for name in &names {
-            match e.attribute(name.as_str()) {
-                Some(v) => values.push(v.to_owned()),
-                None => {
-                    self.error(self.at(e), format!("`{id}` needs `{name}`"));
-                    return None;
-                }
-            }
-        }
+        let key = self.switch_key(e, id)?;
+        let values = self.case_values(e, id, &names)?;
         if kids.len() != cases + 1 {
             self.error(
                 self.at(e),
@@ -237,6 +219,44 @@ impl Reader<'_> {
             cases: values,
             children,
         })
+    }
+
+    /// The blackboard key a `SwitchN` reads, from `variable`.
+    fn switch_key(&mut self, e: X<'_, '_>, id: &str) -> Option<String> {
+        match e.attribute("variable").map(|v| Value::parse(v, "variable")) {
+            Some(Value::Key(k)) => Some(k),
+            Some(Value::Literal(v)) => {
+                self.error(
+                    self.attr_at(e, "variable"),
+                    format!(
+                        "`variable=\"{v}\"` of `{id}` must be a blackboard key such as `{{mode}}`"
+                    ),
+                );
+                None
+            }
+            None => {
+                self.error(
+                    self.at(e),
+                    format!("`{id}` needs `variable`, the blackboard key it switches on"),
+                );
+                None
+            }
+        }
+    }
+
+    /// The values of a `SwitchN`'s `case_1` .. `case_N`, every one required.
+    fn case_values(&mut self, e: X<'_, '_>, id: &str, names: &[String]) -> Option<Vec<String>> {
+        let mut values = Vec::new();
+        for name in names {
+            match e.attribute(name.as_str()) {
+                Some(v) => values.push(v.to_owned()),
+                None => {
+                    self.error(self.at(e), format!("`{id}` needs `{name}`"));
+                    return None;
+                }
+            }
+        }
+        Some(values)
     }
 
     fn script(&mut self, e: X<'_, '_>, id: &str, condition: bool) -> Option<Kind> {
