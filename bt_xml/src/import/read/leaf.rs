@@ -11,6 +11,20 @@ impl Reader<'_> {
         kids: &[X<'_, '_>],
     ) -> Option<Kind> {
         let pos = self.at(e);
+        self.registered(pos, id, tag, kids)?;
+        self.no_children(e, id, kids);
+        self.leaf_category(pos, id, tag)?;
+        let ports = self.port_args(e, id);
+        Some(Kind::Leaf {
+            id: id.to_owned(),
+            ports,
+        })
+    }
+
+    /// Errors, as `None`, for an ID that is not a leaf: a tree, a custom
+    /// node, a subtree's model, or an unknown ID with children (a leaf
+    /// BT.CPP registers has none).
+    fn registered(&mut self, pos: Pos, id: &str, tag: &str, kids: &[X<'_, '_>]) -> Option<()> {
         if self.tree_ids.contains(id) && tag != "Action" && tag != "Condition" {
             self.error(
                 pos,
@@ -22,14 +36,14 @@ impl Reader<'_> {
         match declared {
             Some(Category::Custom | Category::Decorator) => {
                 self.error(pos, format!("`{id}` is a custom control or decorator; the DSL has only BT.CPP's built-in ones"));
-                return None;
+                None
             }
             Some(Category::SubTree) => {
                 self.error(
                     pos,
                     format!("`{id}` is declared as a subtree: run it with <SubTree ID=\"{id}\"/>"),
                 );
-                return None;
+                None
             }
             None if !kids.is_empty() || matches!(tag, "Control" | "Decorator") => {
                 let mut message = format!(
@@ -39,11 +53,15 @@ impl Reader<'_> {
                     message.push_str(&format!("; did you mean `{best}`?"));
                 }
                 self.error(pos, message);
-                return None;
+                None
             }
-            _ => {}
+            _ => Some(()),
         }
-        self.no_children(e, id, kids);
+    }
+
+    /// Checks that an explicit `<Condition>` or `<Action>` is what the leaf
+    /// is; an undeclared leaf becomes one, an action unless said otherwise.
+    fn leaf_category(&mut self, pos: Pos, id: &str, tag: &str) -> Option<()> {
         let want = match tag {
             "Condition" => Some(Category::Condition),
             "Action" => Some(Category::Action),
@@ -67,11 +85,7 @@ impl Reader<'_> {
                 .push(pos, format!("`{id}` is used as <{tag}> but is {is}"));
             return None;
         }
-        let ports = self.port_args(e, id);
-        Some(Kind::Leaf {
-            id: id.to_owned(),
-            ports,
-        })
+        Some(())
     }
 
     /// The port attributes of a registered node, checked against its model
@@ -183,7 +197,15 @@ impl Reader<'_> {
             },
             pos,
         };
-        for h in own.into_iter().filter(|h| !h.kind.is_guard()).chain([call]) {
+        let completions = own.into_iter().filter(|h| !h.kind.is_guard());
+        self.add_hooks(&mut node, completions.chain([call]));
+        Some(node)
+    }
+
+    /// Puts `hooks` on `node`, in the DSL's order; one the node already
+    /// has is an error, as the DSL has one of each.
+    fn add_hooks(&mut self, node: &mut Node, hooks: impl Iterator<Item = Hook>) {
+        for h in hooks {
             if node.hooks.iter().any(|x| x.kind == h.kind) {
                 self.error(
                     h.pos,
@@ -199,7 +221,6 @@ impl Reader<'_> {
         }
         node.hooks
             .sort_by_key(|h| HookKind::ALL.iter().position(|k| *k == h.kind));
-        Some(node)
     }
 
     pub(super) fn subtree(&mut self, e: X<'_, '_>, id: &str) -> Option<Kind> {
