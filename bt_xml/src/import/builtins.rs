@@ -92,6 +92,13 @@ pub fn builtin(id: &str) -> Option<Builtin> {
             }),
         };
     }
+    uncatalogued(id)
+}
+
+/// The built-in IDs outside the catalogue: the `SwitchN` and script nodes,
+/// and the nodes the DSL lacks, each with why.
+fn uncatalogued(id: &str) -> Option<Builtin> {
+    use Builtin::*;
     Some(match id {
         "Switch2" => Switch(2),
         "Switch3" => Switch(3),
