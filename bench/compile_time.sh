@@ -4,7 +4,9 @@
 # holding only that tree (its context type, `bt_file!` and one function
 # that ticks and halts it), in debug and in
 # release, after the crate's dependencies are built. Each time is the best of
-# five builds after touching the crate's source.
+# five builds after touching the crate's source, without incremental
+# compilation (a touched file with the same text would otherwise reuse the
+# previous build's work, which is not what a changed tree costs).
 #   bash bench/compile_time.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -37,12 +39,12 @@ TOML
 } > "$work/src/lib.rs"
 best() { # profile flag... -> seconds
   local best=
-  (cd "$work" && CARGO_TARGET_DIR=target cargo build -q "$@")
+  (cd "$work" && CARGO_INCREMENTAL=0 CARGO_TARGET_DIR=target cargo build -q "$@")
   for _ in 1 2 3 4 5; do
     touch "$work/src/lib.rs"
     local start end t
     start=$(date +%s.%N)
-    (cd "$work" && CARGO_TARGET_DIR=target cargo build -q "$@")
+    (cd "$work" && CARGO_INCREMENTAL=0 CARGO_TARGET_DIR=target cargo build -q "$@")
     end=$(date +%s.%N)
     t=$(awk -v a="$start" -v b="$end" 'BEGIN { printf "%.2f", b - a }')
     if [ -z "$best" ] || awk -v t="$t" -v b="$best" 'BEGIN { exit !(t < b) }'; then best=$t; fi

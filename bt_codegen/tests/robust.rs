@@ -51,7 +51,8 @@ fn nesting_within_the_limit_compiles() {
         "{}",
         &out[..out.len().min(300)]
     );
-    assert!(out.contains("__bt_halt_100"));
+    // The innermost inverter halts its action, which reports its own halt.
+    assert!(out.contains("__bt_halt_99"));
 }
 
 #[test]

@@ -295,6 +295,99 @@ pub fn stop<T: Zero, C: Cell<T>>(cursor: &mut C, status: Status, at: T) -> Statu
     status
 }
 
+/// A sequence's or fallback's child result (SEQ-1, FB-1): whether the node
+/// stops at it. A `go` result (success in a sequence, failure in a
+/// fallback) moves on and means not every child was skipped.
+#[inline(always)]
+pub fn stops(status: Status, go: Status, skipped: &mut bool) -> bool {
+    if status == go {
+        *skipped = false;
+        false
+    } else {
+        !matches!(status, Status::Skipped)
+    }
+}
+
+/// A reactive node stopping at child `at`: remembers which child stopped it
+/// and returns that child's `status`.
+#[inline(always)]
+pub fn at<T>(stopped: &mut T, status: Status, at: T) -> Status {
+    *stopped = at;
+    status
+}
+
+/// A `sequence_with_memory` while it ticks (SEQM-1 to SEQM-3): where it
+/// resumed, whether that child was running, and what it will store.
+#[derive(Clone, Copy, Debug)]
+pub struct Memory<T> {
+    from: T,
+    resumed: bool,
+    skipped: bool,
+    /// The place to store: the child to resume at.
+    pub place: T,
+    /// Whether the child at `place` is running.
+    pub running: bool,
+}
+
+impl<T: Copy + PartialEq + Zero> Memory<T> {
+    /// Resumes at child `from`, which was running if `resumed`.
+    #[inline(always)]
+    pub fn new(from: T, resumed: bool) -> Self {
+        Memory {
+            from,
+            resumed,
+            skipped: from == T::ZERO,
+            place: from,
+            running: resumed,
+        }
+    }
+
+    /// Child `i`'s result, `next` being the place after it: `Some` when the
+    /// node stops with that status. With `yields`, a child that was idle
+    /// before this tick and succeeded within it makes the node yield
+    /// (SEQM-3), so the caller can interrupt.
+    #[inline(always)]
+    pub fn step(
+        &mut self,
+        status: Status,
+        i: T,
+        next: T,
+        yields: bool,
+        wake: &mut bool,
+    ) -> Option<Status> {
+        match status {
+            Status::Success => {
+                self.skipped = false;
+                if yields && !(self.from == i && self.resumed) {
+                    self.place = next;
+                    self.running = false;
+                    *wake = true;
+                    return Some(Status::Running);
+                }
+                None
+            }
+            Status::Skipped => None,
+            other => {
+                self.place = i;
+                self.running = matches!(other, Status::Running);
+                Some(other)
+            }
+        }
+    }
+
+    /// Every child done: back to the first, and the node's result.
+    #[inline(always)]
+    pub fn done(&mut self) -> Status {
+        self.place = T::ZERO;
+        self.running = false;
+        if self.skipped {
+            Status::Skipped
+        } else {
+            Status::Success
+        }
+    }
+}
+
 impl<T: Copy + Zero> Cell<T> for T {
     const IDLE: Self = T::ZERO;
     #[inline(always)]

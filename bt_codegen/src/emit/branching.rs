@@ -50,8 +50,6 @@ impl Emitter<'_> {
             None => then,
         };
         let get = Self::get_slot(&f, &ty);
-        let keep = Self::set_slot(&f, &ty, quote!(__bt_phase));
-        let reset = Self::set_slot(&f, &ty, quote!(0));
         quote! {
             #l: {
                 let mut __bt_phase: u8 = #get;
@@ -65,12 +63,7 @@ impl Emitter<'_> {
                     }
                 }
                 let __bt_b: ::bt::Status = #branch;
-                if __bt_b == __BtRunning {
-                    #keep
-                } else {
-                    #reset
-                }
-                __bt_b
+                __bt::stop(&mut self.#f, __bt_b, __bt_phase)
             }
         }
     }
@@ -107,7 +100,6 @@ impl Emitter<'_> {
         };
         let get = Self::get_slot(&f, &ty);
         let mark_cond = Self::set_slot(&f, &ty, quote!(__bt_branch | #condition));
-        let keep = Self::set_slot(&f, &ty, quote!(__bt_which));
         quote! {
             #l: {
                 let __bt_branch: u8 = #get & #branch;
@@ -132,24 +124,25 @@ impl Emitter<'_> {
                     }
                     __BtFailure => #on_failure,
                 };
-                if __bt_b == __BtRunning {
-                    #keep
-                } else {
-                    #reset
-                }
-                __bt_b
+                __bt::stop(&mut self.#f, __bt_b, __bt_which)
             }
         }
     }
 
     /// SW-1: the running arm (plus one) is remembered, so that choosing a
-    /// different arm halts it first.
+    /// different arm halts it first, through one method per switch (the
+    /// arms' patterns may bind names, so the arm is chosen and ticked in one
+    /// `match`).
     pub(super) fn switch(
         &self,
         id: usize,
         expr: &TokenStream,
         patterns: &[TokenStream],
     ) -> TokenStream {
+        let can_halt = !self
+            .halt_running_child(id, 1, quote!(__bt_running), None)
+            .is_empty();
+        let (ctx, others) = (self.ctx(), Self::halt_others(id));
         let arms =
             self.node(id)
                 .children
@@ -158,32 +151,49 @@ impl Emitter<'_> {
                 .enumerate()
                 .map(|(i, (&c, pattern))| {
                     let mark = self.index(id, i + 1);
-                    let halt_other = self.halt_running_child(id, 1, quote!(__bt_running), None);
                     let child = self.tick(c);
-                    let halt_other = (!halt_other.is_empty()).then(
-                        || quote!(if __bt_running != 0 && __bt_running != #mark { #halt_other }),
-                    );
+                    let halt = can_halt
+                        .then(|| quote!(self.#others(#ctx, __bt_obs, __bt_running, #mark);));
                     quote! {
                         #pattern => {
-                            #halt_other
+                            #halt
                             (#mark, #child)
                         }
                     }
                 });
         let get = self.get(id);
-        let keep = self.set(id, quote!(__bt_arm));
-        let reset = self.set(id, quote!(0));
+        let f = self.field(id);
         quote! {{
             let __bt_running = #get;
             let (__bt_arm, __bt_b) = match #expr {
                 #(#arms)*
             };
-            if __bt_b == __BtRunning {
-                #keep
-            } else {
-                #reset
-            }
-            __bt_b
+            __bt::stop(&mut self.#f, __bt_b, __bt_arm)
         }}
+    }
+
+    /// The name of switch `id`'s method that halts its running arm unless
+    /// it is the one chosen.
+    fn halt_others(id: usize) -> proc_macro2::Ident {
+        quote::format_ident!("__bt_halt_others_{}", id)
+    }
+
+    /// Switch `id`'s method halting the running arm (`running`, the arm plus
+    /// one, 0 for none) when the arm chosen (`chosen`) is another.
+    pub(super) fn halt_others_method(&self, id: usize) -> TokenStream {
+        let halt = self.halt_running_child(id, 1, quote!(__bt_running), None);
+        if halt.is_empty() {
+            return TokenStream::new();
+        }
+        let (ctx, ty, int) = (self.ctx(), &self.tree.context, self.int(id));
+        let f = Self::halt_others(id);
+        quote! {
+            #[inline]
+            fn #f<O: ::bt::Observer>(&mut self, #ctx: &mut #ty, __bt_obs: &mut O, __bt_running: #int, __bt_chosen: #int) {
+                if __bt_running != __bt_chosen {
+                    #halt
+                }
+            }
+        }
     }
 }

@@ -40,7 +40,7 @@ impl Emitter<'_> {
         let yields = crate::lower::yields(node);
         let (counted, other) = (status(repeat), status(!repeat));
         let (counted_value, other_value) = (status(repeat), status(!repeat));
-        let flag = self.field_of(id, "child_running");
+        let flag = self.field_of(id, super::state::CHILD_RUNNING);
         let set_flag = |v: bool| yields.then(|| Self::set_slot(&flag, &quote!(bool), quote!(#v)));
         let f = self.field(id);
         let stored = matches!(count, Count::Times(n) if n > 1);
@@ -130,7 +130,7 @@ impl Emitter<'_> {
     /// KRUF-1: only a failure ends it; the flag says whether the child runs.
     fn keep_running_until_failure(&self, id: usize) -> TokenStream {
         let c = self.tick(self.node(id).children[0]);
-        let flag = self.field_of(id, "child_running");
+        let flag = self.field_of(id, super::state::CHILD_RUNNING);
         let set = Self::set_slot(&flag, &quote!(bool), quote!(__bt_c == __BtRunning));
         quote! {{
             let __bt_c = #c;

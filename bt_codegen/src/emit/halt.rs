@@ -17,13 +17,13 @@ impl Emitter<'_> {
         self.tree
             .nodes
             .iter()
-            .filter(|n| n.runs != Runs::Never)
+            .filter(|n| n.runs != Runs::Never && !self.halted_inline(n.id))
             .map(|node| {
                 let name = format_ident!("__bt_halt_{}", node.id);
                 let body = self.halt_body(node.id);
                 let guard = (node.hooks.has_guards()).then(|| {
                     Self::set_slot(
-                        &self.field_of(node.id, "guarded_running"),
+                        &self.field_of(node.id, super::state::GUARDED_RUNNING),
                         &quote!(bool),
                         quote!(false),
                     )
@@ -105,7 +105,7 @@ impl Emitter<'_> {
     /// `halt` if the node's "child is running" flag is set, then the flag
     /// cleared.
     fn flagged(&self, id: usize, halt: TokenStream) -> TokenStream {
-        let flag = self.field_of(id, "child_running");
+        let flag = self.field_of(id, super::state::CHILD_RUNNING);
         let get = Self::get_slot(&flag, &quote!(bool));
         let clear = Self::set_slot(&flag, &quote!(bool), quote!(false));
         quote!(if #get { #halt } #clear)
@@ -263,10 +263,22 @@ impl Emitter<'_> {
             .unwrap_or_default()
     }
 
+    /// Whether halting node `id` is only reporting it: a plain action keeps
+    /// no state and has no hook, so its parent reports the halt itself
+    /// rather than calling a method (the root keeps its method, which the
+    /// tree's `halt` calls).
+    fn halted_inline(&self, id: usize) -> bool {
+        id != 0 && self.plain_leaf(id).is_some() && self.node(id).hooks.on_halted.is_none()
+    }
+
     /// The call that halts child `c`, if it can run at all.
     fn halt_call(&self, c: usize) -> Option<TokenStream> {
         if self.node(c).runs == Runs::Never {
             return None;
+        }
+        if self.halted_inline(c) {
+            let n = Literal::usize_unsuffixed(c);
+            return Some(quote!(__bt_obs.on_halt(#n)));
         }
         let (ctx, f) = (self.ctx(), format_ident!("__bt_halt_{}", c));
         Some(quote!(self.#f(#ctx, __bt_obs)))

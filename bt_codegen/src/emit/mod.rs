@@ -400,6 +400,12 @@ impl Emitter<'_> {
             .subtrees()
             .map(|s| self.subtree_context_method(s.id));
         let halts = self.halt_methods();
+        let switches = self
+            .tree
+            .nodes
+            .iter()
+            .filter(|n| matches!(n.kind, Kind::Switch { .. }))
+            .map(|n| self.halt_others_method(n.id));
         let meta = self.nodes_tables();
         let allowed = allowed_lints();
         let ticks = self.methods.borrow();
@@ -429,6 +435,7 @@ impl Emitter<'_> {
                     #bases
                     #meta
                     #halts
+                    #(#switches)*
                     #(#ticks)*
                 }
             };

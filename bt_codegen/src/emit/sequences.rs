@@ -37,7 +37,7 @@ impl Emitter<'_> {
         // The cursor holds the running child plus one, 0 when idle, so that
         // the node itself knows whether it is running.
         let children = node.children.iter().enumerate().map(|(i, &c)| {
-            let (bind, scrutinee) = self.bind(c, self.tick(c));
+            let child = self.tick(c);
             let mark = self.index(id, i + 1);
             let stop = if cursor {
                 quote!(__bt::stop(&mut self.#f, __bt_c, #mark))
@@ -45,11 +45,9 @@ impl Emitter<'_> {
                 quote!(__bt_c)
             };
             let arm = quote! {
-                #bind
-                match #scrutinee {
-                    #go => __bt_skipped = false,
-                    __BtSkipped => {}
-                    __bt_c => break #l #stop,
+                let __bt_c = #child;
+                if __bt::stops(__bt_c, #go, &mut __bt_skipped) {
+                    break #l #stop;
                 }
             };
             if cursor {
@@ -80,81 +78,48 @@ impl Emitter<'_> {
 
     /// `sequence_with_memory` (SEQM-1 to SEQM-3): the place survives
     /// failures and halts, and the node yields after each child that
-    /// succeeded synchronously while more remain.
+    /// succeeded synchronously while more remain. The runtime's `Memory`
+    /// decides each step; the place (and the running child's flag, in a
+    /// node that yields) is stored once, as the node returns.
     fn sequence_with_memory(&self, id: usize) -> TokenStream {
         let node = self.node(id);
         let l = block_label("", id);
         let f = self.field(id);
         let yields = crate::lower::yields(node);
-        let running_flag = self.field_of(id, "child_running");
-        let set_running = |v: bool| {
-            yields.then(|| {
-                Self::set_slot(
-                    &running_flag,
-                    &quote!(bool),
-                    if v { quote!(true) } else { quote!(false) },
-                )
-            })
-        };
+        let flag = self.field_of(id, super::state::CHILD_RUNNING);
         let last = node.children.len() - 1;
         let children = node.children.iter().enumerate().map(|(i, &c)| {
-            let (bind, scrutinee) = self.bind(c, self.tick(c));
-            let idx = self.index(id, i);
-            let next = self.index(id, i + 1);
-            let on_success = (yields && i < last).then(|| {
-                let idle = set_running(false);
-                quote! {
-                    // SEQM-3: a child that was idle before this tick finished
-                    // within it; yield so the caller can interrupt.
-                    if !(__bt_from == #idx && __bt_resumed) {
-                        self.#f = #next;
-                        #idle
-                        *__bt_wake = true;
-                        break #l __BtRunning;
-                    }
-                }
-            });
-            // A running or failed child keeps the place; only a running one
-            // sets the flag.
-            let flag = yields.then(|| {
-                Self::set_slot(&running_flag, &quote!(bool), quote!(__bt_c == __BtRunning))
-            });
+            let child = self.tick(c);
+            let (idx, next) = (self.index(id, i), self.index(id, i + 1));
+            let yields_here = yields && i < last;
             quote! {
                 if __bt_from <= #idx {
-                    #bind
-                    match #scrutinee {
-                        __BtSuccess => {
-                            __bt_skipped = false;
-                            #on_success
-                        }
-                        __BtSkipped => {}
-                        __bt_c => {
-                            self.#f = #idx;
-                            #flag
-                            break #l __bt_c;
-                        }
+                    let __bt_c = #child;
+                    if let __BtSome(__bt_r) = __bt_k.step(__bt_c, #idx, #next, #yields_here, __bt_wake) {
+                        break #l __bt_r;
                     }
                 }
             }
         });
-        let resumed = if yields {
-            let get = Self::get_slot(&running_flag, &quote!(bool));
-            quote!(let __bt_resumed = #get;)
+        let (resumed, store_flag) = if yields {
+            (
+                Self::get_slot(&flag, &quote!(bool)),
+                Self::set_slot(&flag, &quote!(bool), quote!(__bt_k.running)),
+            )
         } else {
-            TokenStream::new()
+            (quote!(false), TokenStream::new())
         };
-        let idle = set_running(false);
-        quote! {
-            #l: {
-                let __bt_from = self.#f;
-                #resumed
-                let mut __bt_skipped = __bt_from == 0;
+        quote! {{
+            let __bt_from = self.#f;
+            let mut __bt_k = __bt::Memory::new(__bt_from, #resumed);
+            let __bt_r = #l: {
                 #(#children)*
-                self.#f = 0;
-                #idle
-                if __bt_skipped { __BtSkipped } else { __BtSuccess }
-            }
-        }
+                __bt_k.done()
+            };
+            self.#f = __bt_k.place;
+            #store_flag
+            __bt_r
+        }}
     }
 
     /// `reactive_sequence` (RSEQ-1, RSEQ-2) and `reactive_fallback` (RFB-1):
@@ -167,25 +132,22 @@ impl Emitter<'_> {
         let go = status(seq);
         let typed = node.runs != Runs::Never;
         let children = node.children.iter().enumerate().map(|(i, &c)| {
-            let (bind, scrutinee) = self.bind(c, self.tick(c));
+            let child = self.tick(c);
             let mark = self.index(id, i + 1);
+            let stop = if typed {
+                quote!(__bt::at(&mut __bt_at, __bt_c, #mark))
+            } else {
+                quote!(__bt_c)
+            };
             // A running child that finished is no longer the one to halt.
             let finished = (typed && self.node(c).runs != Runs::Never)
                 .then(|| quote!(if __bt_running == #mark { __bt_running = 0; }));
-            let at = typed.then(|| quote!(__bt_at = #mark;));
             quote! {
-                #bind
-                match #scrutinee {
-                    #go => {
-                        #finished
-                        __bt_skipped = false;
-                    }
-                    __BtSkipped => { #finished }
-                    __bt_c => {
-                        #at
-                        break #l __bt_c;
-                    }
+                let __bt_c = #child;
+                if __bt::stops(__bt_c, #go, &mut __bt_skipped) {
+                    break #l #stop;
                 }
+                #finished
             }
         });
         if !typed {

@@ -7,6 +7,15 @@ use bt_grammar::{Builtin, Control, Count, Decorator};
 use proc_macro2::{Ident, TokenStream};
 use quote::{format_ident, quote, quote_spanned};
 
+/// The suffix of a node's flag saying its child is running, for nodes whose
+/// own state cannot say (a `sequence_with_memory` that yields, `repeat`,
+/// `retry`, `keep_running_until_failure`).
+pub(super) const CHILD_RUNNING: &str = "child_running";
+
+/// The suffix of a guarded node's flag saying it is running under its
+/// guards (GUARD-2 re-checks only `while_` then).
+pub(super) const GUARDED_RUNNING: &str = "guarded_running";
+
 /// One field of the state struct.
 pub(super) struct Field {
     pub name: Ident,
@@ -101,7 +110,7 @@ impl Emitter<'_> {
                     out.push(Field::plain(field, self.int(id), quote!(0)));
                     if crate::lower::yields(node) {
                         out.push(Field::slot(
-                            self.field_of(id, "child_running"),
+                            self.field_of(id, CHILD_RUNNING),
                             quote!(bool),
                             child_gate,
                         ));
@@ -130,7 +139,7 @@ impl Emitter<'_> {
                     }
                     if crate::lower::yields(node) {
                         out.push(Field::slot(
-                            self.field_of(id, "child_running"),
+                            self.field_of(id, CHILD_RUNNING),
                             quote!(bool),
                             child_gate,
                         ));
@@ -138,7 +147,7 @@ impl Emitter<'_> {
                 }
                 Kind::Decorator(Decorator::KeepRunningUntilFailure) => {
                     out.push(Field::slot(
-                        self.field_of(id, "child_running"),
+                        self.field_of(id, CHILD_RUNNING),
                         quote!(bool),
                         child_gate,
                     ));
@@ -185,7 +194,7 @@ impl Emitter<'_> {
             }
             if node.hooks.has_guards() && runs {
                 out.push(Field::slot(
-                    self.field_of(id, "guarded_running"),
+                    self.field_of(id, GUARDED_RUNNING),
                     quote!(bool),
                     self.gate(id),
                 ));

@@ -70,7 +70,7 @@ impl Emitter<'_> {
 
     /// A condition or action without guards or hooks, as one expression:
     /// its `on_enter` is reported before the user's code runs.
-    fn plain_leaf(&self, id: usize) -> Option<TokenStream> {
+    pub(super) fn plain_leaf(&self, id: usize) -> Option<TokenStream> {
         let node = self.node(id);
         if node.hooks.has_guards() || node.hooks.has_completion_hooks() {
             return None;
@@ -226,7 +226,7 @@ impl Emitter<'_> {
         }
         let l = block_label("guard_", id);
         let runs = node.runs != Runs::Never;
-        let flag = self.field_of(id, "guarded_running");
+        let flag = self.field_of(id, super::state::GUARDED_RUNNING);
         let guards = h.has_guards().then(|| {
             let failure_if = h
                 .failure_if
