@@ -2,12 +2,9 @@
 //! hidden items its pass uses. Output order is deterministic.
 
 mod api;
-mod branching;
-mod decorators;
 mod halt;
+mod kinds;
 mod meta;
-mod parallel;
-mod sequences;
 mod state;
 mod tick;
 

@@ -2,10 +2,10 @@
 //! ticks, each slot compiled out (zero-sized) when its node cannot run.
 
 use super::Emitter;
-use crate::lower::{Kind, Runs};
-use bt_grammar::{Builtin, Control, Count, Decorator};
+use crate::lower::Runs;
+
 use proc_macro2::{Ident, TokenStream};
-use quote::{format_ident, quote, quote_spanned};
+use quote::{format_ident, quote};
 
 /// The suffix of a node's flag saying its child is running, for nodes whose
 /// own state cannot say (a `sequence_with_memory` that yields, `repeat`,
@@ -29,7 +29,7 @@ pub(super) struct Field {
 
 impl Field {
     /// A slot that exists only when `gate` holds.
-    fn slot(name: Ident, int: TokenStream, gate: TokenStream) -> Field {
+    pub(super) fn slot(name: Ident, int: TokenStream, gate: TokenStream) -> Field {
         Field {
             name,
             ty: quote!(::bt::__private_0_1_0::Slot<#int, { #gate }>),
@@ -38,7 +38,7 @@ impl Field {
         }
     }
 
-    fn plain(name: Ident, ty: TokenStream, init: TokenStream) -> Field {
+    pub(super) fn plain(name: Ident, ty: TokenStream, init: TokenStream) -> Field {
         Field {
             name,
             ty,
@@ -47,7 +47,7 @@ impl Field {
         }
     }
 
-    fn held_while_idle(self) -> Field {
+    pub(super) fn held_while_idle(self) -> Field {
         Field {
             held_while_idle: true,
             ..self
@@ -103,95 +103,8 @@ impl Emitter<'_> {
         }
         for node in &self.tree.nodes {
             let id = node.id;
-            let (field, gate, child_gate) = (self.field(id), self.gate(id), self.children_gate(id));
             let runs = node.runs != Runs::Never;
-            match &node.kind {
-                Kind::Control(Control::SequenceWithMemory) => {
-                    out.push(Field::plain(field, self.int(id), quote!(0)));
-                    if crate::lower::yields(node) {
-                        out.push(Field::slot(
-                            self.field_of(id, CHILD_RUNNING),
-                            quote!(bool),
-                            child_gate,
-                        ));
-                    }
-                }
-                Kind::Control(Control::Parallel { .. } | Control::ParallelAll { .. }) => {
-                    let masks = mask_type(node.children.len());
-                    out.push(Field::slot(
-                        field,
-                        quote!(::bt::__private_0_1_0::Masks<#masks>),
-                        gate,
-                    ));
-                }
-                Kind::Control(Control::IfThenElse | Control::WhileDoElse) => {
-                    out.push(Field::slot(field, quote!(u8), gate));
-                }
-                Kind::Control(_) if runs => out.push(Field::slot(field, self.int(id), gate)),
-                Kind::Switch { .. } => out.push(Field::slot(field, self.int(id), gate)),
-                Kind::Decorator(Decorator::Repeat(c) | Decorator::Retry(c)) => {
-                    if let Count::Times(n) = c
-                        && *n > 1
-                    {
-                        out.push(
-                            Field::plain(field, count_type(*n), quote!(0)).held_while_idle(),
-                        );
-                    }
-                    if crate::lower::yields(node) {
-                        out.push(Field::slot(
-                            self.field_of(id, CHILD_RUNNING),
-                            quote!(bool),
-                            child_gate,
-                        ));
-                    }
-                }
-                Kind::Decorator(Decorator::KeepRunningUntilFailure) => {
-                    out.push(Field::slot(
-                        self.field_of(id, CHILD_RUNNING),
-                        quote!(bool),
-                        child_gate,
-                    ));
-                }
-                Kind::Decorator(Decorator::RunOnce { .. }) => {
-                    out.push(Field::plain(field, quote!(u8), quote!(0)))
-                }
-                Kind::Decorator(Decorator::Delay(_)) => out.push(Field::plain(
-                    field,
-                    quote!(::bt::__private_0_1_0::DelayState),
-                    quote!(::bt::__private_0_1_0::DelayState {
-                        start: ::core::option::Option::None,
-                        child_running: false
-                    }),
-                )),
-                Kind::Decorator(Decorator::Timeout(_)) => {
-                    out.push(Field::slot(
-                        field,
-                        quote!(::core::option::Option<::core::time::Duration>),
-                        gate,
-                    ));
-                }
-                Kind::Builtin(Builtin::Sleep(ms)) if *ms > 0 => out.push(Field::plain(
-                    field,
-                    quote!(::core::option::Option<::core::time::Duration>),
-                    quote!(::core::option::Option::None),
-                )),
-                Kind::Task { expr, ty } => {
-                    let span = crate::lower::first_span(expr);
-                    out.push(Field::plain(
-                        field,
-                        quote!(::bt::__private_0_1_0::TaskSlot<#ty>),
-                        quote_spanned!(span=> ::bt::__private_0_1_0::TaskSlot::<#ty>::new(#expr)),
-                    ));
-                }
-                Kind::Subtree { tree, .. } => out.push(Field::plain(
-                    field,
-                    tree.clone(),
-                    // A qualified path, so that an unknown name is one error, the same
-                    // as at the field's type.
-                    quote_spanned!(crate::lower::first_span(tree)=> <#tree as ::core::default::Default>::default()),
-                )),
-                _ => {}
-            }
+            out.extend(self.kind_fields(id));
             if node.hooks.has_guards() && runs {
                 out.push(Field::slot(
                     self.field_of(id, GUARDED_RUNNING),

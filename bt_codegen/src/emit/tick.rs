@@ -4,7 +4,6 @@
 
 use super::{Emitter, block_label};
 use crate::lower::{Kind, Runs};
-use bt_grammar::Builtin;
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote, quote_spanned};
 
@@ -30,7 +29,7 @@ impl Emitter<'_> {
         if let Some(leaf) = self.plain_leaf(id) {
             return leaf;
         }
-        let body = self.guarded(id, self.body(id));
+        let body = self.guarded(id, self.kind_tick(id));
         let n = Literal::usize_unsuffixed(id);
         let code = quote! {
             __bt_obs.on_enter(#n);
@@ -91,87 +90,6 @@ impl Emitter<'_> {
         }
     }
 
-    /// What the node itself does, without guards or hooks.
-    fn body(&self, id: usize) -> TokenStream {
-        let node = self.node(id);
-        let ctx = self.ctx();
-        match &node.kind {
-            Kind::Condition(expr) => quote! {
-                if #expr { __BtSuccess } else { __BtFailure }
-            },
-            Kind::Action { expr, inline: true } => {
-                quote_spanned!(crate::lower::first_span(expr)=> ::bt::IntoStatus::into_status(#expr))
-            }
-            Kind::Action { inline: false, .. } => {
-                let f = format_ident!("__bt_action_{}", id);
-                let name = &self.tree.name;
-                quote!(::bt::IntoStatus::into_status(#name::#f(#ctx)))
-            }
-            Kind::Task { expr, .. } => self.run_task(id, expr, false),
-            Kind::Builtin(Builtin::AlwaysSuccess) => quote!(__BtSuccess),
-            Kind::Builtin(Builtin::AlwaysFailure) => quote!(__BtFailure),
-            Kind::Builtin(Builtin::Sleep(0)) => quote!(__BtSuccess),
-            Kind::Builtin(Builtin::Sleep(ms)) => self.sleep(id, *ms),
-            Kind::Subtree { tree, .. } => {
-                let field = self.field(id);
-                let on = self.subtree_context(id);
-                let base = format_ident!("__BT_BASE_{}", id);
-                let name = &self.tree.name;
-                quote_spanned! {crate::lower::first_span(tree)=>
-                    <#tree as ::bt::Tree>::__pass(
-                        &mut self.#field,
-                        #on,
-                        &mut ::bt::Offset::new(__bt_obs, #name::#base),
-                        __bt_wake,
-                    )
-                }
-            }
-            Kind::Control(c) => self.control(id, *c),
-            Kind::Decorator(d) => self.decorator(id, *d),
-            Kind::Switch { expr, patterns } => self.switch(id, expr, patterns),
-        }
-    }
-
-    /// The context subtree node `id` runs on, through its one conversion
-    /// method, so that a wrong context is one error wherever it is used.
-    pub(super) fn subtree_context(&self, id: usize) -> TokenStream {
-        let (name, ctx) = (&self.tree.name, self.ctx());
-        let f = format_ident!("__bt_context_{}", id);
-        quote!(#name::#f(#ctx))
-    }
-
-    /// The conversion method of subtree node `id`: the same context, or
-    /// `&mut PLACE`, checked by the subtree's context trait at the
-    /// subtree's name.
-    pub(super) fn subtree_context_method(&self, id: usize) -> TokenStream {
-        let Kind::Subtree { tree, place } = &self.node(id).kind else {
-            return TokenStream::new();
-        };
-        let at = crate::lower::first_span(tree);
-        let (ctx, ty) = (self.ctx(), &self.tree.context);
-        let on = match place {
-            Some(p) => quote_spanned!(crate::lower::first_span(p)=> &mut #p),
-            None => {
-                let mut ctx = ctx.clone();
-                ctx.set_span(at);
-                quote!(#ctx)
-            }
-        };
-        let f = format_ident!("__bt_context_{}", id);
-        // A trait method called directly: a wrong context is one error in
-        // the runtime's words, with no note about a private bound; through
-        // qualified paths, an unknown subtree stays rustc's one error.
-        let get = quote_spanned! {at=>
-            <_ as ::bt::SubtreeContext<#tree, <#tree as ::bt::Tree>::Context>>::context(#on)
-        };
-        quote! {
-            #[inline(always)]
-            fn #f(#ctx: &mut #ty) -> &mut <#tree as ::bt::Tree>::Context {
-                #get
-            }
-        }
-    }
-
     /// The context's time, read where a timed node is written so that a
     /// context without `bt::Clock` is reported at that node.
     pub(super) fn now(&self, id: usize) -> TokenStream {
@@ -181,40 +99,6 @@ impl Emitter<'_> {
         // The type is respanned too: rustc reports the missing impl at it.
         let ty = crate::file_source::respan(self.tree.context.clone(), span);
         quote_spanned!(span=> <#ty as ::bt::Clock>::now(&*#ctx))
-    }
-
-    /// Ticks or halts a task; both calls carry the task expression's span,
-    /// so a value that is not a task is one error there.
-    pub(super) fn run_task(&self, id: usize, expr: &TokenStream, halt: bool) -> TokenStream {
-        let span = crate::lower::first_span(expr);
-        let mut f = self.field(id);
-        f.set_span(span);
-        let ty = &self.tree.context;
-        let mut ctx = self.ctx().clone();
-        ctx.set_span(span);
-        quote_spanned!(span=> __bt::TaskSlot::run::<#ty>(&mut self.#f, #ctx, #halt))
-    }
-
-    /// LEAF-4: `sleep(D)` is running until D has passed since it started.
-    fn sleep(&self, id: usize, ms: u64) -> TokenStream {
-        let f = self.field(id);
-        let now = self.now(id);
-        quote! {{
-            let __bt_now = #now;
-            match self.#f {
-                ::core::option::Option::None => {
-                    self.#f = ::core::option::Option::Some(__bt_now);
-                    __BtRunning
-                }
-                ::core::option::Option::Some(__bt_start)
-                    if __bt_now.saturating_sub(__bt_start) >= ::core::time::Duration::from_millis(#ms) =>
-                {
-                    self.#f = ::core::option::Option::None;
-                    __BtSuccess
-                }
-                ::core::option::Option::Some(_) => __BtRunning,
-            }
-        }}
     }
 
     /// GUARD-1, GUARD-2 and HOOK-1 around a node's body.

@@ -1,34 +1,53 @@
 //! Sequences and fallbacks: SEQ, SEQM, RSEQ, FB, RFB. Cursor reads and
 //! `Running` paths behind children that cannot run fold away.
 
-use super::{Emitter, block_label, status};
+use crate::emit::state::{CHILD_RUNNING, Field};
+use crate::emit::{Emitter, block_label, status};
 use crate::lower::Runs;
 use bt_grammar::Control;
 use proc_macro2::TokenStream;
 use quote::quote;
 
 impl Emitter<'_> {
-    pub(super) fn control(&self, id: usize, c: Control) -> TokenStream {
-        match c {
-            Control::Sequence => self.sequence(id, true),
-            Control::Fallback => self.sequence(id, false),
-            Control::SequenceWithMemory => self.sequence_with_memory(id),
-            Control::ReactiveSequence => self.reactive(id, true),
-            Control::ReactiveFallback => self.reactive(id, false),
-            Control::Parallel {
-                success,
-                failure,
-                success_relative,
-            } => self.parallel(id, success, failure, success_relative),
-            Control::ParallelAll { max_failures } => self.parallel_all(id, max_failures),
-            Control::IfThenElse => self.if_then_else(id),
-            Control::WhileDoElse => self.while_do_else(id),
+    /// A cursor (the running child plus one) where the node can run; a
+    /// `sequence_with_memory` keeps its place always, and a flag saying its
+    /// child runs where it yields (the place alone cannot say then).
+    pub(super) fn sequence_fields(&self, id: usize, c: Control) -> Vec<Field> {
+        let node = self.node(id);
+        let field = self.field(id);
+        if c != Control::SequenceWithMemory {
+            return if node.runs == Runs::Never {
+                Vec::new()
+            } else {
+                vec![Field::slot(field, self.int(id), self.gate(id))]
+            };
         }
+        let mut out = vec![Field::plain(field, self.int(id), quote!(0))];
+        if crate::lower::yields(node) {
+            let flag = self.field_of(id, CHILD_RUNNING);
+            out.push(Field::slot(flag, quote!(bool), self.children_gate(id)));
+        }
+        out
+    }
+
+    /// Halts the child a cursor names (the child plus one) and resets the
+    /// cursor: sequences, fallbacks, reactive nodes and `switch`.
+    pub(super) fn halt_cursor(&self, id: usize) -> TokenStream {
+        let running = self.halt_running_child(id, 1, self.get(id), None);
+        let reset = self.set(id, quote!(0));
+        quote!(#running #reset)
+    }
+
+    /// SEQM-2: halting keeps the place; the child there is halted if it runs.
+    pub(super) fn halt_sequence_with_memory(&self, id: usize) -> TokenStream {
+        let f = self.field(id);
+        let halt = self.halt_running_child(id, 0, quote!(self.#f), None);
+        self.if_child_running(id, halt)
     }
 
     /// `sequence` (SEQ-1) and its mirror `fallback` (FB-1): with `seq`, a
     /// success moves on and a failure stops; mirrored otherwise.
-    fn sequence(&self, id: usize, seq: bool) -> TokenStream {
+    pub(super) fn sequence(&self, id: usize, seq: bool) -> TokenStream {
         let node = self.node(id);
         let l = block_label("", id);
         let cursor = node.runs != Runs::Never;
@@ -81,12 +100,12 @@ impl Emitter<'_> {
     /// succeeded synchronously while more remain. The runtime's `Memory`
     /// decides each step; the place (and the running child's flag, in a
     /// node that yields) is stored once, as the node returns.
-    fn sequence_with_memory(&self, id: usize) -> TokenStream {
+    pub(super) fn sequence_with_memory(&self, id: usize) -> TokenStream {
         let node = self.node(id);
         let l = block_label("", id);
         let f = self.field(id);
         let yields = crate::lower::yields(node);
-        let flag = self.field_of(id, super::state::CHILD_RUNNING);
+        let flag = self.field_of(id, CHILD_RUNNING);
         let last = node.children.len() - 1;
         let children = node.children.iter().enumerate().map(|(i, &c)| {
             let child = self.tick(c);
@@ -126,7 +145,7 @@ impl Emitter<'_> {
     /// every tick starts at child 0; the slot holds the running child plus
     /// one. A later child left running is halted once, after the child that
     /// stopped the node (RSEQ-2's order).
-    fn reactive(&self, id: usize, seq: bool) -> TokenStream {
+    pub(super) fn reactive(&self, id: usize, seq: bool) -> TokenStream {
         let node = self.node(id);
         let l = block_label("", id);
         let go = status(seq);

@@ -1,11 +1,88 @@
 //! Decorators: INV, FORCE, REP, RETRY, KRUF, ONCE, DELAY, TIMEOUT.
 
-use super::{Emitter, block_label, status};
+use crate::emit::state::{CHILD_RUNNING, Field, count_type};
+use crate::emit::{Emitter, block_label, status};
 use bt_grammar::{Count, Decorator};
 use proc_macro2::TokenStream;
 use quote::quote;
 
 impl Emitter<'_> {
+    /// A count where one is needed (more than one round), the child's
+    /// running flag where the node yields or its kind keeps one, `run_once`'s
+    /// outcome, `delay`'s start and flag, `timeout`'s start.
+    pub(super) fn decorator_fields(&self, id: usize, d: Decorator) -> Vec<Field> {
+        let node = self.node(id);
+        let field = self.field(id);
+        let flag = || {
+            Field::slot(
+                self.field_of(id, CHILD_RUNNING),
+                quote!(bool),
+                self.children_gate(id),
+            )
+        };
+        let mut out = Vec::new();
+        match d {
+            Decorator::Repeat(c) | Decorator::Retry(c) => {
+                if let Count::Times(n) = c
+                    && n > 1
+                {
+                    out.push(Field::plain(field, count_type(n), quote!(0)).held_while_idle());
+                }
+                if crate::lower::yields(node) {
+                    out.push(flag());
+                }
+            }
+            Decorator::KeepRunningUntilFailure => out.push(flag()),
+            Decorator::RunOnce { .. } => out.push(Field::plain(field, quote!(u8), quote!(0))),
+            Decorator::Delay(_) => out.push(Field::plain(
+                field,
+                quote!(::bt::__private_0_1_0::DelayState),
+                quote!(::bt::__private_0_1_0::DelayState {
+                    start: ::core::option::Option::None,
+                    child_running: false
+                }),
+            )),
+            Decorator::Timeout(_) => out.push(Field::slot(
+                field,
+                quote!(::core::option::Option<::core::time::Duration>),
+                self.gate(id),
+            )),
+            Decorator::Inverter | Decorator::ForceSuccess | Decorator::ForceFailure => {}
+        }
+        out
+    }
+
+    /// What halting a decorator does: halt its child where it runs, and
+    /// reset what the kind's row says (a count, a start time; never
+    /// `run_once`'s flag).
+    pub(super) fn halt_decorator(&self, id: usize, d: Decorator) -> TokenStream {
+        let f = self.field(id);
+        let first = self.halt_child(self.node(id).children[0]);
+        match d {
+            Decorator::Inverter
+            | Decorator::ForceSuccess
+            | Decorator::ForceFailure
+            | Decorator::RunOnce { .. } => first,
+            Decorator::Repeat(c) | Decorator::Retry(c) => {
+                let clear =
+                    matches!(c, bt_grammar::Count::Times(2..)).then(|| quote!(self.#f = 0;));
+                let halt = self.if_child_running(id, first);
+                quote!(#halt #clear)
+            }
+            // KRUF-1: the flag is kept whether or not the node yields.
+            Decorator::KeepRunningUntilFailure => self.flagged(id, first),
+            Decorator::Delay(_) => quote! {
+                if self.#f.child_running { #first }
+                self.#f = __bt::DelayState { start: ::core::option::Option::None, child_running: false };
+            },
+            Decorator::Timeout(_) => {
+                let ty = quote!(::core::option::Option<::core::time::Duration>);
+                let reset = Self::set_slot(&f, &ty, quote!(::core::option::Option::None));
+                quote!(#first #reset)
+            }
+        }
+    }
+
     pub(super) fn decorator(&self, id: usize, d: Decorator) -> TokenStream {
         let child = self.node(id).children[0];
         match d {
@@ -40,7 +117,7 @@ impl Emitter<'_> {
         let yields = crate::lower::yields(node);
         let (counted, other) = (status(repeat), status(!repeat));
         let (counted_value, other_value) = (status(repeat), status(!repeat));
-        let flag = self.field_of(id, super::state::CHILD_RUNNING);
+        let flag = self.field_of(id, CHILD_RUNNING);
         let set_flag = |v: bool| yields.then(|| Self::set_slot(&flag, &quote!(bool), quote!(#v)));
         let f = self.field(id);
         let stored = matches!(count, Count::Times(n) if n > 1);
@@ -130,7 +207,7 @@ impl Emitter<'_> {
     /// KRUF-1: only a failure ends it; the flag says whether the child runs.
     fn keep_running_until_failure(&self, id: usize) -> TokenStream {
         let c = self.tick(self.node(id).children[0]);
-        let flag = self.field_of(id, super::state::CHILD_RUNNING);
+        let flag = self.field_of(id, CHILD_RUNNING);
         let set = Self::set_slot(&flag, &quote!(bool), quote!(__bt_c == __BtRunning));
         quote! {{
             let __bt_c = #c;

@@ -1,13 +1,15 @@
 //! Conditional controls: `if_then_else` (ITE-1, ITE-2), `while_do_else`
 //! (WDE-1) and `switch` (SW-1), with DIV-1 for a skipped condition.
 
-use super::{Emitter, block_label};
-use proc_macro2::TokenStream;
+use crate::emit::state::Field;
+use crate::emit::{Emitter, block_label};
+use crate::lower::Kind;
+use proc_macro2::{Literal, TokenStream};
 use quote::quote;
 
 /// The state byte of `while_do_else`: the low two bits name the running
 /// branch, one more bit says the condition is running.
-pub(super) mod wde {
+pub(in crate::emit) mod wde {
     use proc_macro2::Literal;
 
     /// The mask of the branch bits.
@@ -28,6 +30,57 @@ pub(super) mod wde {
 }
 
 impl Emitter<'_> {
+    /// One byte for `if_then_else` and `while_do_else` (the phase, or the
+    /// running branch and condition bits), a cursor for `switch`; none
+    /// needed where the node cannot run.
+    pub(super) fn branching_fields(&self, id: usize) -> Vec<Field> {
+        let int = match self.node(id).kind {
+            Kind::Switch { .. } => self.int(id),
+            _ => quote!(u8),
+        };
+        vec![Field::slot(self.field(id), int, self.gate(id))]
+    }
+
+    /// ITE-2: the slot names the child being ticked (0 the condition).
+    pub(super) fn halt_if_then_else(&self, id: usize) -> TokenStream {
+        let f = self.field(id);
+        let arms = self.node(id).children.iter().enumerate().map(|(i, &c)| {
+            let i = Literal::u8_unsuffixed(i as u8);
+            let halt = self.halt_child(c);
+            quote!(#i => { #halt })
+        });
+        let get = Self::get_slot(&f, &quote!(u8));
+        let reset = Self::set_slot(&f, &quote!(u8), quote!(0));
+        quote! {
+            match #get {
+                #(#arms)*
+                _ => {}
+            }
+            #reset
+        }
+    }
+
+    /// WDE-1: the state byte says which of the condition and the branches run.
+    pub(super) fn halt_while_do_else(&self, id: usize) -> TokenStream {
+        let (f, children) = (self.field(id), &self.node(id).children);
+        let cond = self.halt_child(children[0]);
+        let body = self.halt_child(children[1]);
+        let otherwise = children.get(2).map(|&c| self.halt_child(c));
+        let get = Self::get_slot(&f, &quote!(u8));
+        let reset = Self::set_slot(&f, &quote!(u8), quote!(0));
+        let (branch, doing, other, condition) = wde::literals();
+        quote! {
+            let __bt_st: u8 = #get;
+            if __bt_st & #condition != 0 { #cond }
+            match __bt_st & #branch {
+                #doing => { #body }
+                #other => { #otherwise }
+                _ => {}
+            }
+            #reset
+        }
+    }
+
     /// The slot holds 0 while the condition is being ticked, else the
     /// branch: 1 for `then`, 2 for `else`.
     pub(super) fn if_then_else(&self, id: usize) -> TokenStream {
@@ -180,7 +233,7 @@ impl Emitter<'_> {
 
     /// Switch `id`'s method halting the running arm (`running`, the arm plus
     /// one, 0 for none) when the arm chosen (`chosen`) is another.
-    pub(super) fn halt_others_method(&self, id: usize) -> TokenStream {
+    pub(in crate::emit) fn halt_others_method(&self, id: usize) -> TokenStream {
         let halt = self.halt_running_child(id, 1, quote!(__bt_running), None);
         if halt.is_empty() {
             return TokenStream::new();

@@ -4,13 +4,35 @@
 //! (the runtime's `Masks`) record each child and decide; the generated code
 //! only ticks the children and halts the running ones once, at the end.
 
-use super::state::mask_type;
-use super::{Emitter, block_label};
+use crate::emit::state::{Field, mask_type};
+use crate::emit::{Emitter, block_label};
 use crate::lower::Runs;
 use proc_macro2::{Literal, TokenStream};
 use quote::quote;
 
 impl Emitter<'_> {
+    /// The masks, where the node can run.
+    pub(super) fn parallel_fields(&self, id: usize) -> Vec<Field> {
+        let masks = mask_type(self.node(id).children.len());
+        let ty = quote!(::bt::__private_0_1_0::Masks<#masks>);
+        vec![Field::slot(self.field(id), ty, self.gate(id))]
+    }
+
+    /// PAR-3: halting halts every running child and clears the masks.
+    pub(super) fn halt_parallel(&self, id: usize) -> TokenStream {
+        let f = self.field(id);
+        let bits = mask_type(self.node(id).children.len());
+        let ty = quote!(__bt::Masks<#bits>);
+        let get = Self::get_slot(&f, &ty);
+        let halt = self.halt_masked(id);
+        let clear = Self::set_slot(&f, &ty, quote!(__bt::Zero::ZERO));
+        quote! {
+            let __bt_m = #get;
+            #halt
+            #clear
+        }
+    }
+
     fn masks_type(&self, id: usize) -> TokenStream {
         let bits = mask_type(self.node(id).children.len());
         quote!(__bt::Masks<#bits>)

@@ -1,0 +1,184 @@
+//! Leaves (LEAF-1 to LEAF-4: conditions, actions, tasks, the built-in
+//! leaves) and subtrees: their state, tick and halt.
+
+use crate::emit::Emitter;
+use crate::emit::state::Field;
+use crate::lower::Kind;
+use bt_grammar::Builtin;
+use proc_macro2::TokenStream;
+use quote::{format_ident, quote, quote_spanned};
+
+impl Emitter<'_> {
+    /// A `sleep`'s start, a task object, a subtree's own state; the other
+    /// leaves keep nothing.
+    pub(super) fn leaf_fields(&self, id: usize) -> Vec<Field> {
+        let field = self.field(id);
+        let field = match &self.node(id).kind {
+            Kind::Builtin(Builtin::Sleep(ms)) if *ms > 0 => Field::plain(
+                field,
+                quote!(::core::option::Option<::core::time::Duration>),
+                quote!(::core::option::Option::None),
+            ),
+            Kind::Task { expr, ty } => {
+                let span = crate::lower::first_span(expr);
+                Field::plain(
+                    field,
+                    quote!(::bt::__private_0_1_0::TaskSlot<#ty>),
+                    quote_spanned!(span=> ::bt::__private_0_1_0::TaskSlot::<#ty>::new(#expr)),
+                )
+            }
+            Kind::Subtree { tree, .. } => Field::plain(
+                field,
+                tree.clone(),
+                // A qualified path, so that an unknown name is one error, the same
+                // as at the field's type.
+                quote_spanned!(crate::lower::first_span(tree)=> <#tree as ::core::default::Default>::default()),
+            ),
+            _ => return Vec::new(),
+        };
+        vec![field]
+    }
+
+    /// Halting a leaf: a `sleep` forgets its start (LEAF-4), a task is
+    /// halted (LEAF-3), a subtree halts through its own tree.
+    pub(super) fn halt_leaf(&self, id: usize) -> TokenStream {
+        let f = self.field(id);
+        match &self.node(id).kind {
+            Kind::Builtin(Builtin::Sleep(1..)) => quote!(self.#f = ::core::option::Option::None;),
+            Kind::Task { expr, .. } => {
+                let run = self.run_task(id, expr, true);
+                quote!(#run;)
+            }
+            Kind::Subtree { .. } => self.halt_subtree(id),
+            _ => TokenStream::new(),
+        }
+    }
+
+    /// What a leaf or subtree node does when ticked (LEAF-1 to LEAF-4).
+    pub(super) fn leaf(&self, id: usize) -> TokenStream {
+        let node = self.node(id);
+        let ctx = self.ctx();
+        match &node.kind {
+            Kind::Condition(expr) => quote! {
+                if #expr { __BtSuccess } else { __BtFailure }
+            },
+            Kind::Action { expr, inline: true } => {
+                quote_spanned!(crate::lower::first_span(expr)=> ::bt::IntoStatus::into_status(#expr))
+            }
+            Kind::Action { inline: false, .. } => {
+                let f = format_ident!("__bt_action_{}", id);
+                let name = &self.tree.name;
+                quote!(::bt::IntoStatus::into_status(#name::#f(#ctx)))
+            }
+            Kind::Task { expr, .. } => self.run_task(id, expr, false),
+            Kind::Builtin(Builtin::AlwaysSuccess) => quote!(__BtSuccess),
+            Kind::Builtin(Builtin::AlwaysFailure) => quote!(__BtFailure),
+            Kind::Builtin(Builtin::Sleep(0)) => quote!(__BtSuccess),
+            Kind::Builtin(Builtin::Sleep(ms)) => self.sleep(id, *ms),
+            Kind::Subtree { tree, .. } => {
+                let field = self.field(id);
+                let on = self.subtree_context(id);
+                let base = format_ident!("__BT_BASE_{}", id);
+                let name = &self.tree.name;
+                quote_spanned! {crate::lower::first_span(tree)=>
+                    <#tree as ::bt::Tree>::__pass(
+                        &mut self.#field,
+                        #on,
+                        &mut ::bt::Offset::new(__bt_obs, #name::#base),
+                        __bt_wake,
+                    )
+                }
+            }
+            // The dispatch sends the other kinds to their own families.
+            Kind::Control(_) | Kind::Decorator(_) | Kind::Switch { .. } => TokenStream::new(),
+        }
+    }
+
+    /// Ticks or halts a task; both calls carry the task expression's span,
+    /// so a value that is not a task is one error there.
+    pub(super) fn run_task(&self, id: usize, expr: &TokenStream, halt: bool) -> TokenStream {
+        let span = crate::lower::first_span(expr);
+        let mut f = self.field(id);
+        f.set_span(span);
+        let ty = &self.tree.context;
+        let mut ctx = self.ctx().clone();
+        ctx.set_span(span);
+        quote_spanned!(span=> __bt::TaskSlot::run::<#ty>(&mut self.#f, #ctx, #halt))
+    }
+
+    /// LEAF-4: `sleep(D)` is running until D has passed since it started.
+    fn sleep(&self, id: usize, ms: u64) -> TokenStream {
+        let f = self.field(id);
+        let now = self.now(id);
+        quote! {{
+            let __bt_now = #now;
+            match self.#f {
+                ::core::option::Option::None => {
+                    self.#f = ::core::option::Option::Some(__bt_now);
+                    __BtRunning
+                }
+                ::core::option::Option::Some(__bt_start)
+                    if __bt_now.saturating_sub(__bt_start) >= ::core::time::Duration::from_millis(#ms) =>
+                {
+                    self.#f = ::core::option::Option::None;
+                    __BtSuccess
+                }
+                ::core::option::Option::Some(_) => __BtRunning,
+            }
+        }}
+    }
+
+    /// Halts subtree node `id` through its own tree, which also resets it.
+    pub(in crate::emit) fn halt_subtree(&self, id: usize) -> TokenStream {
+        let Kind::Subtree { tree, .. } = &self.node(id).kind else {
+            return TokenStream::new();
+        };
+        let f = self.field(id);
+        let on = self.subtree_context(id);
+        let base = format_ident!("__BT_BASE_{}", id);
+        let name = &self.tree.name;
+        quote! {
+            <#tree as ::bt::Tree>::halt_with(&mut self.#f, #on, &mut ::bt::Offset::new(__bt_obs, #name::#base));
+        }
+    }
+
+    /// The context subtree node `id` runs on, through its one conversion
+    /// method, so that a wrong context is one error wherever it is used.
+    pub(super) fn subtree_context(&self, id: usize) -> TokenStream {
+        let (name, ctx) = (&self.tree.name, self.ctx());
+        let f = format_ident!("__bt_context_{}", id);
+        quote!(#name::#f(#ctx))
+    }
+
+    /// The conversion method of subtree node `id`: the same context, or
+    /// `&mut PLACE`, checked by the subtree's context trait at the
+    /// subtree's name.
+    pub(in crate::emit) fn subtree_context_method(&self, id: usize) -> TokenStream {
+        let Kind::Subtree { tree, place } = &self.node(id).kind else {
+            return TokenStream::new();
+        };
+        let at = crate::lower::first_span(tree);
+        let (ctx, ty) = (self.ctx(), &self.tree.context);
+        let on = match place {
+            Some(p) => quote_spanned!(crate::lower::first_span(p)=> &mut #p),
+            None => {
+                let mut ctx = ctx.clone();
+                ctx.set_span(at);
+                quote!(#ctx)
+            }
+        };
+        let f = format_ident!("__bt_context_{}", id);
+        // A trait method called directly: a wrong context is one error in
+        // the runtime's words, with no note about a private bound; through
+        // qualified paths, an unknown subtree stays rustc's one error.
+        let get = quote_spanned! {at=>
+            <_ as ::bt::SubtreeContext<#tree, <#tree as ::bt::Tree>::Context>>::context(#on)
+        };
+        quote! {
+            #[inline(always)]
+            fn #f(#ctx: &mut #ty) -> &mut <#tree as ::bt::Tree>::Context {
+                #get
+            }
+        }
+    }
+}

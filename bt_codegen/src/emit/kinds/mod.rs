@@ -1,0 +1,74 @@
+//! One emitter per family of node kinds. Each family's file owns its
+//! kinds' state fields, their tick and their halt; this module only
+//! dispatches on the kind. A new kind is one more arm in each of the three
+//! functions below, and its code in its family's file.
+
+mod branching;
+mod decorators;
+mod leaves;
+mod parallel;
+mod sequences;
+
+use super::Emitter;
+use super::state::Field;
+use crate::lower::Kind;
+use bt_grammar::Control;
+use proc_macro2::TokenStream;
+
+impl Emitter<'_> {
+    /// The state fields node `id`'s kind keeps between ticks (guards add
+    /// their own flag, whatever the kind).
+    pub(super) fn kind_fields(&self, id: usize) -> Vec<Field> {
+        match &self.node(id).kind {
+            Kind::Control(Control::Parallel { .. } | Control::ParallelAll { .. }) => {
+                self.parallel_fields(id)
+            }
+            Kind::Control(Control::IfThenElse | Control::WhileDoElse) | Kind::Switch { .. } => {
+                self.branching_fields(id)
+            }
+            Kind::Control(c) => self.sequence_fields(id, *c),
+            Kind::Decorator(d) => self.decorator_fields(id, *d),
+            _ => self.leaf_fields(id),
+        }
+    }
+
+    /// What node `id` does when ticked, without its guards or hooks.
+    pub(super) fn kind_tick(&self, id: usize) -> TokenStream {
+        match &self.node(id).kind {
+            Kind::Control(c) => match *c {
+                Control::Sequence => self.sequence(id, true),
+                Control::Fallback => self.sequence(id, false),
+                Control::SequenceWithMemory => self.sequence_with_memory(id),
+                Control::ReactiveSequence => self.reactive(id, true),
+                Control::ReactiveFallback => self.reactive(id, false),
+                Control::Parallel {
+                    success,
+                    failure,
+                    success_relative,
+                } => self.parallel(id, success, failure, success_relative),
+                Control::ParallelAll { max_failures } => self.parallel_all(id, max_failures),
+                Control::IfThenElse => self.if_then_else(id),
+                Control::WhileDoElse => self.while_do_else(id),
+            },
+            Kind::Decorator(d) => self.decorator(id, *d),
+            Kind::Switch { expr, patterns } => self.switch(id, expr, patterns),
+            _ => self.leaf(id),
+        }
+    }
+
+    /// What halting node `id` does to its children and its own state.
+    pub(super) fn kind_halt(&self, id: usize) -> TokenStream {
+        match &self.node(id).kind {
+            Kind::Control(Control::Parallel { .. } | Control::ParallelAll { .. }) => {
+                self.halt_parallel(id)
+            }
+            Kind::Control(Control::IfThenElse) => self.halt_if_then_else(id),
+            Kind::Control(Control::WhileDoElse) => self.halt_while_do_else(id),
+            // SEQM-2: keeps its place.
+            Kind::Control(Control::SequenceWithMemory) => self.halt_sequence_with_memory(id),
+            Kind::Control(_) | Kind::Switch { .. } => self.halt_cursor(id),
+            Kind::Decorator(d) => self.halt_decorator(id, *d),
+            _ => self.halt_leaf(id),
+        }
+    }
+}
