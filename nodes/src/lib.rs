@@ -83,6 +83,36 @@ pub enum Arity {
     Many,
 }
 
+impl Arity {
+    /// The fewest children a node of this arity has.
+    pub const fn min(self) -> usize {
+        match self {
+            Arity::Leaf => 0,
+            Arity::One | Arity::Many => 1,
+            Arity::TwoOrThree => 2,
+        }
+    }
+
+    /// The most children a node of this arity has; `None` for no limit.
+    pub const fn max(self) -> Option<usize> {
+        match self {
+            Arity::Leaf => Some(0),
+            Arity::One => Some(1),
+            Arity::TwoOrThree => Some(3),
+            Arity::Many => None,
+        }
+    }
+
+    /// Whether a node of this arity may have `n` children.
+    pub const fn allows(self, n: usize) -> bool {
+        n >= self.min()
+            && match self.max() {
+                Some(max) => n <= max,
+                None => true,
+            }
+    }
+}
+
 /// The family a kind belongs to, for renderings and exporters.
 #[derive(Clone, Copy, PartialEq, Eq, Debug)]
 pub enum Family {
