@@ -99,6 +99,17 @@ pub(crate) enum Value {
     Word(String),
 }
 
+impl Value {
+    /// A catalogue default, which is written as the DSL writes a value.
+    pub(crate) fn from_default(text: &str) -> Value {
+        match text.parse() {
+            Ok(i) => Value::Integer(i),
+            Err(_) if text.starts_with(|c: char| c.is_ascii_digit()) => duration(text),
+            Err(_) => Value::Word(text.to_owned()),
+        }
+    }
+}
+
 fn span(pair: &Pair<'_, Rule>) -> Span {
     let s = pair.as_span();
     Span::new(s.start(), s.end())

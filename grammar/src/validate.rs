@@ -1,12 +1,12 @@
 //! Gives raw nodes their meaning and checks every rule the grammar leaves
 //! open. Each check is a small function; each error names what was expected.
 
-use crate::parser::Value;
-use crate::parser::{Args, Form, RawHook, RawNode, RawTree};
+use crate::parser::{Args, Form, Param, RawHook, RawNode, RawTree, Value};
 use crate::{
-    Arm, Builtin, Control, Count, Decorator, Error, File, Fragment, Hook, HookKind, Node, NodeKind,
-    Span, Tree,
+    Arm, Builtin, Control, Count, Decorator, Error, File, Fragment, Hook, HookKind, Ident, Node,
+    NodeKind, Span, Tree,
 };
+use bt_nodes::{Arity, NodeKind as K};
 use std::collections::HashMap;
 
 /// Turns raw trees into the checked AST, collecting every error.
@@ -25,65 +25,81 @@ pub(crate) fn validate(raw: Vec<RawTree>, errors: &mut Vec<Error>) -> File {
 /// tree, and rustc's time grows with it.
 pub const MAX_NODES: usize = 16_384;
 
+/// A tree's header, and its root if every check of the tree passed.
 fn validate_tree(raw: RawTree, errors: &mut Vec<Error>) -> Tree {
     let before = errors.len();
     check_binding(&raw, errors);
-    let count = count_nodes(&raw.body);
-    if count > MAX_NODES {
-        errors.push(
-            Error::new(
-                raw.name.span,
-                format!(
-                    "tree `{}` has {count} nodes, more than the {MAX_NODES} a tree may have",
-                    raw.name.text
-                ),
-            )
-            .with_help("split it into trees that call each other with `subtree(Name)`"),
-        );
-        return Tree {
-            docs: raw.docs,
-            vis: raw.vis,
-            name: raw.name,
-            binding: raw.binding,
-            context: raw.context,
-            root: None,
-            span: raw.span,
-        };
+    let small = check_size(&raw, errors);
+    let RawTree {
+        docs,
+        vis,
+        name,
+        binding,
+        context,
+        body,
+        body_span,
+        span,
+    } = raw;
+    let root = small.and_then(|()| single_root(body, body_span, &name.text, errors));
+    Tree {
+        docs,
+        vis,
+        name,
+        binding,
+        context,
+        root: root.filter(|_| errors.len() == before),
+        span,
     }
-    let root = match raw.body.len() {
-        1 => raw
-            .body
+}
+
+/// Refuses a tree of more than [`MAX_NODES`] nodes before its nodes are
+/// validated, which would take long for nothing.
+fn check_size(raw: &RawTree, errors: &mut Vec<Error>) -> Option<()> {
+    let count = count_nodes(&raw.body);
+    if count <= MAX_NODES {
+        return Some(());
+    }
+    errors.push(
+        Error::new(
+            raw.name.span,
+            format!(
+                "tree `{}` has {count} nodes, more than the {MAX_NODES} a tree may have",
+                raw.name.text
+            ),
+        )
+        .with_help("split it into trees that call each other with `subtree(Name)`"),
+    );
+    None
+}
+
+/// The one node of a tree's body, validated.
+fn single_root(
+    body: Vec<RawNode>,
+    body_span: Span,
+    tree: &str,
+    errors: &mut Vec<Error>,
+) -> Option<Node> {
+    match body.len() {
+        1 => body
             .into_iter()
             .next()
             .and_then(|n| validate_node(n, errors)),
         0 => {
             errors.push(
-                Error::new(
-                    raw.body_span,
-                    format!("tree `{}` has no root node", raw.name.text),
-                )
-                .with_help("write one node, such as `sequence { ... }`, inside the tree's braces"),
+                Error::new(body_span, format!("tree `{tree}` has no root node")).with_help(
+                    "write one node, such as `sequence { ... }`, inside the tree's braces",
+                ),
             );
             None
         }
         _ => {
-            let extra = raw.body[1].span;
             errors.push(
-                Error::new(extra, format!("tree `{}` has more than one root node", raw.name.text)).with_help(
+                Error::new(body[1].span, format!("tree `{tree}` has more than one root node")).with_help(
                     "a tree has exactly one root: wrap its nodes in `sequence { ... }` or `fallback { ... }`",
                 ),
             );
             None
         }
-    };
-    Tree {
-        docs: raw.docs,
-        vis: raw.vis,
-        name: raw.name,
-        binding: raw.binding,
-        context: raw.context,
-        root: if errors.len() == before { root } else { None },
-        span: raw.span,
     }
 }
 
@@ -148,64 +164,59 @@ fn validate_node(raw: RawNode, errors: &mut Vec<Error>) -> Option<Node> {
 }
 
 /// The node a raw node is: its keyword names a kind of the catalogue, whose
-/// entry says which parameters and how many children it takes.
-fn node_kind(raw: RawNode, errors: &mut Vec<Error>) -> Option<NodeKind> {
-    use bt_nodes::{Family, NodeKind as K};
+/// entry says which parameters and how many children it takes. The match
+/// only picks the AST's shape for the kind.
+fn node_kind(mut raw: RawNode, errors: &mut Vec<Error>) -> Option<NodeKind> {
     let Some(kind) = K::from_keyword(&raw.keyword.text) else {
         errors.push(unknown_keyword(&raw.keyword.text, raw.keyword.span));
         return None;
     };
-    let info = kind.info();
     match kind {
-        K::Condition => leaf(&raw, errors).map(NodeKind::Condition),
-        K::Action => leaf(&raw, errors).map(NodeKind::Action),
-        K::Task => leaf(&raw, errors).map(NodeKind::Task),
-        K::Subtree => subtree(&raw, errors),
+        K::Condition => leaf(kind, &mut raw, errors).map(NodeKind::Condition),
+        K::Action => leaf(kind, &mut raw, errors).map(NodeKind::Action),
+        K::Task => leaf(kind, &mut raw, errors).map(NodeKind::Task),
+        K::Subtree => subtree(kind, &mut raw, errors),
         K::Switch => switch(raw, errors),
-        K::AlwaysSuccess => builtin(&raw, errors, Builtin::AlwaysSuccess),
-        K::AlwaysFailure => builtin(&raw, errors, Builtin::AlwaysFailure),
-        K::Sleep => {
-            let d = Params::of(&raw, errors, kind).duration(errors)?;
-            builtin(&raw, errors, Builtin::Sleep(d))
-        }
-        K::Parallel | K::ParallelAll | K::IfThenElse | K::WhileDoElse => {
-            control_with_params(kind, raw, errors)
-        }
-        _ if !info.params.is_empty() => decorator_with_params(kind, raw, errors),
+        K::AlwaysSuccess | K::AlwaysFailure | K::Sleep => builtin(kind, &mut raw, errors),
+        K::Parallel | K::ParallelAll => parallel(kind, raw, errors),
+        _ if !kind.info().params.is_empty() => decorator_with_params(kind, raw, errors),
         _ => {
             no_params(&raw, errors);
-            match (info.family, simple_control(kind), simple_decorator(kind)) {
-                (Family::Control, Some(c), _) => control_node(c, raw, errors),
-                (_, _, Some(d)) => decorator_node(d, raw, errors),
-                _ => None,
+            match unit_control(kind) {
+                Some(c) => control_node(c, raw, errors),
+                None => decorator_node(unit_decorator(kind)?, raw, errors),
             }
         }
     }
 }
 
-/// The AST's control for a kind without parameters.
-fn simple_control(kind: bt_nodes::NodeKind) -> Option<Control> {
-    use bt_nodes::NodeKind as K;
-    Some(match kind {
-        K::Sequence => Control::Sequence,
-        K::SequenceWithMemory => Control::SequenceWithMemory,
-        K::ReactiveSequence => Control::ReactiveSequence,
-        K::Fallback => Control::Fallback,
-        K::ReactiveFallback => Control::ReactiveFallback,
-        _ => return None,
-    })
+/// The AST's control for a kind without parameters, found through
+/// [`Control::kind`] so that the pairing is written once.
+fn unit_control(kind: K) -> Option<Control> {
+    [
+        Control::Sequence,
+        Control::SequenceWithMemory,
+        Control::ReactiveSequence,
+        Control::Fallback,
+        Control::ReactiveFallback,
+        Control::IfThenElse,
+        Control::WhileDoElse,
+    ]
+    .into_iter()
+    .find(|c| c.kind() == kind)
 }
 
-/// The AST's decorator for a kind without parameters.
-fn simple_decorator(kind: bt_nodes::NodeKind) -> Option<Decorator> {
-    use bt_nodes::NodeKind as K;
-    Some(match kind {
-        K::Inverter => Decorator::Inverter,
-        K::ForceSuccess => Decorator::ForceSuccess,
-        K::ForceFailure => Decorator::ForceFailure,
-        K::KeepRunningUntilFailure => Decorator::KeepRunningUntilFailure,
-        _ => return None,
-    })
+/// The AST's decorator for a kind without parameters, found through
+/// [`Decorator::kind`] so that the pairing is written once.
+fn unit_decorator(kind: K) -> Option<Decorator> {
+    [
+        Decorator::Inverter,
+        Decorator::ForceSuccess,
+        Decorator::ForceFailure,
+        Decorator::KeepRunningUntilFailure,
+    ]
+    .into_iter()
+    .find(|d| d.kind() == kind)
 }
 
 /// An unknown word where a node was expected: suggest the nearest keyword.
@@ -283,18 +294,10 @@ fn validate_hook(raw: &RawHook, errors: &mut Vec<Error>) -> Option<Hook> {
     }
 }
 
-fn no_children(raw: &RawNode, errors: &mut Vec<Error>) {
-    if let Some((_, span)) = &raw.children {
-        errors.push(Error::new(
-            *span,
-            format!("`{}` is a leaf and takes no children", raw.keyword.text),
-        ));
-    }
-}
-
-fn leaf(raw: &RawNode, errors: &mut Vec<Error>) -> Option<Fragment> {
-    no_children(raw, errors);
-    match &raw.form {
+/// `condition(..)`, `action(..)`, `task(..)`: the Rust expression.
+fn leaf(kind: K, raw: &mut RawNode, errors: &mut Vec<Error>) -> Option<Fragment> {
+    let childless = children(kind, raw, errors);
+    let expr = match &raw.form {
         Form::Leaf(f) if f.inner.start < f.inner.end => Some(*f),
         Form::Leaf(f) => {
             errors.push(Error::new(
@@ -304,19 +307,26 @@ fn leaf(raw: &RawNode, errors: &mut Vec<Error>) -> Option<Fragment> {
             None
         }
         _ => None,
-    }
+    };
+    childless.and(expr)
 }
 
-fn builtin(raw: &RawNode, errors: &mut Vec<Error>, b: Builtin) -> Option<NodeKind> {
-    no_children(raw, errors);
-    if !matches!(b, Builtin::Sleep(_)) {
+/// `always_success`, `always_failure`, `sleep(D)`.
+fn builtin(kind: K, raw: &mut RawNode, errors: &mut Vec<Error>) -> Option<NodeKind> {
+    let b = match kind {
+        K::Sleep => Builtin::Sleep(Params::of(raw, errors, kind).duration(errors)?),
+        K::AlwaysSuccess => Builtin::AlwaysSuccess,
+        _ => Builtin::AlwaysFailure,
+    };
+    let childless = children(kind, raw, errors);
+    if kind.info().params.is_empty() {
         no_params(raw, errors);
     }
-    Some(NodeKind::Builtin(b))
+    childless.map(|_| NodeKind::Builtin(b))
 }
 
-fn subtree(raw: &RawNode, errors: &mut Vec<Error>) -> Option<NodeKind> {
-    no_children(raw, errors);
+fn subtree(kind: K, raw: &mut RawNode, errors: &mut Vec<Error>) -> Option<NodeKind> {
+    let childless = children(kind, raw, errors);
     match &raw.form {
         Form::Subtree { tree, place } => {
             if let Some(p) = place
@@ -328,7 +338,7 @@ fn subtree(raw: &RawNode, errors: &mut Vec<Error>) -> Option<NodeKind> {
                 ));
                 return None;
             }
-            Some(NodeKind::Subtree {
+            childless.map(|_| NodeKind::Subtree {
                 tree: tree.clone(),
                 place: *place,
             })
@@ -382,114 +392,133 @@ fn no_params(raw: &RawNode, errors: &mut Vec<Error>) {
     ));
 }
 
-fn children_of(raw: RawNode, errors: &mut Vec<Error>) -> Option<(Vec<Node>, Span)> {
-    let keyword = raw.keyword.clone();
-    let Some((children, span)) = raw.children else {
-        errors.push(Error::new(
-            keyword.span,
-            format!(
-                "`{}` needs children in braces, as in `{} {{ ... }}`",
-                keyword.text, keyword.text
-            ),
-        ));
-        return None;
+/// The children of `raw`, validated, if the catalogue's arity for `kind`
+/// allows their number; taken out of `raw`. A leaf's children are reported
+/// without being validated, since they are not part of the tree.
+fn children(kind: K, raw: &mut RawNode, errors: &mut Vec<Error>) -> Option<Vec<Node>> {
+    let keyword = &raw.keyword;
+    let leaf = kind.info().arity == Arity::Leaf;
+    let (children, braces) = match raw.children.take() {
+        None if leaf => return Some(Vec::new()),
+        Some((_, braces)) if leaf => {
+            let message = format!("`{}` is a leaf and takes no children", keyword.text);
+            errors.push(Error::new(braces, message));
+            return None;
+        }
+        None => {
+            errors.push(Error::new(
+                keyword.span,
+                format!(
+                    "`{}` needs children in braces, as in `{} {{ ... }}`",
+                    keyword.text, keyword.text
+                ),
+            ));
+            return None;
+        }
+        Some(children) => children,
     };
     let before = errors.len();
     let nodes: Vec<Node> = children
         .into_iter()
         .filter_map(|c| validate_node(c, errors))
         .collect();
-    (errors.len() == before).then_some((nodes, span))
+    if errors.len() != before {
+        return None;
+    }
+    match count_error(kind, keyword, &nodes, braces) {
+        Some(e) => {
+            errors.push(e);
+            None
+        }
+        None => Some(nodes),
+    }
 }
 
-fn control_node(c: Control, raw: RawNode, errors: &mut Vec<Error>) -> Option<NodeKind> {
-    let keyword = raw.keyword.clone();
-    let (children, span) = children_of(raw, errors)?;
-    if children.is_empty() {
-        errors.push(Error::new(
-            span,
-            format!("`{}` needs at least one child", keyword.text),
-        ));
+/// The most children one node may have: the generated code numbers them
+/// with a `u16`.
+const MAX_CHILDREN: usize = u16::MAX as usize;
+
+/// Why a node of `kind` cannot have `children`, if it cannot. The numbers
+/// come from the catalogue's arity; the words, and where each error points,
+/// are the ones users have always seen.
+fn count_error(kind: K, keyword: &Ident, children: &[Node], braces: Span) -> Option<Error> {
+    let arity = kind.info().arity;
+    let n = children.len();
+    if arity.allows(n) && n <= MAX_CHILDREN {
         return None;
     }
-    if children.len() > usize::from(u16::MAX) {
-        errors.push(Error::new(
+    let word = &keyword.text;
+    // The first child too many, or `otherwise` when there is none.
+    let extra = |otherwise: Span| {
+        let first_extra = arity.max().and_then(|max| children.get(max));
+        first_extra.map_or(otherwise, |c| c.span)
+    };
+    let (at, message) = match arity {
+        Arity::One => (
+            extra(braces),
+            format!("`{word}` is a decorator and takes exactly one child, found {n}"),
+        ),
+        _ if n == 0 => (braces, format!("`{word}` needs at least one child")),
+        _ if n > MAX_CHILDREN => (
             keyword.span,
-            format!("`{}` has more than 65535 children", keyword.text),
-        ));
-        return None;
+            format!("`{word}` has more than {MAX_CHILDREN} children"),
+        ),
+        _ => (
+            extra(keyword.span),
+            format!(
+                "`{word}` takes {} children ({}), found {n}",
+                how_many(arity),
+                roles(kind)
+            ),
+        ),
+    };
+    Some(Error::new(at, message))
+}
+
+/// How many children an arity allows, in words: `2 or 3`.
+fn how_many(arity: Arity) -> String {
+    match (arity.min(), arity.max()) {
+        (min, Some(max)) if max == min + 1 => format!("{min} or {max}"),
+        (min, Some(max)) => format!("{min} to {max}"),
+        (min, None) => format!("at least {min}"),
     }
+}
+
+/// What the children of a conditional stand for, in order: the words are
+/// the user's, not the catalogue's.
+fn roles(kind: K) -> &'static str {
+    match kind {
+        K::IfThenElse => "condition, then, else",
+        _ => "condition, do, else",
+    }
+}
+
+fn control_node(c: Control, mut raw: RawNode, errors: &mut Vec<Error>) -> Option<NodeKind> {
+    let children = children(c.kind(), &mut raw, errors)?;
     Some(NodeKind::Control(c, children))
 }
 
-/// `parallel`, `parallel_all`, `if_then_else`, `while_do_else`.
-fn control_with_params(
-    kind: bt_nodes::NodeKind,
-    raw: RawNode,
-    errors: &mut Vec<Error>,
-) -> Option<NodeKind> {
-    let word = kind.keyword();
-    let keyword = raw.keyword.span;
-    let params = if kind.info().params.is_empty() {
-        no_params(&raw, errors);
-        Params::default()
-    } else {
-        Params::of(&raw, errors, kind)
-    };
-    let NodeKind::Control(_, children) = control_node(Control::Sequence, raw, errors)? else {
-        return None;
-    };
+/// `parallel(..)` and `parallel_all(..)`: their thresholds count children,
+/// so they are resolved once the children are known.
+fn parallel(kind: K, mut raw: RawNode, errors: &mut Vec<Error>) -> Option<NodeKind> {
+    let params = Params::of(&raw, errors, kind);
+    let children = children(kind, &mut raw, errors)?;
     let n = children.len();
-    let control = match word {
-        "parallel" => {
-            check_parallel_width(n, keyword, errors)?;
-            let success = params.integer(errors, "success", -1)?;
-            let failure = params.integer(errors, "failure", 1)?;
-            Control::Parallel {
-                success: parallel_threshold(
-                    success,
-                    n,
-                    "success",
-                    params.span_of("success").unwrap_or(keyword),
-                    errors,
-                )?,
-                failure: parallel_threshold(
-                    failure,
-                    n,
-                    "failure",
-                    params.span_of("failure").unwrap_or(keyword),
-                    errors,
-                )?,
-                success_relative: success < 0,
-            }
+    check_parallel_width(n, raw.keyword.span, errors)?;
+    let control = if kind == K::Parallel {
+        let success = params.integer(errors, "success")?;
+        let failure = params.integer(errors, "failure")?;
+        let at = |name| params.span_of(name);
+        Control::Parallel {
+            success: parallel_threshold(success, n, "success", at("success"), errors)?,
+            failure: parallel_threshold(failure, n, "failure", at("failure"), errors)?,
+            success_relative: success < 0,
         }
-        "parallel_all" => {
-            check_parallel_width(n, keyword, errors)?;
-            let m = params.integer(errors, "max_failures", 1)?;
-            let at = params.span_of("max_failures").unwrap_or(keyword);
-            Control::ParallelAll {
-                max_failures: threshold(m, n, "max_failures", at, errors)?,
-            }
-        }
-        kw => {
-            if !(2..=3).contains(&n) {
-                let at = children.get(3).map_or(keyword, |c| c.span);
-                let roles = if kw == "if_then_else" {
-                    "condition, then, else"
-                } else {
-                    "condition, do, else"
-                };
-                errors.push(Error::new(
-                    at,
-                    format!("`{kw}` takes 2 or 3 children ({roles}), found {n}"),
-                ));
-                return None;
-            }
-            if kw == "if_then_else" {
-                Control::IfThenElse
-            } else {
-                Control::WhileDoElse
-            }
+    } else {
+        let m = params.integer(errors, "max_failures")?;
+        let at = params.span_of("max_failures");
+        Control::ParallelAll {
+            max_failures: threshold(m, n, "max_failures", at, errors)?,
         }
     };
     Some(NodeKind::Control(control, children))
@@ -576,37 +605,20 @@ fn parallel_threshold(
     None
 }
 
-fn decorator_node(d: Decorator, raw: RawNode, errors: &mut Vec<Error>) -> Option<NodeKind> {
-    let keyword = raw.keyword.clone();
-    let (mut children, span) = children_of(raw, errors)?;
-    if children.len() != 1 {
-        let at = children.get(1).map_or(span, |c| c.span);
-        errors.push(Error::new(
-            at,
-            format!(
-                "`{}` is a decorator and takes exactly one child, found {}",
-                keyword.text,
-                children.len()
-            ),
-        ));
-        return None;
-    }
-    Some(NodeKind::Decorator(d, Box::new(children.remove(0))))
+fn decorator_node(d: Decorator, mut raw: RawNode, errors: &mut Vec<Error>) -> Option<NodeKind> {
+    // The catalogue's arity for a decorator is one: exactly one child is left.
+    let child = children(d.kind(), &mut raw, errors)?.pop()?;
+    Some(NodeKind::Decorator(d, Box::new(child)))
 }
 
 /// `repeat(N)`, `retry(N)`, `run_once(..)`, `delay(D)`, `timeout(D)`.
-fn decorator_with_params(
-    kind: bt_nodes::NodeKind,
-    raw: RawNode,
-    errors: &mut Vec<Error>,
-) -> Option<NodeKind> {
-    use bt_nodes::NodeKind as K;
+fn decorator_with_params(kind: K, raw: RawNode, errors: &mut Vec<Error>) -> Option<NodeKind> {
     let params = Params::of(&raw, errors, kind);
     let d = match kind {
         K::Repeat => Decorator::Repeat(params.count(errors)?),
         K::Retry => Decorator::Retry(params.count(errors)?),
         K::RunOnce => Decorator::RunOnce {
-            then_skip: params.boolean(errors, "then_skip", true)?,
+            then_skip: params.boolean(errors, "then_skip")?,
         },
         K::Delay => Decorator::Delay(params.duration(errors)?),
         _ => Decorator::Timeout(params.duration(errors)?),
@@ -614,10 +626,10 @@ fn decorator_with_params(
     decorator_node(d, raw, errors)
 }
 
-/// A node's parameters, checked against the names it accepts. The first
-/// name may also be given positionally.
-#[derive(Default)]
+/// A node's parameters, checked against the names the catalogue gives its
+/// kind. The first name may also be given positionally.
 struct Params {
+    kind: K,
     keyword: String,
     keyword_span: Span,
     values: Vec<(String, Value, Span)>,
@@ -627,10 +639,9 @@ struct Params {
 impl Params {
     /// The parameters of `raw`, checked against those the catalogue gives
     /// `kind`.
-    fn of(raw: &RawNode, errors: &mut Vec<Error>, kind: bt_nodes::NodeKind) -> Params {
-        let names: Vec<&str> = kind.info().params.iter().map(|p| p.name).collect();
-        let names = names.as_slice();
+    fn of(raw: &RawNode, errors: &mut Vec<Error>, kind: K) -> Params {
         let mut out = Params {
+            kind,
             keyword: raw.keyword.text.clone(),
             keyword_span: raw.keyword.span,
             values: Vec::new(),
@@ -639,147 +650,139 @@ impl Params {
         let list = match &raw.form {
             Form::Branch(Some(Args::Params(list, _))) => list.as_slice(),
             Form::Branch(Some(Args::Rust(f))) => {
-                errors.push(
-                    Error::new(
-                        f.outer,
-                        format!("`{}` expects literal parameters", out.keyword),
-                    )
-                    .with_help(usage(&out.keyword)),
-                );
+                let message = format!("`{}` expects literal parameters", out.keyword);
+                errors.push(Error::new(f.outer, message).with_help(usage(kind)));
                 out.valid = false;
                 return out;
             }
             _ => &[],
         };
         for (i, p) in list.iter().enumerate() {
-            let name = match &p.name {
-                Some(n) => {
-                    if !names.contains(&n.text.as_str()) {
-                        let e = Error::new(
-                            n.span,
-                            format!("`{}` has no parameter `{}`", out.keyword, n.text),
-                        );
-                        errors.push(match suggest(&n.text, names) {
-                            Some(best) => e.with_help(format!("did you mean `{best}`?")),
-                            None => e.with_help(usage(&out.keyword)),
-                        });
-                        out.valid = false;
-                        continue;
-                    }
-                    n.text.clone()
-                }
-                None if i == 0 && names.len() == 1 => names[0].to_owned(),
-                None => {
-                    errors.push(
-                        Error::new(p.span, format!("`{}` takes named parameters", out.keyword))
-                            .with_help(usage(&out.keyword)),
-                    );
-                    out.valid = false;
-                    continue;
-                }
-            };
-            if out.values.iter().any(|(n, _, _)| *n == name) {
-                errors.push(Error::new(
-                    p.span,
-                    format!("parameter `{name}` is given twice"),
-                ));
-                out.valid = false;
-                continue;
+            match out.name_of(p, i, errors) {
+                Some(name) => out.values.push((name, p.value.clone(), p.span)),
+                None => out.valid = false,
             }
-            out.values.push((name, p.value.clone(), p.span));
         }
         out
     }
 
-    fn get(&self, name: &str) -> Option<&(String, Value, Span)> {
-        self.values.iter().find(|(n, _, _)| n == name)
+    /// The name parameter `p`, the `i`-th, gives its value, if it is one the
+    /// kind takes and not given already.
+    fn name_of(&self, p: &Param, i: usize, errors: &mut Vec<Error>) -> Option<String> {
+        let names: Vec<&str> = self.kind.info().params.iter().map(|p| p.name).collect();
+        let name = match &p.name {
+            Some(n) if names.contains(&n.text.as_str()) => n.text.clone(),
+            Some(n) => {
+                let message = format!("`{}` has no parameter `{}`", self.keyword, n.text);
+                let e = Error::new(n.span, message);
+                errors.push(match suggest(&n.text, &names) {
+                    Some(best) => e.with_help(format!("did you mean `{best}`?")),
+                    None => e.with_help(usage(self.kind)),
+                });
+                return None;
+            }
+            None if i == 0 && names.len() == 1 => names[0].to_owned(),
+            None => {
+                let message = format!("`{}` takes named parameters", self.keyword);
+                errors.push(Error::new(p.span, message).with_help(usage(self.kind)));
+                return None;
+            }
+        };
+        if self.values.iter().any(|(n, _, _)| *n == name) {
+            let message = format!("parameter `{name}` is given twice");
+            errors.push(Error::new(p.span, message));
+            return None;
+        }
+        Some(name)
     }
 
-    fn span_of(&self, name: &str) -> Option<Span> {
-        self.get(name).map(|v| v.2)
+    /// The value of parameter `name` and where to point at it: as given, or
+    /// else the catalogue's default at the keyword; `None` if it has none.
+    fn get(&self, name: &str) -> (Option<Value>, Span) {
+        if let Some((_, value, at)) = self.values.iter().find(|(n, _, _)| n == name) {
+            return (Some(value.clone()), *at);
+        }
+        let param = self.kind.info().params.iter().find(|p| p.name == name);
+        let default = param.and_then(|p| p.default).map(Value::from_default);
+        (default, self.keyword_span)
     }
 
-    fn wrong(&self, errors: &mut Vec<Error>, at: Span, expected: &str) -> Option<u64> {
-        errors.push(
-            Error::new(at, format!("`{}` expects {expected}", self.keyword))
-                .with_help(usage(&self.keyword)),
-        );
-        None
+    /// Where parameter `name` is written, or the keyword if it is not.
+    fn span_of(&self, name: &str) -> Span {
+        self.get(name).1
     }
 
-    fn integer(&self, errors: &mut Vec<Error>, name: &str, default: i64) -> Option<i64> {
+    /// Parameter `name` read by `read`, with an error saying the node
+    /// `expects` something else when it does not fit or is missing.
+    fn read<T>(
+        &self,
+        errors: &mut Vec<Error>,
+        name: &str,
+        expected: &str,
+        read: impl FnOnce(&Value) -> Option<T>,
+    ) -> Option<T> {
         if !self.valid {
             return None;
         }
-        match self.get(name) {
-            None => Some(default),
-            Some((_, Value::Integer(i), _)) => Some(*i),
-            Some((_, _, at)) => {
-                self.wrong(errors, *at, &format!("an integer for `{name}`"));
-                None
-            }
+        let (value, at) = self.get(name);
+        let read = value.as_ref().and_then(read);
+        if read.is_none() {
+            errors.push(
+                Error::new(at, format!("`{}` expects {expected}", self.keyword))
+                    .with_help(usage(self.kind)),
+            );
         }
+        read
     }
 
-    fn boolean(&self, errors: &mut Vec<Error>, name: &str, default: bool) -> Option<bool> {
-        if !self.valid {
-            return None;
-        }
-        match self.get(name) {
-            None => Some(default),
-            Some((_, Value::Word(w), _)) if w == "true" || w == "false" => Some(w == "true"),
-            Some((_, _, at)) => {
-                self.wrong(errors, *at, &format!("`true` or `false` for `{name}`"));
-                None
-            }
-        }
+    fn integer(&self, errors: &mut Vec<Error>, name: &str) -> Option<i64> {
+        let expected = format!("an integer for `{name}`");
+        self.read(errors, name, &expected, |v| match v {
+            Value::Integer(i) => Some(*i),
+            _ => None,
+        })
+    }
+
+    fn boolean(&self, errors: &mut Vec<Error>, name: &str) -> Option<bool> {
+        let expected = format!("`true` or `false` for `{name}`");
+        self.read(errors, name, &expected, |v| match v {
+            Value::Word(w) if w == "true" || w == "false" => Some(w == "true"),
+            _ => None,
+        })
     }
 
     fn duration(&self, errors: &mut Vec<Error>) -> Option<u64> {
-        if !self.valid {
-            return None;
-        }
-        match self.get("duration") {
-            Some((_, Value::Duration { millis }, _)) => Some(*millis),
-            Some((_, _, at)) => {
-                self.wrong(errors, *at, "a duration such as `250ms`, `2s` or `1min`")
-            }
-            None => self.wrong(
-                errors,
-                self.keyword_span,
-                "a duration such as `250ms`, `2s` or `1min`",
-            ),
-        }
+        let expected = "a duration such as `250ms`, `2s` or `1min`";
+        self.read(errors, "duration", expected, |v| match v {
+            Value::Duration { millis } => Some(*millis),
+            _ => None,
+        })
     }
 
     fn count(&self, errors: &mut Vec<Error>) -> Option<Count> {
-        if !self.valid {
-            return None;
-        }
         let expected = "a count such as `3`, or `forever`";
-        match self.get("count") {
-            Some((_, Value::Integer(i), _)) if *i >= 0 => Some(Count::Times(*i as u64)),
-            Some((_, Value::Word(w), _)) if w == "forever" => Some(Count::Forever),
-            Some((_, _, at)) => self.wrong(errors, *at, expected).map(|_| Count::Forever),
-            None => self
-                .wrong(errors, self.keyword_span, expected)
-                .map(|_| Count::Forever),
-        }
+        self.read(errors, "count", expected, |v| match v {
+            Value::Integer(i) if *i >= 0 => Some(Count::Times(*i as u64)),
+            Value::Word(w) if w == "forever" => Some(Count::Forever),
+            _ => None,
+        })
     }
 }
 
-/// How a node with parameters is written.
-fn usage(keyword: &str) -> String {
-    let example = match keyword {
-        "parallel" => "parallel(success = 2, failure = 1) { ... }",
-        "parallel_all" => "parallel_all(max_failures = 1) { ... }",
-        "repeat" => "repeat(3) { ... } or repeat(forever) { ... }",
-        "retry" => "retry(3) { ... }",
-        "run_once" => "run_once { ... } or run_once(then_skip = false) { ... }",
-        "delay" => "delay(250ms) { ... }",
-        "timeout" => "timeout(2s) { ... }",
-        "sleep" => "sleep(500ms)",
-        _ => return format!("`{keyword}` is written without parameters"),
+/// How a node with parameters is written. The examples are chosen by hand
+/// (`retry` is not shown with `forever`), so they are not derived from the
+/// catalogue's parameters.
+fn usage(kind: K) -> String {
+    let example = match kind {
+        K::Parallel => "parallel(success = 2, failure = 1) { ... }",
+        K::ParallelAll => "parallel_all(max_failures = 1) { ... }",
+        K::Repeat => "repeat(3) { ... } or repeat(forever) { ... }",
+        K::Retry => "retry(3) { ... }",
+        K::RunOnce => "run_once { ... } or run_once(then_skip = false) { ... }",
+        K::Delay => "delay(250ms) { ... }",
+        K::Timeout => "timeout(2s) { ... }",
+        K::Sleep => "sleep(500ms)",
+        _ => return format!("`{}` is written without parameters", kind.keyword()),
     };
     format!("write it as `{example}`")
 }
@@ -866,5 +869,48 @@ fn collect_subtrees(node: &Node, index: &HashMap<&str, usize>, out: &mut Vec<(us
             out.push((i, tree.span));
         }
         stack.extend(n.child_nodes().into_iter().rev());
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use bt_nodes::{Family, KINDS, ParamKind};
+
+    /// The AST keeps a decorator's child in a `Box` and a leaf's nowhere, so
+    /// the catalogue's arities must agree with those shapes.
+    #[test]
+    fn the_catalogues_arities_fit_the_asts_shapes() {
+        for k in KINDS {
+            let expected = match k.family {
+                Family::Decorator => Some(Arity::One),
+                Family::Leaf | Family::Subtree => Some(Arity::Leaf),
+                Family::Control | Family::Conditional => None,
+            };
+            match expected {
+                Some(arity) => assert_eq!(k.arity, arity, "{:?}", k.kind),
+                None => assert!(!matches!(k.arity, Arity::Leaf | Arity::One), "{:?}", k.kind),
+            }
+            if unit_decorator(k.kind).is_some() {
+                assert_eq!(k.arity, Arity::One, "{:?}", k.kind);
+            }
+        }
+    }
+
+    /// Defaults are filled in before the values are read, so each must read
+    /// as a value of its parameter's kind.
+    #[test]
+    fn every_default_reads_as_its_kind() {
+        for p in KINDS.iter().flat_map(|k| k.params) {
+            let Some(text) = p.default else { continue };
+            let value = Value::from_default(text);
+            let fits = match (p.kind, &value) {
+                (ParamKind::Count | ParamKind::Threshold, Value::Integer(_)) => true,
+                (ParamKind::Duration, Value::Duration { .. }) => true,
+                (ParamKind::Flag, Value::Word(w)) => w == "true" || w == "false",
+                _ => false,
+            };
+            assert!(fits, "{} = {text} read as {value:?}", p.name);
+        }
     }
 }
