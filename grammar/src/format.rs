@@ -148,18 +148,25 @@ impl Formatter<'_> {
         self.token_end(from, first) - 1
     }
 
+    /// Writes `head` and the `{` at `open` that starts a block, with the
+    /// comments that follow it on its line.
+    fn open_block(&mut self, depth: usize, head: &str, open: usize) {
+        let space = if head.ends_with(' ') { "" } else { " " };
+        self.line(depth, &format!("{head}{space}{{"));
+        self.trailing(open + 1);
+    }
+
+    /// Writes the `}` at `close` that ends a block, after the comments still
+    /// inside it.
+    fn close_block(&mut self, depth: usize, close: usize) {
+        self.own_lines_before(close, depth + 1);
+        self.line(depth, "}");
+        self.trailing(close + 1);
+    }
+
     fn tree(&mut self, tree: &Tree) {
         self.own_lines_before(tree.span.start, 0);
-        for doc in &tree.docs {
-            self.own_lines_before(doc.span.start, 0);
-            let text = doc.text.trim_end();
-            let line = if text.is_empty() {
-                "///".to_owned()
-            } else {
-                format!("///{text}")
-            };
-            self.line(0, &line);
-        }
+        self.docs(tree);
         let head_start = match tree.vis {
             Some(v) => v.start,
             None => self.text[..tree.name.span.start]
@@ -170,33 +177,68 @@ impl Formatter<'_> {
         let close = self.token_end(tree.span.start, tree.span.end) - 1;
         let body = tree.root.as_ref().map_or(close, node_start);
         let open = self.open_brace(tree.context.end, body);
-        let header = if self.has_comment(head_start, open) {
-            self.inline(head_start, open, 0)
-        } else {
-            let vis = tree
-                .vis
-                .map(|v| format!("{} ", collapse(v.text(self.text))))
-                .unwrap_or_default();
-            format!(
-                "{vis}tree {}({}: {})",
-                tree.name.text,
-                tree.binding.text,
-                collapse(tree.context.text(self.text))
-            )
-        };
-        let space = if header.ends_with(' ') { "" } else { " " };
-        self.line(0, &format!("{header}{space}{{"));
-        self.trailing(open + 1);
+        let header = self.header(tree, head_start, open);
+        self.open_block(0, &header, open);
         if let Some(root) = &tree.root {
             self.node(root, 1, "");
         }
-        self.own_lines_before(close, 1);
-        self.line(0, "}");
-        self.trailing(close + 1);
+        self.close_block(0, close);
+    }
+
+    /// A tree's doc comments, each as `///` and its text.
+    fn docs(&mut self, tree: &Tree) {
+        for doc in &tree.docs {
+            self.own_lines_before(doc.span.start, 0);
+            let text = doc.text.trim_end();
+            let line = if text.is_empty() {
+                "///".to_owned()
+            } else {
+                format!("///{text}")
+            };
+            self.line(0, &line);
+        }
+    }
+
+    /// `VIS tree NAME(BINDING: TYPE)`, laid out anew unless a comment inside
+    /// it must be kept where it is.
+    fn header(&mut self, tree: &Tree, head_start: usize, open: usize) -> String {
+        if self.has_comment(head_start, open) {
+            return self.inline(head_start, open, 0);
+        }
+        let vis = tree
+            .vis
+            .map(|v| format!("{} ", collapse(v.text(self.text))))
+            .unwrap_or_default();
+        format!(
+            "{vis}tree {}({}: {})",
+            tree.name.text,
+            tree.binding.text,
+            collapse(tree.context.text(self.text))
+        )
     }
 
     fn node(&mut self, node: &Node, depth: usize, prefix: &str) {
         self.own_lines_before(node_start(node), depth);
+        let mut head = self.head(node, depth, prefix);
+        let end = self.token_end(node.keyword.start, node.span.end);
+        let Some(first) = first_inside(node) else {
+            head.push_str(&self.inline(node.keyword.start, end, depth));
+            self.line(depth, &head);
+            self.trailing(end);
+            return;
+        };
+        let open = self.open_brace(node.keyword.start, first);
+        let head_end = self.token_end(node.keyword.start, open);
+        head.push_str(&self.inline(node.keyword.start, head_end, depth));
+        self.open_block(depth, &head, open);
+        self.inside(node, depth + 1);
+        self.close_block(depth, end - 1);
+    }
+
+    /// What precedes a node's keyword on its line: `prefix` (an arm's
+    /// pattern), the hooks when there is a prefix, and the label. Without a
+    /// prefix the hooks are written on lines of their own.
+    fn head(&mut self, node: &Node, depth: usize, prefix: &str) -> String {
         // In a `switch` arm the hooks follow the pattern on its line: above
         // it, they would be read as part of the pattern.
         let mut head = prefix.to_owned();
@@ -225,46 +267,37 @@ impl Formatter<'_> {
                 head.push(' ');
             }
         }
-        let children = node.child_nodes();
-        let end = self.token_end(node.keyword.start, node.span.end);
-        let Some(&first) = children.first() else {
-            head.push_str(&self.inline(node.keyword.start, end, depth));
-            self.line(depth, &head);
-            self.trailing(end);
-            return;
-        };
-        let first_start = match &node.kind {
-            NodeKind::Switch { arms, .. } => arms[0].pattern.start,
-            _ => node_start(first),
-        };
-        let open = self.open_brace(node.keyword.start, first_start);
-        let head_end = self.token_end(node.keyword.start, open);
-        head.push_str(&self.inline(node.keyword.start, head_end, depth));
-        let space = if head.ends_with(' ') { "" } else { " " };
-        self.line(depth, &format!("{head}{space}{{"));
-        self.trailing(open + 1);
+        head
+    }
+
+    /// The nodes inside a node's braces, each arm's pattern before its node.
+    fn inside(&mut self, node: &Node, depth: usize) {
         match &node.kind {
             NodeKind::Switch { arms, .. } => {
                 for arm in arms {
-                    self.own_lines_before(arm.pattern.start, depth + 1);
-                    let mut arrow =
-                        self.inline(arm.pattern.start, node_start(&arm.node), depth + 1);
+                    self.own_lines_before(arm.pattern.start, depth);
+                    let mut arrow = self.inline(arm.pattern.start, node_start(&arm.node), depth);
                     if !arrow.ends_with(' ') {
                         arrow.push(' ');
                     }
-                    self.node(&arm.node, depth + 1, &arrow);
+                    self.node(&arm.node, depth, &arrow);
                 }
             }
             _ => {
-                for child in children {
-                    self.node(child, depth + 1, "");
+                for child in node.children() {
+                    self.node(child, depth, "");
                 }
             }
         }
-        let close = end - 1;
-        self.own_lines_before(close, depth + 1);
-        self.line(depth, "}");
-        self.trailing(close + 1);
+    }
+}
+
+/// Where the first thing inside a node's braces starts: its first arm's
+/// pattern or its first child; `None` if it has no braces.
+fn first_inside(node: &Node) -> Option<usize> {
+    match &node.kind {
+        NodeKind::Switch { arms, .. } => arms.first().map(|a| a.pattern.start),
+        _ => node.children().first().map(node_start),
     }
 }
 
