@@ -240,30 +240,60 @@ fn raw_node(pair: Pair<'_, Rule>) -> RawNode {
     let rule = body.as_rule();
     let mut inner = body.into_inner();
     let keyword = ident(inner.next().required("a node starts with a keyword"));
-    let mut form = match rule {
-        Rule::leaf | Rule::subtree => Form::Leaf(Fragment {
-            inner: whole,
-            outer: whole,
-        }),
-        _ => Form::Branch(None),
-    };
     let mut children = None;
+    let mut parts = Vec::new();
+    for p in inner {
+        if p.as_rule() == Rule::children {
+            let s = span(&p);
+            children = Some((p.into_inner().map(raw_node).collect(), s));
+        } else {
+            parts.push(p);
+        }
+    }
+    RawNode {
+        docs,
+        hooks,
+        label,
+        keyword,
+        form: form(rule, whole, parts),
+        children,
+        span: whole,
+    }
+}
+
+/// What follows a node's keyword, apart from its children; `rule` is the
+/// shape the grammar matched and `whole` the node's text.
+fn form(rule: Rule, whole: Span, parts: Vec<Pair<'_, Rule>>) -> Form {
+    let mut parts = parts.into_iter();
+    match rule {
+        Rule::leaf => {
+            let whole = Fragment {
+                inner: whole,
+                outer: whole,
+            };
+            let expr = parts.find(|p| p.as_rule() == Rule::rust_group);
+            Form::Leaf(expr.map_or(whole, fragment))
+        }
+        Rule::subtree => subtree_form(parts),
+        Rule::switch => switch_form(parts),
+        _ => Form::Branch(
+            parts
+                .filter_map(|p| match p.as_rule() {
+                    Rule::params => Some(params(p)),
+                    Rule::rust_group => Some(Args::Rust(fragment(p))),
+                    _ => None,
+                })
+                .last(),
+        ),
+    }
+}
+
+/// `subtree(PATH[, PLACE])`.
+fn subtree_form<'a>(parts: impl Iterator<Item = Pair<'a, Rule>>) -> Form {
     let mut tree = None;
     let mut place = None;
-    let mut arms = Vec::new();
-    let mut switch_expr = None;
-    for p in inner {
+    for p in parts {
         match p.as_rule() {
-            Rule::rust_group if rule == Rule::switch => switch_expr = Some(fragment(p)),
-            Rule::arm => {
-                let mut parts = p.into_inner();
-                let pattern = parts.next().required("an arm has a pattern");
-                let node = parts.next().required("an arm has a node");
-                arms.push((trimmed(text_span(&pattern)), raw_node(node)));
-            }
-            Rule::rust_group if rule == Rule::leaf => form = Form::Leaf(fragment(p)),
-            Rule::rust_group => form = Form::Branch(Some(Args::Rust(fragment(p)))),
-            Rule::params => form = Form::Branch(Some(params(p))),
             Rule::tree_path => {
                 // Rendered tokens space the path out: `trees :: Count`.
                 let span = span(&p);
@@ -277,32 +307,33 @@ fn raw_node(pair: Pair<'_, Rule>) -> RawNode {
                     outer: inner,
                 });
             }
-            Rule::children => {
-                let s = span(&p);
-                children = Some((p.into_inner().map(raw_node).collect(), s));
+            _ => {}
+        }
+    }
+    Form::Subtree {
+        tree: tree.required("subtree has a name"),
+        place,
+    }
+}
+
+/// `switch(EXPR) { PATTERN => NODE ... }`.
+fn switch_form<'a>(parts: impl Iterator<Item = Pair<'a, Rule>>) -> Form {
+    let mut expr = None;
+    let mut arms = Vec::new();
+    for p in parts {
+        match p.as_rule() {
+            Rule::rust_group => expr = Some(fragment(p)),
+            Rule::arm => {
+                let mut parts = p.into_inner();
+                let pattern = parts.next().required("an arm has a pattern");
+                let node = parts.next().required("an arm has a node");
+                arms.push((trimmed(text_span(&pattern)), raw_node(node)));
             }
             _ => {}
         }
     }
-    if rule == Rule::subtree {
-        form = Form::Subtree {
-            tree: tree.required("subtree has a name"),
-            place,
-        };
-    }
-    if rule == Rule::switch {
-        let expr = switch_expr.required("switch has an expression");
-        form = Form::Switch { expr, arms };
-    }
-    RawNode {
-        docs,
-        hooks,
-        label,
-        keyword,
-        form,
-        children,
-        span: whole,
-    }
+    let expr = expr.required("switch has an expression");
+    Form::Switch { expr, arms }
 }
 
 fn raw_hook(pair: Pair<'_, Rule>) -> RawHook {
@@ -422,6 +453,8 @@ fn describe(rule: Rule) -> Option<&'static str> {
             "a node such as `sequence { ... }` or `action(...)`"
         }
         Rule::label => "a label such as `\"text\": node`",
+        // The closing `}` is a literal, never among pest's positives:
+        // `closing_expected` names it.
         Rule::children => "`{` and the node's children",
         Rule::params => "parameters in parentheses",
         Rule::param | Rule::param_name => "a parameter",
