@@ -375,15 +375,16 @@ impl Node {
 
     /// The DSL keyword of the node's kind.
     pub fn keyword_text(&self) -> &'static str {
+        use bt_nodes::NodeKind as K;
         match &self.kind {
             NodeKind::Control(c, _) => c.keyword(),
             NodeKind::Decorator(d, _) => d.keyword(),
-            NodeKind::Switch { .. } => "switch",
-            NodeKind::Condition(_) => "condition",
-            NodeKind::Action(_) => "action",
-            NodeKind::Task(_) => "task",
+            NodeKind::Switch { .. } => K::Switch.keyword(),
+            NodeKind::Condition(_) => K::Condition.keyword(),
+            NodeKind::Action(_) => K::Action.keyword(),
+            NodeKind::Task(_) => K::Task.keyword(),
             NodeKind::Builtin(b) => b.keyword(),
-            NodeKind::Subtree { .. } => "subtree",
+            NodeKind::Subtree { .. } => K::Subtree.keyword(),
         }
     }
 }

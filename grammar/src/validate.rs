@@ -699,10 +699,11 @@ impl Params {
     /// The value of parameter `name` and where to point at it: as given, or
     /// else the catalogue's default at the keyword; `None` if it has none.
     fn get(&self, name: &str) -> (Option<Value>, Span) {
+        let param = self.kind.info().params.iter().find(|p| p.name == name);
+        debug_assert!(param.is_some(), "`{}` has no `{name}`", self.keyword);
         if let Some((_, value, at)) = self.values.iter().find(|(n, _, _)| n == name) {
             return (Some(value.clone()), *at);
         }
-        let param = self.kind.info().params.iter().find(|p| p.name == name);
         let default = param.and_then(|p| p.default).map(Value::from_default);
         (default, self.keyword_span)
     }
