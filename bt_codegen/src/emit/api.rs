@@ -16,13 +16,9 @@ impl Surface<'_> {
     /// The inherent constants and methods, and `Default` and `Debug`.
     /// `inits` are the state fields' idle values.
     pub(crate) fn inherent(&self, constant: bool, inits: TokenStream) -> TokenStream {
-        let Surface {
-            name,
-            binding: ctx,
-            context: ty,
-            ..
-        } = self;
+        let name = self.name;
         let constness = constant.then(|| quote!(const));
+        let (ticks, std) = (self.ticks(), self.std_impls());
         quote! {
             #[allow(dead_code)]
             impl #name {
@@ -45,6 +41,22 @@ impl Surface<'_> {
                     Self { #inits }
                 }
 
+                #ticks
+            }
+
+            #std
+        }
+    }
+
+    /// The tick and halt methods, which forward to `bt::Tree` so that
+    /// calling them needs no trait in scope.
+    fn ticks(&self) -> TokenStream {
+        let Surface {
+            binding: ctx,
+            context: ty,
+            ..
+        } = self;
+        quote! {
                 /// Ticks the tree from the root and returns the root's status
                 /// (passes again while a yielding node asks to be woken: TICK-2 of bt's semantics).
                 #[inline]
@@ -76,8 +88,14 @@ impl Surface<'_> {
                 pub fn halt_with<O: ::bt::Observer>(&mut self, #ctx: &mut #ty, observer: &mut O) {
                     <Self as ::bt::Tree>::halt_with(self, #ctx, observer)
                 }
-            }
+        }
+    }
 
+    /// `Default` (an idle tree) and a `Debug` that names the tree without
+    /// listing its state.
+    fn std_impls(&self) -> TokenStream {
+        let name = self.name;
+        quote! {
             impl ::core::default::Default for #name {
                 fn default() -> Self {
                     Self::new()

@@ -268,52 +268,14 @@ impl Emitter<'_> {
         } = self.tree;
         let root = self.tick(0);
         let nodes = self.nodes_const();
-        let (record, halt) = match (self.root_runs(), self.root_state()) {
-            (true, Some(running)) => (
-                TokenStream::new(),
-                quote! {
-                    if #running {
-                        self.__bt_halt_0(#ctx, __bt_obs);
-                    }
-                },
-            ),
-            (true, None) => (
-                Self::set_slot(
-                    &format_ident!("running"),
-                    &quote!(bool),
-                    quote!(::core::matches!(__bt_s, ::bt::Status::Running)),
-                ),
-                quote! {
-                    if __bt::get_bool(&self.running) {
-                        self.__bt_halt_0(#ctx, __bt_obs);
-                        __bt::set_bool(&mut self.running, false);
-                    }
-                },
-            ),
-            (false, _) => (
-                TokenStream::new(),
-                quote!(let _ = (&mut *#ctx, &mut *__bt_obs);),
-            ),
-        };
+        let (record, halt) = self.root_running();
         let reset = self.reset_idle();
         let allowed = allowed_lints();
         let can_run = self.gate(0);
         let yields = self.yields();
         // A private context type in a `pub tree` is reported at the type.
         let context = quote_spanned!(crate::lower::first_span(ty)=> type Context = #ty;);
-        let tick = if self.tree.own_yields() || self.tree.subtrees().next().is_some() {
-            quote! {
-                loop {
-                    let mut __bt_wake = false;
-                    let __bt_s = ::bt::Tree::__pass(self, #ctx, observer, &mut __bt_wake);
-                    if !(<Self as ::bt::Tree>::__YIELDS && __bt_wake && ::core::matches!(__bt_s, ::bt::Status::Running)) {
-                        break __bt_s;
-                    }
-                }
-            }
-        } else {
-            quote!(::bt::Tree::__pass(self, #ctx, observer, &mut false))
-        };
+        let tick = self.tick_loop();
         quote! {
             impl ::bt::Tree for #name {
                 #context
@@ -349,9 +311,62 @@ impl Emitter<'_> {
         }
     }
 
-    /// Actions as functions (so their return type gives `CAN_RUN` at compile
-    /// time), the run gates, subtree bases and the halt methods.
-    fn hidden(&self, tree_impl: TokenStream) -> TokenStream {
+    /// How the tree knows its root is running, for `halt`: from the root's
+    /// own cursor where it has one, else from a flag the pass records.
+    /// Returns what the pass records and what `halt` does.
+    fn root_running(&self) -> (TokenStream, TokenStream) {
+        let ctx = self.ctx();
+        match (self.root_runs(), self.root_state()) {
+            (true, Some(running)) => (
+                TokenStream::new(),
+                quote! {
+                    if #running {
+                        self.__bt_halt_0(#ctx, __bt_obs);
+                    }
+                },
+            ),
+            (true, None) => (
+                Self::set_slot(
+                    &format_ident!("running"),
+                    &quote!(bool),
+                    quote!(::core::matches!(__bt_s, ::bt::Status::Running)),
+                ),
+                quote! {
+                    if __bt::get_bool(&self.running) {
+                        self.__bt_halt_0(#ctx, __bt_obs);
+                        __bt::set_bool(&mut self.running, false);
+                    }
+                },
+            ),
+            (false, _) => (
+                TokenStream::new(),
+                quote!(let _ = (&mut *#ctx, &mut *__bt_obs);),
+            ),
+        }
+    }
+
+    /// TICK-2: passes again while a yielding node asks to be woken; a tree
+    /// with nothing that yields passes once.
+    fn tick_loop(&self) -> TokenStream {
+        let ctx = self.ctx();
+        if self.tree.own_yields() || self.tree.subtrees().next().is_some() {
+            quote! {
+                loop {
+                    let mut __bt_wake = false;
+                    let __bt_s = ::bt::Tree::__pass(self, #ctx, observer, &mut __bt_wake);
+                    if !(<Self as ::bt::Tree>::__YIELDS && __bt_wake && ::core::matches!(__bt_s, ::bt::Status::Running)) {
+                        break __bt_s;
+                    }
+                }
+            }
+        } else {
+            quote!(::bt::Tree::__pass(self, #ctx, observer, &mut false))
+        }
+    }
+
+    /// Each node's `__BT_RUNS_{id}` gate (whether it can run), with the
+    /// function of each action, whose return type decides its gate.
+    fn run_gates(&self) -> Vec<TokenStream> {
         let Tree {
             name,
             binding: ctx,
@@ -391,6 +406,14 @@ impl Emitter<'_> {
                 }
             }
         }
+        items
+    }
+
+    /// Actions as functions (so their return type gives `CAN_RUN` at compile
+    /// time), the run gates, subtree bases and the halt methods.
+    fn hidden(&self, tree_impl: TokenStream) -> TokenStream {
+        let name = &self.tree.name;
+        let items = self.run_gates();
         let bases = self.subtree_bases();
         let contexts = self
             .tree

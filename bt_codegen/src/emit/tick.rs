@@ -101,6 +101,51 @@ impl Emitter<'_> {
         quote_spanned!(span=> <#ty as ::bt::Clock>::now(&*#ctx))
     }
 
+    /// GUARD-1's checks while the node is idle; with GUARD-2, only `while_`
+    /// while it runs (false halts it).
+    fn guard_checks(&self, id: usize) -> TokenStream {
+        let node = self.node(id);
+        let h = &node.hooks;
+        let l = block_label("guard_", id);
+        let runs = node.runs != Runs::Never;
+        let flag = self.field_of(id, super::state::GUARDED_RUNNING);
+        let failure_if = h
+            .failure_if
+            .as_ref()
+            .map(|e| quote!(if #e { break #l __BtFailure; }));
+        let success_if = h
+            .success_if
+            .as_ref()
+            .map(|e| quote!(if #e { break #l __BtSuccess; }));
+        let skip_if = h
+            .skip_if
+            .as_ref()
+            .map(|e| quote!(if #e { break #l __BtSkipped; }));
+        let while_idle = h
+            .while_
+            .as_ref()
+            .map(|e| quote!(if !#e { break #l __BtSkipped; }));
+        let idle = quote!(#failure_if #success_if #skip_if #while_idle);
+        if !runs {
+            return idle;
+        }
+        let was = Self::get_slot(&flag, &quote!(bool));
+        // GUARD-2: while running only `while_` is re-checked; false halts the node.
+        let while_running = h.while_.as_ref().map(|e| {
+            let halt = format_ident!("__bt_halt_{}", id);
+            let ctx = self.ctx();
+            quote! {
+                else if !#e {
+                    self.#halt(#ctx, __bt_obs);
+                    break #l __BtSkipped;
+                }
+            }
+        });
+        quote! {
+            if !#was { #idle } #while_running
+        }
+    }
+
     /// GUARD-1, GUARD-2 and HOOK-1 around a node's body.
     fn guarded(&self, id: usize, body: TokenStream) -> TokenStream {
         let node = self.node(id);
@@ -111,43 +156,7 @@ impl Emitter<'_> {
         let l = block_label("guard_", id);
         let runs = node.runs != Runs::Never;
         let flag = self.field_of(id, super::state::GUARDED_RUNNING);
-        let guards = h.has_guards().then(|| {
-            let failure_if = h
-                .failure_if
-                .as_ref()
-                .map(|e| quote!(if #e { break #l __BtFailure; }));
-            let success_if = h
-                .success_if
-                .as_ref()
-                .map(|e| quote!(if #e { break #l __BtSuccess; }));
-            let skip_if = h
-                .skip_if
-                .as_ref()
-                .map(|e| quote!(if #e { break #l __BtSkipped; }));
-            let while_idle = h
-                .while_
-                .as_ref()
-                .map(|e| quote!(if !#e { break #l __BtSkipped; }));
-            let idle = quote!(#failure_if #success_if #skip_if #while_idle);
-            if !runs {
-                return idle;
-            }
-            let was = Self::get_slot(&flag, &quote!(bool));
-            // GUARD-2: while running only `while_` is re-checked; false halts the node.
-            let while_running = h.while_.as_ref().map(|e| {
-                let halt = format_ident!("__bt_halt_{}", id);
-                let ctx = self.ctx();
-                quote! {
-                    else if !#e {
-                        self.#halt(#ctx, __bt_obs);
-                        break #l __BtSkipped;
-                    }
-                }
-            });
-            quote! {
-                if !#was { #idle } #while_running
-            }
-        });
+        let guards = h.has_guards().then(|| self.guard_checks(id));
         let record = (h.has_guards() && runs)
             .then(|| Self::set_slot(&flag, &quote!(bool), quote!(__bt_g == __BtRunning)));
         let on_success = h.on_success.as_ref().map(|e| quote!(#e;));

@@ -116,47 +116,11 @@ impl Emitter<'_> {
         let (bind, scrutinee) = self.bind(node.children[0], c);
         let yields = crate::lower::yields(node);
         let (counted, other) = (status(repeat), status(!repeat));
-        let (counted_value, other_value) = (status(repeat), status(!repeat));
-        let flag = self.field_of(id, CHILD_RUNNING);
-        let set_flag = |v: bool| yields.then(|| Self::set_slot(&flag, &quote!(bool), quote!(#v)));
-        let f = self.field(id);
-        let stored = matches!(count, Count::Times(n) if n > 1);
-        let (read, write, clear) = if stored {
-            (
-                quote!(let mut __bt_count = self.#f;),
-                quote!(self.#f = __bt_count;),
-                quote!(self.#f = 0;),
-            )
-        } else {
-            (TokenStream::new(), TokenStream::new(), TokenStream::new())
-        };
-        let finish = match count {
-            Count::Times(n) => {
-                let count_up = if stored {
-                    quote!(__bt_count += 1;)
-                } else {
-                    TokenStream::new()
-                };
-                let n = proc_macro2::Literal::u64_unsuffixed(n);
-                let done = if stored {
-                    quote!(__bt_count >= #n)
-                } else {
-                    quote!(true)
-                };
-                let clear_flag = set_flag(false);
-                quote! {
-                    #count_up
-                    if #done {
-                        #clear
-                        #clear_flag
-                        break #l #counted_value;
-                    }
-                }
-            }
-            Count::Forever => TokenStream::new(),
-        };
+        let r = RepeatState::new(self, id, count, yields);
+        let (read, write, clear) = (&r.read, &r.write, &r.clear);
+        let finish = self.repeat_finish(id, count, &r, &counted);
         let yield_now = yields.then(|| {
-            let clear_flag = set_flag(false);
+            let clear_flag = r.set_flag(false);
             quote! {
                 if !__bt_resumed {
                     #write
@@ -168,10 +132,10 @@ impl Emitter<'_> {
             }
         });
         let resumed = yields.then(|| {
-            let get = Self::get_slot(&flag, &quote!(bool));
+            let get = Self::get_slot(&r.flag, &quote!(bool));
             quote!(let mut __bt_resumed = #get;)
         });
-        let (on_running, on_stop) = (set_flag(true), set_flag(false));
+        let (on_running, on_stop) = (r.set_flag(true), r.set_flag(false));
         quote! {
             #l: {
                 #read
@@ -186,7 +150,7 @@ impl Emitter<'_> {
                         #other => {
                             #clear
                             #on_stop
-                            break #l #other_value;
+                            break #l #other;
                         }
                         __BtRunning => {
                             #write
@@ -200,6 +164,36 @@ impl Emitter<'_> {
                         }
                     }
                 }
+            }
+        }
+    }
+
+    /// After a counted result: count it, and once the count is reached,
+    /// reset and return it (`forever` never is).
+    fn repeat_finish(
+        &self,
+        id: usize,
+        count: Count,
+        r: &RepeatState,
+        counted: &TokenStream,
+    ) -> TokenStream {
+        let Count::Times(n) = count else {
+            return TokenStream::new();
+        };
+        let l = block_label("", id);
+        let (count_up, done) = if r.stored {
+            let n = proc_macro2::Literal::u64_unsuffixed(n);
+            (quote!(__bt_count += 1;), quote!(__bt_count >= #n))
+        } else {
+            (TokenStream::new(), quote!(true))
+        };
+        let (clear, clear_flag) = (&r.clear, r.set_flag(false));
+        quote! {
+            #count_up
+            if #done {
+                #clear
+                #clear_flag
+                break #l #counted;
             }
         }
     }
@@ -311,5 +305,46 @@ impl Emitter<'_> {
                 __bt_c
             }
         }
+    }
+}
+
+/// What a `repeat` or `retry` keeps: its count (stored only for more than
+/// one round) and, where it yields, its child's running flag.
+struct RepeatState {
+    stored: bool,
+    read: TokenStream,
+    write: TokenStream,
+    clear: TokenStream,
+    flag: proc_macro2::Ident,
+    yields: bool,
+}
+
+impl RepeatState {
+    fn new(e: &Emitter<'_>, id: usize, count: Count, yields: bool) -> Self {
+        let f = e.field(id);
+        let stored = matches!(count, Count::Times(n) if n > 1);
+        let (read, write, clear) = if stored {
+            (
+                quote!(let mut __bt_count = self.#f;),
+                quote!(self.#f = __bt_count;),
+                quote!(self.#f = 0;),
+            )
+        } else {
+            Default::default()
+        };
+        RepeatState {
+            stored,
+            read,
+            write,
+            clear,
+            flag: e.field_of(id, CHILD_RUNNING),
+            yields,
+        }
+    }
+
+    /// Sets the child's running flag, where the node keeps one.
+    fn set_flag(&self, v: bool) -> Option<TokenStream> {
+        self.yields
+            .then(|| Emitter::set_slot(&self.flag, &quote!(bool), quote!(#v)))
     }
 }
