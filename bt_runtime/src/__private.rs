@@ -1,6 +1,6 @@
 //! Support for generated code. Not a public API: it may change in any release.
 
-use crate::{IntoStatus, NodeId, Observer, Status, Task};
+use crate::{IntoStatus, NodeId, Observer, Status};
 use core::time::Duration;
 
 pub use core;
@@ -22,24 +22,33 @@ impl<T> TaskSlot<T> {
     }
 
     /// Ticks the task as LEAF-3 says (`on_start` while idle, `on_running`
-    /// while running), or with `halt`, halts it if it is running. One
-    /// function for both, so a type that is not a task gets one error.
+    /// while running), or with `halt`, halts it if it is running. The task's
+    /// three methods are passed in, named by the generated code through
+    /// `bt::Task` itself: a value that is not a task is then one error at the
+    /// task's expression, with no note about a bound in this function.
     #[inline(always)]
-    pub fn run<C: ?Sized>(&mut self, ctx: &mut C, halt: bool) -> Status
+    pub fn run<C: ?Sized, S, R, H>(
+        &mut self,
+        ctx: &mut C,
+        halt: bool,
+        (on_start, on_running, on_halted): (S, R, H),
+    ) -> Status
     where
-        T: Task<C>,
+        S: FnOnce(&mut T, &mut C) -> Status,
+        R: FnOnce(&mut T, &mut C) -> Status,
+        H: FnOnce(&mut T, &mut C),
     {
         if halt {
             if self.running {
                 self.running = false;
-                self.task.on_halted(ctx);
+                on_halted(&mut self.task, ctx);
             }
             return Status::Skipped;
         }
         let status = if self.running {
-            self.task.on_running(ctx)
+            on_running(&mut self.task, ctx)
         } else {
-            self.task.on_start(ctx)
+            on_start(&mut self.task, ctx)
         };
         self.running = matches!(status, Status::Running);
         status

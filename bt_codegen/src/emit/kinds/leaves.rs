@@ -103,7 +103,16 @@ impl Emitter<'_> {
         let ty = &self.tree.context;
         let mut ctx = self.ctx().clone();
         ctx.set_span(span);
-        quote_spanned!(span=> __bt::TaskSlot::run::<#ty>(&mut self.#f, #ctx, #halt))
+        let Kind::Task { ty: task, .. } = &self.node(id).kind else {
+            return TokenStream::new();
+        };
+        quote_spanned! {span=>
+            __bt::TaskSlot::run(&mut self.#f, #ctx, #halt, (
+                <#task as ::bt::Task<#ty>>::on_start,
+                <#task as ::bt::Task<#ty>>::on_running,
+                <#task as ::bt::Task<#ty>>::on_halted,
+            ))
+        }
     }
 
     /// LEAF-4: `sleep(D)` is running until D has passed since it started.
