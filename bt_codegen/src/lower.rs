@@ -208,6 +208,8 @@ impl Lowering<'_> {
         self.decide_runs();
     }
 
+    /// One node on its own: links to children and the facts that need the
+    /// whole tree (arm patterns, `runs`) are filled in by the caller.
     fn lower_one(
         &mut self,
         node: &ast::Node,
@@ -215,7 +217,30 @@ impl Lowering<'_> {
         parent: Option<usize>,
         in_switch: bool,
     ) -> Node {
-        let kind = match &node.kind {
+        // The kind's fragments are checked before the hooks': errors are
+        // reported in the order they are found.
+        let kind = self.kind(node, in_switch);
+        let hooks = self.hooks(&node.hooks);
+        Node {
+            id,
+            parent,
+            kind,
+            children: Vec::new(),
+            label: self.label(node),
+            labelled: node.label.is_some(),
+            arm: None,
+            line: self.map.line(node.keyword.start),
+            keyword: self.map.span_at(node.keyword.start),
+            hooks,
+            runs: Runs::Never,
+            in_arm: in_switch,
+        }
+    }
+
+    /// The node's kind with its fragments checked; an action in a `switch`
+    /// arm is inlined because it may use the arm's bindings.
+    fn kind(&mut self, node: &ast::Node, in_switch: bool) -> Kind {
+        match &node.kind {
             ast::NodeKind::Control(c, _) => Kind::Control(*c),
             ast::NodeKind::Decorator(d, _) => Kind::Decorator(*d),
             ast::NodeKind::Switch { expr, arms } => Kind::Switch {
@@ -237,9 +262,14 @@ impl Lowering<'_> {
                 tree: self.path(tree.span),
                 place: place.map(|p| self.expr(p)),
             },
-        };
+        }
+    }
+
+    /// The node's attributes by name, so emission asks for a hook rather
+    /// than searching a list.
+    fn hooks(&mut self, attributes: &[ast::Hook]) -> Hooks {
         let mut hooks = Hooks::default();
-        for h in &node.hooks {
+        for h in attributes {
             let e = Some(self.value(h.expr));
             match h.kind {
                 ast::HookKind::FailureIf => hooks.failure_if = e,
@@ -252,8 +282,13 @@ impl Lowering<'_> {
                 ast::HookKind::OnHalted => hooks.on_halted = e,
             }
         }
-        let text = self.map.text();
-        let label = match (&node.label, &node.kind) {
+        hooks
+    }
+
+    /// The user's label, or else the node as written, so an unlabelled node
+    /// still reads like its source in traces and diagrams.
+    fn label(&self, node: &ast::Node) -> String {
+        match (&node.label, &node.kind) {
             (Some(l), _) => l.text.clone(),
             // The fragments' own tokens, not what `located` wraps them in.
             (
@@ -267,26 +302,10 @@ impl Lowering<'_> {
             (None, _) => {
                 // The keyword with its parameters, as written: `repeat(3)`, `timeout(2s)`.
                 let kw = node.keyword.start;
-                let rest = &text[kw..node.span.end];
+                let rest = &self.map.text()[kw..node.span.end];
                 let head = rest[..rest.find('{').unwrap_or(rest.len())].trim_end();
                 tidy(&self.map.tokens(bt_grammar::Span::new(kw, kw + head.len())))
             }
-        };
-        let keyword = self.map.span_at(node.keyword.start);
-        let line = self.map.line(node.keyword.start);
-        Node {
-            id,
-            parent,
-            kind,
-            children: Vec::new(),
-            label,
-            labelled: node.label.is_some(),
-            arm: None,
-            line,
-            keyword,
-            hooks,
-            runs: Runs::Never,
-            in_arm: in_switch,
         }
     }
 
@@ -433,75 +452,114 @@ pub fn tidy(tokens: &TokenStream) -> String {
 }
 
 fn tidy_into(tokens: TokenStream, out: &mut String) {
-    #[derive(PartialEq)]
-    enum Prev {
-        Start,
-        Word,
-        Op,
-    }
-    let mut prev = Prev::Start;
-    // No space before the next token: after `.`, `::`, a unary operator or a
-    // joint punctuation.
-    let mut glue = true;
-    let mut path_sep = false;
-    let mut joined = false;
-    // The operator being written starts with `.`: a range (`..`, `..=`)
-    // binds tightly to what follows, as in `1..=3`.
-    let mut range = false;
+    let mut spacer = Spacer::new();
     for token in tokens {
-        let (space, next_glue, next_prev) = match &token {
-            TokenTree::Punct(p) => {
-                let c = p.as_char();
-                let joint = p.spacing() == proc_macro2::Spacing::Joint;
-                if !joined {
-                    range = c == '.';
-                }
-                if joined && c != ':' {
-                    // The rest of a multi-character operator such as `&&`.
-                    (false, joint || range, Prev::Op)
-                } else if c == ':' && (joint || path_sep) {
-                    let second = path_sep;
-                    path_sep = joint;
-                    (false, second || joint, Prev::Op)
-                } else if matches!(c, '.' | ',' | ';' | '?' | ':') {
-                    (
-                        // Only a rest pattern after a comma: `[a, ..]`.
-                        c == '.' && !glue && prev == Prev::Op,
-                        c == '.',
-                        if c == '?' { Prev::Word } else { Prev::Op },
-                    )
-                } else if matches!(c, '!' | '&' | '-' | '*') && prev != Prev::Word {
-                    (!glue, true, Prev::Op)
-                } else {
-                    (!glue, joint, Prev::Op)
-                }
-            }
-            TokenTree::Group(g) if g.delimiter() != Delimiter::Brace => {
-                (!glue && prev != Prev::Word, false, Prev::Word)
-            }
-            _ => (!glue, false, Prev::Word),
-        };
-        if space {
+        if spacer.space_before(&token) {
             out.push(' ');
         }
-        match &token {
-            TokenTree::Group(g) => {
-                let (open, close) = match g.delimiter() {
-                    Delimiter::Parenthesis => ("(", ")"),
-                    Delimiter::Brace => ("{ ", " }"),
-                    Delimiter::Bracket => ("[", "]"),
-                    Delimiter::None => ("", ""),
-                };
-                out.push_str(open);
-                tidy_into(g.stream(), out);
-                out.push_str(close);
-            }
-            other => out.push_str(&other.to_string()),
+        write_token(&token, out);
+    }
+}
+
+/// A token as text; a group's contents are tidied on their own, since
+/// spacing restarts inside delimiters.
+fn write_token(token: &TokenTree, out: &mut String) {
+    match token {
+        TokenTree::Group(g) => {
+            let (open, close) = match g.delimiter() {
+                Delimiter::Parenthesis => ("(", ")"),
+                Delimiter::Brace => ("{ ", " }"),
+                Delimiter::Bracket => ("[", "]"),
+                Delimiter::None => ("", ""),
+            };
+            out.push_str(open);
+            tidy_into(g.stream(), out);
+            out.push_str(close);
         }
-        joined =
-            matches!(&token, TokenTree::Punct(p) if p.spacing() == proc_macro2::Spacing::Joint);
-        glue = next_glue;
-        prev = next_prev;
+        other => out.push_str(&other.to_string()),
+    }
+}
+
+/// What the last token was, as far as spacing cares.
+#[derive(PartialEq)]
+enum Prev {
+    Start,
+    Word,
+    Op,
+}
+
+/// What the tokens written so far say about the space before the next:
+/// whether one goes there depends on more than the token before it.
+struct Spacer {
+    prev: Prev,
+    /// No space before the next token: after `.`, `::`, a unary operator or
+    /// a joint punctuation.
+    glue: bool,
+    /// The last token was the first `:` of a `::`.
+    path_sep: bool,
+    /// The last token was joint punctuation, so this one continues its
+    /// operator.
+    joined: bool,
+    /// The operator being written starts with `.`: a range (`..`, `..=`)
+    /// binds tightly to what follows, as in `1..=3`.
+    range: bool,
+}
+
+impl Spacer {
+    fn new() -> Self {
+        Spacer {
+            prev: Prev::Start,
+            glue: true,
+            path_sep: false,
+            joined: false,
+            range: false,
+        }
+    }
+
+    /// Whether `token` is written after a space; it then counts as written.
+    fn space_before(&mut self, token: &TokenTree) -> bool {
+        let (space, next_glue, next_prev) = match token {
+            TokenTree::Punct(p) => self.punct(p),
+            TokenTree::Group(g) if g.delimiter() != Delimiter::Brace => {
+                (!self.glue && self.prev != Prev::Word, false, Prev::Word)
+            }
+            _ => (!self.glue, false, Prev::Word),
+        };
+        self.joined =
+            matches!(token, TokenTree::Punct(p) if p.spacing() == proc_macro2::Spacing::Joint);
+        self.glue = next_glue;
+        self.prev = next_prev;
+        space
+    }
+
+    /// Punctuation decides most of the spacing: whether it is part of a
+    /// longer operator, a path, a separator or a unary operator. Returns the
+    /// space before it, the glue after it and what it counts as.
+    fn punct(&mut self, p: &proc_macro2::Punct) -> (bool, bool, Prev) {
+        let c = p.as_char();
+        let joint = p.spacing() == proc_macro2::Spacing::Joint;
+        if !self.joined {
+            self.range = c == '.';
+        }
+        if self.joined && c != ':' {
+            // The rest of a multi-character operator such as `&&`.
+            (false, joint || self.range, Prev::Op)
+        } else if c == ':' && (joint || self.path_sep) {
+            let second = self.path_sep;
+            self.path_sep = joint;
+            (false, second || joint, Prev::Op)
+        } else if matches!(c, '.' | ',' | ';' | '?' | ':') {
+            (
+                // Only a rest pattern after a comma: `[a, ..]`.
+                c == '.' && !self.glue && self.prev == Prev::Op,
+                c == '.',
+                if c == '?' { Prev::Word } else { Prev::Op },
+            )
+        } else if matches!(c, '!' | '&' | '-' | '*') && self.prev != Prev::Word {
+            (!self.glue, true, Prev::Op)
+        } else {
+            (!self.glue, joint, Prev::Op)
+        }
     }
 }
 
