@@ -54,7 +54,9 @@ impl Emitter<'_> {
     }
 
     /// Ticks each child not yet completed, recording it in `__bt_m`;
-    /// `check` follows each child.
+    /// `check` follows each child ticked. A child completed earlier in the
+    /// activation changes nothing the check reads: the masks are as the
+    /// last check (or the last tick, which returned running) left them.
     fn parallel_children(&self, id: usize, check: &TokenStream) -> TokenStream {
         self.node(id)
             .children
@@ -67,8 +69,8 @@ impl Emitter<'_> {
                     if __bt_m.pending(#bit) {
                         let __bt_c = #child;
                         __bt_skipped += __bt_m.record(#bit, __bt_c);
+                        #check
                     }
-                    #check
                 }
             })
             .collect()
@@ -87,7 +89,11 @@ impl Emitter<'_> {
         relative: bool,
     ) -> TokenStream {
         let l = block_label("", id);
-        let n = self.node(id).children.len();
+        let n = Literal::usize_unsuffixed(self.node(id).children.len());
+        let (success, failure) = (
+            Literal::usize_unsuffixed(success),
+            Literal::usize_unsuffixed(failure),
+        );
         let check = quote! {
             if let __BtSome(__bt_r) = __bt_m.verdict(#n, #success, #failure, #relative, __bt_skipped) {
                 break #l __bt_r;
@@ -105,7 +111,8 @@ impl Emitter<'_> {
     /// finishes once every child has completed or been skipped.
     pub(super) fn parallel_all(&self, id: usize, max_failures: usize) -> TokenStream {
         let l = block_label("", id);
-        let n = self.node(id).children.len();
+        let n = Literal::usize_unsuffixed(self.node(id).children.len());
+        let max_failures = Literal::usize_unsuffixed(max_failures);
         let children = self.parallel_children(id, &TokenStream::new());
         let finish = quote! {
             if let __BtSome(__bt_r) = __bt_m.all_done(#n, #max_failures, __bt_skipped) {
@@ -121,7 +128,7 @@ impl Emitter<'_> {
     /// children once and clears the masks; otherwise they are stored.
     fn masks_block(&self, id: usize, children: TokenStream, finish: TokenStream) -> TokenStream {
         let l = block_label("", id);
-        let n = self.node(id).children.len();
+        let n = Literal::usize_unsuffixed(self.node(id).children.len());
         let (f, ty) = (self.field(id), self.masks_type(id));
         let get = Self::get_slot(&f, &ty);
         let store = Self::set_slot(&f, &ty, quote!(__bt_m));
@@ -130,7 +137,7 @@ impl Emitter<'_> {
         quote! {{
             let mut __bt_m = #get;
             let __bt_r = #l: {
-                let mut __bt_skipped: usize = 0;
+                let mut __bt_skipped = 0;
                 #children
                 if __bt_skipped == #n {
                     break #l __BtSkipped;
