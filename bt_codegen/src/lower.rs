@@ -130,6 +130,10 @@ impl Tree {
 /// completed synchronously, to let the caller interrupt them.
 pub fn yields(node: &Node) -> bool {
     use ast::{Count, Decorator};
+    if !crate::emit::kind_of(&node.kind).info().yields {
+        return false;
+    }
+    // A kind that yields does so only where another child or round follows.
     match &node.kind {
         Kind::Control(ast::Control::SequenceWithMemory) => node.children.len() > 1,
         Kind::Decorator(Decorator::Repeat(c) | Decorator::Retry(c)) => match c {
@@ -331,7 +335,6 @@ impl Lowering<'_> {
     /// Whether each node can return `Running`; children come after parents
     /// in pre-order, so one backward sweep settles every node.
     fn decide_runs(&mut self) {
-        use ast::{Builtin, Decorator};
         for i in (0..self.nodes.len()).rev() {
             let child_runs = self.nodes[i]
                 .children
@@ -340,19 +343,17 @@ impl Lowering<'_> {
                 .max()
                 .unwrap_or(Runs::Never);
             let node = &self.nodes[i];
-            let runs = match &node.kind {
-                Kind::Condition(_) => Runs::Never,
-                Kind::Builtin(
-                    Builtin::AlwaysSuccess | Builtin::AlwaysFailure | Builtin::Sleep(0),
-                ) => Runs::Never,
-                Kind::Builtin(Builtin::Sleep(_)) | Kind::Task { .. } => Runs::Always,
-                Kind::Action { inline: true, .. } => Runs::Always,
-                Kind::Action { inline: false, .. } | Kind::Subtree { .. } => Runs::Typed,
-                Kind::Decorator(Decorator::KeepRunningUntilFailure | Decorator::Delay(_)) => {
-                    Runs::Always
-                }
+            let runs = match (crate::emit::kind_of(&node.kind).info().runs, &node.kind) {
+                // What the catalogue's row cannot say: `sleep(0)` finishes at
+                // once, and an action in a `switch` arm has no function whose
+                // type would decide it.
+                (_, Kind::Builtin(ast::Builtin::Sleep(0))) => Runs::Never,
+                (_, Kind::Action { inline: true, .. }) => Runs::Always,
+                (bt_nodes::Runs::Never, _) => Runs::Never,
+                (bt_nodes::Runs::Always, _) => Runs::Always,
                 _ if yields(node) => Runs::Always,
-                Kind::Control(_) | Kind::Decorator(_) | Kind::Switch { .. } => child_runs,
+                (_, Kind::Action { .. } | Kind::Subtree { .. }) => Runs::Typed,
+                _ => child_runs,
             };
             self.nodes[i].runs = runs;
         }

@@ -770,22 +770,12 @@ impl Params {
     }
 }
 
-/// How a node with parameters is written. The examples are chosen by hand
-/// (`retry` is not shown with `forever`), so they are not derived from the
-/// catalogue's parameters.
+/// How a node with parameters is written, from the catalogue's example.
 fn usage(kind: K) -> String {
-    let example = match kind {
-        K::Parallel => "parallel(success = 2, failure = 1) { ... }",
-        K::ParallelAll => "parallel_all(max_failures = 1) { ... }",
-        K::Repeat => "repeat(3) { ... } or repeat(forever) { ... }",
-        K::Retry => "retry(3) { ... }",
-        K::RunOnce => "run_once { ... } or run_once(then_skip = false) { ... }",
-        K::Delay => "delay(250ms) { ... }",
-        K::Timeout => "timeout(2s) { ... }",
-        K::Sleep => "sleep(500ms)",
-        _ => return format!("`{}` is written without parameters", kind.keyword()),
-    };
-    format!("write it as `{example}`")
+    match kind.info().example {
+        Some(example) => format!("write it as `{example}`"),
+        None => format!("`{}` is written without parameters", kind.keyword()),
+    }
 }
 
 /// Two trees of one name would define the same struct twice.

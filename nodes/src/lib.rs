@@ -12,64 +12,6 @@
 //! ```
 #![no_std]
 
-/// What kind of node a tree's node is.
-#[derive(Clone, Copy, PartialEq, Eq, Hash, Debug)]
-#[non_exhaustive]
-pub enum NodeKind {
-    /// `sequence { ... }`
-    Sequence,
-    /// `sequence_with_memory { ... }`
-    SequenceWithMemory,
-    /// `reactive_sequence { ... }`
-    ReactiveSequence,
-    /// `fallback { ... }` (also spelled `selector`)
-    Fallback,
-    /// `reactive_fallback { ... }`
-    ReactiveFallback,
-    /// `inverter { ... }`
-    Inverter,
-    /// `force_success { ... }`
-    ForceSuccess,
-    /// `force_failure { ... }`
-    ForceFailure,
-    /// `parallel(success = S, failure = F) { ... }`
-    Parallel,
-    /// `parallel_all(max_failures = M) { ... }`
-    ParallelAll,
-    /// `if_then_else { condition then else }`
-    IfThenElse,
-    /// `while_do_else { condition do else }`
-    WhileDoElse,
-    /// `switch(EXPR) { PATTERN => NODE ... }`: its children are the arms.
-    Switch,
-    /// `repeat(N) { ... }`
-    Repeat,
-    /// `retry(N) { ... }`
-    Retry,
-    /// `keep_running_until_failure { ... }`
-    KeepRunningUntilFailure,
-    /// `run_once { ... }`
-    RunOnce,
-    /// `delay(D) { ... }`
-    Delay,
-    /// `timeout(D) { ... }`
-    Timeout,
-    /// `condition(EXPR)`
-    Condition,
-    /// `action(EXPR)`
-    Action,
-    /// `task(EXPR)`: a stateful action.
-    Task,
-    /// `always_success`
-    AlwaysSuccess,
-    /// `always_failure`
-    AlwaysFailure,
-    /// `sleep(D)`
-    Sleep,
-    /// `subtree(NAME)`: the root of the other tree is its only child.
-    Subtree,
-}
-
 /// How many children a kind takes.
 #[derive(Clone, Copy, PartialEq, Eq, Debug)]
 pub enum Arity {
@@ -171,6 +113,8 @@ pub enum Runs {
 pub struct KindInfo {
     /// The kind.
     pub kind: NodeKind,
+    /// The variant's name, as generated code writes it (`"SequenceWithMemory"`).
+    pub name: &'static str,
     /// The DSL keyword.
     pub keyword: &'static str,
     /// Other spellings of the keyword.
@@ -187,6 +131,10 @@ pub struct KindInfo {
     pub runs: Runs,
     /// Whether it yields after a child finished within the tick (TICK-2).
     pub yields: bool,
+    /// How a node with parameters is written, for error messages; chosen by
+    /// hand, since the parameters alone do not say which forms are worth
+    /// showing.
+    pub example: Option<&'static str>,
 }
 
 const fn param(
@@ -203,85 +151,116 @@ const fn param(
     }
 }
 
-#[allow(clippy::too_many_arguments)]
-const fn info(
-    kind: NodeKind,
-    keyword: &'static str,
-    aliases: &'static [&'static str],
-    btcpp: &'static str,
-    arity: Arity,
-    family: Family,
-    params: &'static [Param],
-    runs: Runs,
-    yields: bool,
-) -> KindInfo {
-    KindInfo {
-        kind,
-        keyword,
-        aliases,
-        btcpp,
-        arity,
-        family,
-        params,
-        runs,
-        yields,
-    }
-}
-
 use Arity::{Leaf, Many, One, TwoOrThree};
 use Family::{Conditional, Control, Decorator, Subtree as Sub};
 use ParamKind::{Count, Duration, Flag, Threshold};
 use Runs::{Always, Inherited, Never};
 
-/// Every built-in kind, in the order of [`NodeKind`]'s variants. Columns:
-/// kind, keyword, aliases, BT.CPP element, arity, family, parameters,
-/// whether it can run, whether it yields.
-#[rustfmt::skip]
-pub const KINDS: &[KindInfo] = &[
-    info(NodeKind::Sequence, "sequence", &[], "Sequence", Many, Control, &[], Inherited, false),
-    info(NodeKind::SequenceWithMemory, "sequence_with_memory", &[], "SequenceWithMemory", Many, Control, &[], Inherited, true),
-    info(NodeKind::ReactiveSequence, "reactive_sequence", &[], "ReactiveSequence", Many, Control, &[], Inherited, false),
-    info(NodeKind::Fallback, "fallback", &["selector"], "Fallback", Many, Control, &[], Inherited, false),
-    info(NodeKind::ReactiveFallback, "reactive_fallback", &[], "ReactiveFallback", Many, Control, &[], Inherited, false),
-    info(NodeKind::Inverter, "inverter", &[], "Inverter", One, Decorator, &[], Inherited, false),
-    info(NodeKind::ForceSuccess, "force_success", &[], "ForceSuccess", One, Decorator, &[], Inherited, false),
-    info(NodeKind::ForceFailure, "force_failure", &[], "ForceFailure", One, Decorator, &[], Inherited, false),
-    info(NodeKind::Parallel, "parallel", &[], "Parallel", Many, Control, &[
+macro_rules! catalogue {
+    ($(
+        $(#[doc = $doc:literal])*
+        $kind:ident: $keyword:literal, $aliases:expr, $btcpp:literal, $arity:expr, $family:expr,
+            $params:expr, $runs:expr, $yields:literal, $example:expr;
+    )*) => {
+        /// What kind of node a tree's node is.
+        #[derive(Clone, Copy, PartialEq, Eq, Hash, Debug)]
+        #[non_exhaustive]
+        pub enum NodeKind {
+            $($(#[doc = $doc])* $kind,)*
+        }
+
+        /// Every built-in kind, in the order of [`NodeKind`]'s variants.
+        pub const KINDS: &[KindInfo] = &[$(KindInfo {
+            kind: NodeKind::$kind,
+            name: stringify!($kind),
+            keyword: $keyword,
+            aliases: $aliases,
+            btcpp: $btcpp,
+            arity: $arity,
+            family: $family,
+            params: $params,
+            runs: $runs,
+            yields: $yields,
+            example: $example,
+        }),*];
+    };
+}
+
+// One row a kind: its variant, then keyword, aliases, BT.CPP element, arity,
+// family, parameters, whether it can run, whether it yields, and how a node
+// with parameters is written (for error messages). The enum and the table
+// are both made from these rows, so they cannot disagree.
+catalogue! {
+    /// `sequence { ... }`
+    Sequence: "sequence", &[], "Sequence", Many, Control, &[], Inherited, false, None;
+    /// `sequence_with_memory { ... }`
+    SequenceWithMemory: "sequence_with_memory", &[], "SequenceWithMemory", Many, Control, &[], Inherited, true, None;
+    /// `reactive_sequence { ... }`
+    ReactiveSequence: "reactive_sequence", &[], "ReactiveSequence", Many, Control, &[], Inherited, false, None;
+    /// `fallback { ... }` (also spelled `selector`)
+    Fallback: "fallback", &["selector"], "Fallback", Many, Control, &[], Inherited, false, None;
+    /// `reactive_fallback { ... }`
+    ReactiveFallback: "reactive_fallback", &[], "ReactiveFallback", Many, Control, &[], Inherited, false, None;
+    /// `inverter { ... }`
+    Inverter: "inverter", &[], "Inverter", One, Decorator, &[], Inherited, false, None;
+    /// `force_success { ... }`
+    ForceSuccess: "force_success", &[], "ForceSuccess", One, Decorator, &[], Inherited, false, None;
+    /// `force_failure { ... }`
+    ForceFailure: "force_failure", &[], "ForceFailure", One, Decorator, &[], Inherited, false, None;
+    /// `parallel(success = S, failure = F) { ... }`
+    Parallel: "parallel", &[], "Parallel", Many, Control, &[
         param("success", Threshold, Some("-1"), "success_count"),
         param("failure", Threshold, Some("1"), "failure_count"),
-    ], Inherited, false),
-    info(NodeKind::ParallelAll, "parallel_all", &[], "ParallelAll", Many, Control, &[
+    ], Inherited, false, Some("parallel(success = 2, failure = 1) { ... }");
+    /// `parallel_all(max_failures = M) { ... }`
+    ParallelAll: "parallel_all", &[], "ParallelAll", Many, Control, &[
         param("max_failures", Threshold, Some("1"), "max_failures"),
-    ], Inherited, false),
-    info(NodeKind::IfThenElse, "if_then_else", &[], "IfThenElse", TwoOrThree, Conditional, &[], Inherited, false),
-    info(NodeKind::WhileDoElse, "while_do_else", &[], "WhileDoElse", TwoOrThree, Conditional, &[], Inherited, false),
-    info(NodeKind::Switch, "switch", &[], "Switch", Many, Conditional, &[], Inherited, false),
-    info(NodeKind::Repeat, "repeat", &[], "Repeat", One, Decorator, &[
+    ], Inherited, false, Some("parallel_all(max_failures = 1) { ... }");
+    /// `if_then_else { condition then else }`
+    IfThenElse: "if_then_else", &[], "IfThenElse", TwoOrThree, Conditional, &[], Inherited, false, None;
+    /// `while_do_else { condition do else }`
+    WhileDoElse: "while_do_else", &[], "WhileDoElse", TwoOrThree, Conditional, &[], Inherited, false, None;
+    /// `switch(EXPR) { PATTERN => NODE ... }`: its children are the arms.
+    Switch: "switch", &[], "Switch", Many, Conditional, &[], Inherited, false, None;
+    /// `repeat(N) { ... }`
+    Repeat: "repeat", &[], "Repeat", One, Decorator, &[
         param("count", Count, None, "num_cycles"),
-    ], Inherited, true),
-    info(NodeKind::Retry, "retry", &[], "RetryUntilSuccessful", One, Decorator, &[
+    ], Inherited, true, Some("repeat(3) { ... } or repeat(forever) { ... }");
+    /// `retry(N) { ... }`
+    Retry: "retry", &[], "RetryUntilSuccessful", One, Decorator, &[
         param("count", Count, None, "num_attempts"),
-    ], Inherited, true),
-    info(NodeKind::KeepRunningUntilFailure, "keep_running_until_failure", &[], "KeepRunningUntilFailure", One, Decorator, &[], Always, false),
-    info(NodeKind::RunOnce, "run_once", &[], "RunOnce", One, Decorator, &[
+    ], Inherited, true, Some("retry(3) { ... }");
+    /// `keep_running_until_failure { ... }`
+    KeepRunningUntilFailure: "keep_running_until_failure", &[], "KeepRunningUntilFailure", One, Decorator, &[], Always, false, None;
+    /// `run_once { ... }`
+    RunOnce: "run_once", &[], "RunOnce", One, Decorator, &[
         param("then_skip", Flag, Some("true"), "then_skip"),
-    ], Inherited, false),
-    info(NodeKind::Delay, "delay", &[], "Delay", One, Decorator, &[
+    ], Inherited, false, Some("run_once { ... } or run_once(then_skip = false) { ... }");
+    /// `delay(D) { ... }`
+    Delay: "delay", &[], "Delay", One, Decorator, &[
         param("duration", Duration, None, "delay_msec"),
-    ], Always, false),
-    info(NodeKind::Timeout, "timeout", &[], "Timeout", One, Decorator, &[
+    ], Always, false, Some("delay(250ms) { ... }");
+    /// `timeout(D) { ... }`
+    Timeout: "timeout", &[], "Timeout", One, Decorator, &[
         param("duration", Duration, None, "msec"),
-    ], Inherited, false),
-    info(NodeKind::Condition, "condition", &[], "Condition", Leaf, Family::Leaf, &[], Never, false),
-    info(NodeKind::Action, "action", &[], "Action", Leaf, Family::Leaf, &[], Inherited, false),
-    info(NodeKind::Task, "task", &[], "Action", Leaf, Family::Leaf, &[], Always, false),
-    info(NodeKind::AlwaysSuccess, "always_success", &[], "AlwaysSuccess", Leaf, Family::Leaf, &[], Never, false),
-    info(NodeKind::AlwaysFailure, "always_failure", &[], "AlwaysFailure", Leaf, Family::Leaf, &[], Never, false),
-    info(NodeKind::Sleep, "sleep", &[], "Sleep", Leaf, Family::Leaf, &[
+    ], Inherited, false, Some("timeout(2s) { ... }");
+    /// `condition(EXPR)`
+    Condition: "condition", &[], "Condition", Leaf, Family::Leaf, &[], Never, false, None;
+    /// `action(EXPR)`
+    Action: "action", &[], "Action", Leaf, Family::Leaf, &[], Inherited, false, None;
+    /// `task(EXPR)`: a stateful action.
+    Task: "task", &[], "Action", Leaf, Family::Leaf, &[], Always, false, None;
+    /// `always_success`
+    AlwaysSuccess: "always_success", &[], "AlwaysSuccess", Leaf, Family::Leaf, &[], Never, false, None;
+    /// `always_failure`
+    AlwaysFailure: "always_failure", &[], "AlwaysFailure", Leaf, Family::Leaf, &[], Never, false, None;
+    /// `sleep(D)`
+    Sleep: "sleep", &[], "Sleep", Leaf, Family::Leaf, &[
         param("duration", Duration, None, "msec"),
-    ], Always, false),
-    info(NodeKind::Subtree, "subtree", &[], "SubTree", Leaf, Sub, &[], Inherited, false),
-];
+    ], Always, false, Some("sleep(500ms)");
+    /// `subtree(NAME)`: the root of the other tree is its only child.
+    Subtree: "subtree", &[], "SubTree", Leaf, Sub, &[], Inherited, false, None;
+}
 
 impl NodeKind {
     /// The catalogue's entry for this kind.
@@ -320,34 +299,7 @@ impl NodeKind {
 
     /// The variant's name, as generated code writes it.
     pub const fn name(self) -> &'static str {
-        match self {
-            NodeKind::Sequence => "Sequence",
-            NodeKind::SequenceWithMemory => "SequenceWithMemory",
-            NodeKind::ReactiveSequence => "ReactiveSequence",
-            NodeKind::Fallback => "Fallback",
-            NodeKind::ReactiveFallback => "ReactiveFallback",
-            NodeKind::Inverter => "Inverter",
-            NodeKind::ForceSuccess => "ForceSuccess",
-            NodeKind::ForceFailure => "ForceFailure",
-            NodeKind::Parallel => "Parallel",
-            NodeKind::ParallelAll => "ParallelAll",
-            NodeKind::IfThenElse => "IfThenElse",
-            NodeKind::WhileDoElse => "WhileDoElse",
-            NodeKind::Switch => "Switch",
-            NodeKind::Repeat => "Repeat",
-            NodeKind::Retry => "Retry",
-            NodeKind::KeepRunningUntilFailure => "KeepRunningUntilFailure",
-            NodeKind::RunOnce => "RunOnce",
-            NodeKind::Delay => "Delay",
-            NodeKind::Timeout => "Timeout",
-            NodeKind::Condition => "Condition",
-            NodeKind::Action => "Action",
-            NodeKind::Task => "Task",
-            NodeKind::AlwaysSuccess => "AlwaysSuccess",
-            NodeKind::AlwaysFailure => "AlwaysFailure",
-            NodeKind::Sleep => "Sleep",
-            NodeKind::Subtree => "Subtree",
-        }
+        self.info().name
     }
 }
 
