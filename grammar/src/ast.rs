@@ -388,3 +388,69 @@ impl Node {
         }
     }
 }
+
+/// A built-in node's parameter value as the AST keeps it, so tools can
+/// write a kind's parameters from the catalogue instead of matching on each
+/// variant (the BehaviorTree.CPP exporter).
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub enum ParamValue {
+    /// A [`ParamKind::Count`](bt_nodes::ParamKind::Count).
+    Count(Count),
+    /// A [`ParamKind::Threshold`](bt_nodes::ParamKind::Threshold), resolved
+    /// to a child count.
+    Threshold {
+        /// The child count it resolved to.
+        resolved: usize,
+        /// The value as written (negative counting back), when the AST
+        /// keeps enough to know it; `None` when its sign is lost.
+        signed: Option<i64>,
+    },
+    /// A [`ParamKind::Duration`](bt_nodes::ParamKind::Duration), in milliseconds.
+    Duration(u64),
+    /// A [`ParamKind::Flag`](bt_nodes::ParamKind::Flag).
+    Flag(bool),
+}
+
+impl NodeKind {
+    /// The node's built-in parameters, named as in the catalogue and in its
+    /// order, defaults filled in: the one place that knows which variant
+    /// field holds which catalogued parameter.
+    pub fn param_values(&self) -> Vec<(&'static str, ParamValue)> {
+        use ParamValue as V;
+        let threshold = |resolved: usize, signed| V::Threshold { resolved, signed };
+        match self {
+            NodeKind::Control(c, children) => match *c {
+                Control::Parallel {
+                    success,
+                    failure,
+                    success_relative,
+                } => {
+                    let n = children.len() as i64;
+                    let s = if success_relative {
+                        success as i64 - n - 1
+                    } else {
+                        success as i64
+                    };
+                    vec![
+                        ("success", threshold(success, Some(s))),
+                        ("failure", threshold(failure, None)),
+                    ]
+                }
+                Control::ParallelAll { max_failures } => {
+                    vec![("max_failures", threshold(max_failures, None))]
+                }
+                _ => Vec::new(),
+            },
+            NodeKind::Decorator(d, _) => match *d {
+                Decorator::Repeat(c) | Decorator::Retry(c) => vec![("count", V::Count(c))],
+                Decorator::RunOnce { then_skip } => vec![("then_skip", V::Flag(then_skip))],
+                Decorator::Delay(ms) | Decorator::Timeout(ms) => {
+                    vec![("duration", V::Duration(ms))]
+                }
+                _ => Vec::new(),
+            },
+            NodeKind::Builtin(Builtin::Sleep(ms)) => vec![("duration", V::Duration(*ms))],
+            _ => Vec::new(),
+        }
+    }
+}
