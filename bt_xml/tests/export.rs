@@ -330,3 +330,41 @@ fn the_main_tree_can_be_chosen() {
         e[0]
     );
 }
+
+/// Export writes a kind's parameters from the catalogue by the names the
+/// AST's `param_values` gives, so the two must agree, in the catalogue's
+/// order, for every kind with parameters: each is written here from its
+/// catalogue entry, so a new kind is checked without a case of its own.
+#[test]
+fn the_asts_parameter_values_are_the_catalogues_parameters() {
+    use bt_nodes::{Arity, KINDS, ParamKind};
+    for k in KINDS.iter().filter(|k| !k.params.is_empty()) {
+        let params: Vec<String> = k
+            .params
+            .iter()
+            .map(|p| {
+                let v = match p.kind {
+                    ParamKind::Count => "2",
+                    ParamKind::Threshold => "1",
+                    ParamKind::Duration => "5ms",
+                    ParamKind::Flag => "false",
+                };
+                format!("{} = {v}", p.name)
+            })
+            .collect();
+        let children = match k.arity {
+            Arity::Leaf => "",
+            Arity::One | Arity::Many => "{ always_success }",
+            Arity::TwoOrThree => "{ always_success always_success }",
+        };
+        let node = format!("{}({}) {children}", k.keyword, params.join(", "));
+        let text = format!("tree A(ctx: W) {{ {node} }}");
+        let parsed = bt_grammar::parse(&text);
+        assert!(parsed.errors.is_empty(), "{text}: {:?}", parsed.errors);
+        let root = parsed.file.trees[0].root.as_ref().unwrap();
+        let values = root.kind.param_values();
+        let names: Vec<&str> = values.iter().map(|(n, _)| *n).collect();
+        let expected: Vec<&str> = k.params.iter().map(|p| p.name).collect();
+        assert_eq!(names, expected, "{text}");
+    }
+}

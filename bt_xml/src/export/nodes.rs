@@ -6,7 +6,8 @@ use super::{Element, Exporter, slice};
 use crate::expr::{self, Stmt};
 use crate::lex::{self, Tok};
 use crate::names::unraw;
-use bt_grammar::{Builtin, Control, Count, Decorator, HookKind, Node, NodeKind};
+use bt_grammar::{Count, HookKind, Node, NodeKind, ParamValue};
+use bt_nodes::{KindInfo, Param, ParamKind};
 
 impl Exporter<'_> {
     /// The element for `node`; `None` after an error. Every error in the
@@ -31,14 +32,14 @@ impl Exporter<'_> {
     fn kind(&mut self, node: &Node) -> Option<Element> {
         match &node.kind {
             NodeKind::Control(c, children) => {
-                let mut e = self.control(node, *c, children.len());
+                let mut e = self.catalogued(node, c.kind().info());
                 self.children(children).map(|c| {
                     e.children = c;
                     e
                 })
             }
             NodeKind::Decorator(d, child) => {
-                let mut e = self.decorator(node, *d);
+                let mut e = self.catalogued(node, d.kind().info());
                 self.node(child).map(|c| {
                     e.children = vec![c];
                     e
@@ -48,14 +49,7 @@ impl Exporter<'_> {
             NodeKind::Condition(f) => self.leaf(LeafKind::Condition, f.inner),
             NodeKind::Action(f) => self.leaf(LeafKind::Action, f.inner),
             NodeKind::Task(f) => self.leaf(LeafKind::Task, f.inner),
-            NodeKind::Builtin(b) => {
-                let info = b.kind().info();
-                let mut e = Element::new(info.btcpp);
-                if let Builtin::Sleep(ms) = b {
-                    e.attr(info.params[0].btcpp, ms.to_string());
-                }
-                Some(e)
-            }
+            NodeKind::Builtin(b) => Some(self.catalogued(node, b.kind().info())),
             NodeKind::Subtree { tree, place } => self.subtree(node, &tree.text, place.as_ref()),
         }
     }
@@ -66,77 +60,27 @@ impl Exporter<'_> {
         (self.errors.len() == before).then_some(out)
     }
 
-    fn control(&mut self, node: &Node, c: Control, n: usize) -> Element {
-        let written = written_params(self.text, node);
-        let given = |name: &str| {
-            written
-                .iter()
-                .find(|(k, _)| k.as_deref() == Some(name))
-                .map(|(_, v)| v.clone())
-        };
-        let positional = written
-            .iter()
-            .find(|(k, _)| k.is_none())
-            .map(|(_, v)| v.clone());
-        let info = c.kind().info();
-        let port = |i: usize| info.params[i].btcpp;
-        match c {
-            Control::Parallel {
-                success,
-                failure,
-                success_relative,
-            } => {
-                let mut e = Element::new(info.btcpp);
-                // The AST keeps the resolved counts; the text keeps how they were written.
-                let s = if success_relative {
-                    success as i64 - n as i64 - 1
-                } else {
-                    success as i64
-                };
-                if given("success").is_some() || s != -1 {
-                    e.attr(port(0), s.to_string());
-                }
-                match given("failure") {
-                    Some(f) => e.attr(port(1), f),
-                    None if failure != 1 => e.attr(port(1), failure.to_string()),
-                    None => {}
-                }
-                e
-            }
-            Control::ParallelAll { max_failures } => {
-                let mut e = Element::new(info.btcpp);
-                match given("max_failures").or(positional) {
-                    Some(m) => e.attr(port(0), m),
-                    None if max_failures != 1 => e.attr(port(0), max_failures.to_string()),
-                    None => {}
-                }
-                e
-            }
-            _ => Element::new(info.btcpp),
-        }
-    }
-
-    fn decorator(&mut self, node: &Node, d: Decorator) -> Element {
-        let count = |c: Count| match c {
-            Count::Times(n) => n.to_string(),
-            Count::Forever => "-1".into(),
-        };
-        let info = d.kind().info();
-        let value = match d {
-            Decorator::Inverter
-            | Decorator::ForceSuccess
-            | Decorator::ForceFailure
-            | Decorator::KeepRunningUntilFailure => None,
-            Decorator::Repeat(c) | Decorator::Retry(c) => Some(count(c)),
-            Decorator::Delay(ms) | Decorator::Timeout(ms) => Some(ms.to_string()),
-            Decorator::RunOnce { then_skip } => {
-                let written = !written_params(self.text, node).is_empty();
-                (written || !then_skip).then(|| then_skip.to_string())
-            }
-        };
+    /// The element of a catalogued kind, its parameters on the ports the
+    /// catalogue names, each written when [`port_value`] says BT.CPP needs it.
+    fn catalogued(&self, node: &Node, info: &KindInfo) -> Element {
         let mut e = Element::new(info.btcpp);
-        if let Some(v) = value {
-            e.attr(info.params[0].btcpp, v);
+        let values = node.kind.param_values();
+        if values.is_empty() {
+            return e;
+        }
+        let written = written_params(self.text, node);
+        for (i, p) in info.params.iter().enumerate() {
+            let Some(&(_, value)) = values.iter().find(|(name, _)| *name == p.name) else {
+                continue;
+            };
+            // Only the first parameter can be written without its name.
+            let given = written
+                .iter()
+                .find(|(k, _)| k.as_deref() == Some(p.name) || (k.is_none() && i == 0))
+                .map(|(_, v)| v.as_str());
+            if let Some(text) = port_value(p, value, given) {
+                e.attr(p.btcpp, text);
+            }
         }
         e
     }
@@ -513,6 +457,49 @@ fn case(pat: &str) -> Result<Option<(String, Case)>, String> {
             }
         }
     }))
+}
+
+/// A parameter's port text, or `None` to leave BT.CPP its default. A value
+/// the AST keeps exactly is written from the AST when the source wrote it
+/// or it differs from the default; a threshold whose sign the AST lost is
+/// written as the source wrote it, or else resolved when not the default.
+fn port_value(p: &Param, value: ParamValue, given: Option<&str>) -> Option<String> {
+    // Whether `text` is the value as written, or only what it resolved to.
+    let (text, exact) = match value {
+        ParamValue::Count(Count::Times(n)) => (n.to_string(), true),
+        ParamValue::Count(Count::Forever) => ("-1".to_owned(), true),
+        ParamValue::Threshold {
+            signed: Some(s), ..
+        } => (s.to_string(), true),
+        ParamValue::Threshold { resolved, .. } => (resolved.to_string(), false),
+        ParamValue::Duration(ms) => (ms.to_string(), true),
+        ParamValue::Flag(b) => (b.to_string(), true),
+    };
+    match given {
+        Some(g) if !exact => Some(g.to_owned()),
+        Some(_) => Some(text),
+        None => (Some(&text) != default_port(p).as_ref()).then_some(text),
+    }
+}
+
+/// A parameter's default as BT.CPP would read it from its port, to tell
+/// whether a value needs writing.
+fn default_port(p: &Param) -> Option<String> {
+    let d = p.default?;
+    Some(match p.kind {
+        ParamKind::Count if d == "forever" => "-1".to_owned(),
+        ParamKind::Duration => {
+            let (digits, scale) = if let Some(n) = d.strip_suffix("ms") {
+                (n, 1)
+            } else if let Some(n) = d.strip_suffix("min") {
+                (n, 60_000)
+            } else {
+                (d.strip_suffix('s')?, 1000)
+            };
+            (digits.parse::<u64>().ok()? * scale).to_string()
+        }
+        _ => d.to_owned(),
+    })
 }
 
 /// The parameters as written after a node's keyword: `(name, value)` pairs,

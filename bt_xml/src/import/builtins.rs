@@ -3,32 +3,11 @@
 /// What a built-in node ID maps to.
 #[derive(Clone, Copy, PartialEq, Eq, Debug)]
 pub enum Builtin {
-    /// A control node without parameters, with its DSL keyword.
-    Control(&'static str),
-    /// `Parallel`.
-    Parallel,
-    /// `ParallelAll`.
-    ParallelAll,
-    /// `IfThenElse` or `WhileDoElse`, with its keyword.
-    Conditional(&'static str),
+    /// A kind of the catalogue: its entry says its DSL keyword, its
+    /// parameters and their BT.CPP ports, and its children.
+    Kind(&'static bt_nodes::KindInfo),
     /// `Switch2` to `Switch6`: the number of cases.
     Switch(usize),
-    /// A decorator without parameters, with its keyword.
-    Decorator(&'static str),
-    /// `Repeat`.
-    Repeat,
-    /// `RetryUntilSuccessful`.
-    Retry,
-    /// `RunOnce`.
-    RunOnce,
-    /// `Delay`.
-    Delay,
-    /// `Timeout`.
-    Timeout,
-    /// `AlwaysSuccess` or `AlwaysFailure`, with its keyword.
-    Leaf(&'static str),
-    /// `Sleep`.
-    Sleep,
     /// `Script`.
     Script,
     /// `ScriptCondition`.
@@ -70,29 +49,12 @@ pub fn names() -> Vec<&'static str> {
 
 /// The built-in node called `id`, if there is one.
 pub fn builtin(id: &str) -> Option<Builtin> {
-    use Builtin::*;
-    use bt_nodes::{Family, NodeKind as K};
-    if let Some(k) = catalogued(id) {
-        return match k.kind {
-            // A subtree is its own element, read elsewhere.
-            K::Subtree => None,
-            K::Parallel => Some(Parallel),
-            K::ParallelAll => Some(ParallelAll),
-            K::IfThenElse | K::WhileDoElse => Some(Conditional(k.keyword)),
-            K::Repeat => Some(Repeat),
-            K::Retry => Some(Retry),
-            K::RunOnce => Some(RunOnce),
-            K::Delay => Some(Delay),
-            K::Timeout => Some(Timeout),
-            K::Sleep => Some(Sleep),
-            _ => Some(match k.family {
-                Family::Decorator => Decorator(k.keyword),
-                Family::Leaf => Leaf(k.keyword),
-                _ => Control(k.keyword),
-            }),
-        };
+    match catalogued(id) {
+        // A subtree is its own element, read elsewhere.
+        Some(k) if k.family == bt_nodes::Family::Subtree => None,
+        Some(k) => Some(Builtin::Kind(k)),
+        None => uncatalogued(id),
     }
-    uncatalogued(id)
 }
 
 /// The built-in IDs outside the catalogue: the `SwitchN` and script nodes,

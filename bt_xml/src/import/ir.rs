@@ -94,7 +94,7 @@ pub enum Kind {
         /// Where `code` is.
         pos: Pos,
     },
-    /// `AlwaysSuccess`, `AlwaysFailure`, `Sleep`: the DSL text.
+    /// A catalogued leaf (`AlwaysSuccess`, `Sleep`, ..): the DSL text.
     Builtin(String),
     /// `<SubTree ID=".."/>`.
     Subtree {

@@ -255,6 +255,18 @@ fn root_attributes(
     main
 }
 
+/// Whether a built-in's DSL head names a kind that reads the clock: one
+/// with a duration among its parameters (`delay`, `timeout`, `sleep`).
+fn is_timed(head: &str) -> bool {
+    let keyword = head.split('(').next().unwrap_or(head);
+    bt_nodes::NodeKind::from_keyword(keyword).is_some_and(|k| {
+        k.info()
+            .params
+            .iter()
+            .any(|p| p.kind == bt_nodes::ParamKind::Duration)
+    })
+}
+
 /// The leaf and hook IDs the trees use, in first-use order, and whether any
 /// node is timed.
 fn used_leaves(trees: &[ir::Tree]) -> (Vec<String>, bool) {
@@ -271,12 +283,9 @@ fn used_leaves(trees: &[ir::Tree]) -> (Vec<String>, bool) {
         }
         match &n.kind {
             ir::Kind::Leaf { id, .. } if !used.contains(id) => used.push(id.clone()),
-            ir::Kind::Branch { head, .. }
-                if head.starts_with("delay(") || head.starts_with("timeout(") =>
-            {
+            ir::Kind::Branch { head, .. } | ir::Kind::Builtin(head) if is_timed(head) => {
                 timed = true
             }
-            ir::Kind::Builtin(b) if b.starts_with("sleep(") => timed = true,
             _ => {}
         }
         stack.extend(n.children().iter().rev());

@@ -258,4 +258,5 @@ impl<'a> Reader<'a> {
 
 mod leaf;
 mod nodes;
+mod params;
 pub use nodes::parse_bool;

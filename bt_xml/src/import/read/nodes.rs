@@ -2,6 +2,7 @@
 //! registered leaves with their ports, and subtrees with their remapping.
 
 use super::*;
+use bt_nodes::{Arity, KindInfo, NodeKind};
 
 impl Reader<'_> {
     pub(super) fn builtin(
@@ -13,166 +14,65 @@ impl Reader<'_> {
         depth: usize,
     ) -> Option<Kind> {
         let pos = self.at(e);
-        let n = kids.len();
         match b {
             Builtin::Unsupported(why) => {
                 self.error(pos, format!("<{}>: {why}", e.tag_name().name()));
                 None
             }
-            Builtin::Leaf(kw) => {
-                self.only_attributes(e, id, &[]);
-                self.no_children(e, id, kids);
-                Some(Kind::Builtin(kw.to_owned()))
-            }
-            Builtin::Sleep => {
-                self.only_attributes(e, id, &["msec"]);
-                self.no_children(e, id, kids);
-                let ms = self.millis(e, id, "msec")?;
-                Some(Kind::Builtin(format!("sleep({ms}ms)")))
-            }
+            Builtin::Kind(info) => self.catalogued(e, id, info, kids, depth),
             Builtin::Script | Builtin::ScriptCondition => {
                 self.only_attributes(e, id, &["code"]);
                 self.no_children(e, id, kids);
                 self.script(e, id, b == Builtin::ScriptCondition)
             }
             Builtin::Switch(cases) => self.switch(e, id, cases, kids, depth),
-            _ => {
-                let head = self.head(e, id, b, n)?;
-                let children = self.children(e, id, b, kids, depth)?;
-                Some(Kind::Branch { head, children })
-            }
         }
     }
 
-    /// The DSL keyword and parameters of a control node or decorator.
-    fn head(&mut self, e: X<'_, '_>, id: &str, b: Builtin, n: usize) -> Option<String> {
-        Some(match b {
-            Builtin::Control(kw) | Builtin::Conditional(kw) | Builtin::Decorator(kw) => {
-                self.only_attributes(e, id, &[]);
-                kw.to_owned()
-            }
-            Builtin::Parallel => self.parallel(e, id, n)?,
-            Builtin::ParallelAll => {
-                self.only_attributes(e, id, &["max_failures"]);
-                let mut params = Vec::new();
-                if let Some(v) = self.int(e, id, "max_failures")? {
-                    self.threshold(e, "max_failures", v, n)?;
-                    params.push(format!("max_failures = {v}"));
-                }
-                with_params("parallel_all", &params)
-            }
-            Builtin::Repeat | Builtin::Retry => self.count(e, id, b)?,
-            Builtin::RunOnce => self.run_once(e, id)?,
-            Builtin::Delay => {
-                self.only_attributes(e, id, &["delay_msec"]);
-                format!("delay({}ms)", self.millis(e, id, "delay_msec")?)
-            }
-            Builtin::Timeout => {
-                self.only_attributes(e, id, &["msec"]);
-                format!("timeout({}ms)", self.millis(e, id, "msec")?)
-            }
-            _ => return None,
-        })
-    }
-
-    /// `parallel(success = S, failure = F)`, each threshold only if written.
-    fn parallel(&mut self, e: X<'_, '_>, id: &str, n: usize) -> Option<String> {
-        self.only_attributes(e, id, &["success_count", "failure_count"]);
-        let mut params = Vec::new();
-        for (attr, name) in [("success_count", "success"), ("failure_count", "failure")] {
-            if let Some(v) = self.int(e, id, attr)? {
-                self.threshold(e, attr, v, n)?;
-                params.push(format!("{name} = {v}"));
-            }
+    /// A kind of the catalogue: its ports are its parameters' BT.CPP names,
+    /// and a leaf's parameters are read even when it has children, so one
+    /// run reports both.
+    fn catalogued(
+        &mut self,
+        e: X<'_, '_>,
+        id: &str,
+        info: &'static KindInfo,
+        kids: &[X<'_, '_>],
+        depth: usize,
+    ) -> Option<Kind> {
+        let ports: Vec<&str> = info.params.iter().map(|p| p.btcpp).collect();
+        self.only_attributes(e, id, &ports);
+        if info.arity == Arity::Leaf {
+            self.no_children(e, id, kids);
+            return self.head(e, id, info, 0).map(Kind::Builtin);
         }
-        Some(with_params("parallel", &params))
+        let head = self.head(e, id, info, kids.len())?;
+        let children = self.children(e, id, info, kids, depth)?;
+        Some(Kind::Branch { head, children })
     }
 
-    /// `repeat(N)` or `retry(N)`, `-1` being `forever`; the count is required.
-    fn count(&mut self, e: X<'_, '_>, id: &str, b: Builtin) -> Option<String> {
-        let (attr, kw) = if b == Builtin::Repeat {
-            ("num_cycles", "repeat")
-        } else {
-            ("num_attempts", "retry")
-        };
-        self.only_attributes(e, id, &[attr]);
-        match self.int(e, id, attr)? {
-            Some(-1) => Some(format!("{kw}(forever)")),
-            Some(v) if v >= 0 => Some(format!("{kw}({v})")),
-            Some(v) => {
-                self.error(
-                    self.attr_at(e, attr),
-                    format!("`{attr}=\"{v}\"`: expected a count, or -1 for forever"),
-                );
-                None
-            }
-            None => {
-                self.error(
-                    self.at(e),
-                    format!("`{id}` needs `{attr}`, a count or -1 for forever"),
-                );
-                None
-            }
-        }
-    }
-
-    /// `run_once`, with `then_skip` only if written.
-    fn run_once(&mut self, e: X<'_, '_>, id: &str) -> Option<String> {
-        self.only_attributes(e, id, &["then_skip"]);
-        match e.attribute("then_skip").map(str::trim) {
-            None => Some("run_once".to_owned()),
-            Some(v) => match parse_bool(v) {
-                Some(b) => Some(format!("run_once(then_skip = {b})")),
-                None => {
-                    self.error(
-                        self.attr_at(e, "then_skip"),
-                        format!("`then_skip=\"{v}\"`: expected `true` or `false`"),
-                    );
-                    None
-                }
-            },
-        }
-    }
-
+    /// The children of a catalogued control node or decorator, after
+    /// checking their number against the kind's arity.
     fn children(
         &mut self,
         e: X<'_, '_>,
         id: &str,
-        b: Builtin,
+        info: &KindInfo,
         kids: &[X<'_, '_>],
         depth: usize,
     ) -> Option<Vec<Node>> {
         let n = kids.len();
-        let pos = self.at(e);
-        let wrong = match b {
-            Builtin::Decorator(_)
-            | Builtin::Repeat
-            | Builtin::Retry
-            | Builtin::RunOnce
-            | Builtin::Delay
-            | Builtin::Timeout => (n != 1)
-                .then(|| format!("`{id}` is a decorator and takes exactly one child, found {n}")),
-            Builtin::Conditional(_) => (!(2..=3).contains(&n)).then(|| {
-                let roles = if id == "IfThenElse" {
-                    "condition, then, else"
-                } else {
-                    "condition, do, else"
-                };
-                format!("`{id}` takes 2 or 3 children ({roles}), found {n}")
-            }),
-            Builtin::Parallel | Builtin::ParallelAll if n > 128 => Some(format!(
+        let wrong = if is_parallel(info) && n > 128 {
+            Some(format!(
                 "`{id}` has {n} children; the DSL's parallel nodes take at most 128"
-            )),
-            _ => (n == 0).then(|| format!("`{id}` needs at least one child")),
+            ))
+        } else {
+            (!info.arity.allows(n)).then(|| arity_message(id, info, n))
         };
         if let Some(message) = wrong {
             // At the first child too many, or at the node when there are too few.
-            let allowed = match b {
-                Builtin::Conditional(_) => 3,
-                Builtin::Control(_) | Builtin::Parallel | Builtin::ParallelAll => usize::MAX,
-                _ => 1,
-            };
-            let at = kids.get(allowed).map_or(pos, |k| self.at(*k));
+            let allowed = info.arity.max().unwrap_or(usize::MAX);
+            let at = kids.get(allowed).map_or(self.at(e), |k| self.at(*k));
             self.error(at, message);
             return None;
         }
@@ -292,82 +192,31 @@ impl Reader<'_> {
             pos,
         })
     }
-
-    /// An optional integer parameter; `Err` (as `None`) after an error.
-    pub(super) fn int(&mut self, e: X<'_, '_>, id: &str, attr: &str) -> Option<Option<i64>> {
-        let Some(v) = e.attribute(attr) else {
-            return Some(None);
-        };
-        match v.trim().parse::<i64>() {
-            Ok(i) => Some(Some(i)),
-            Err(_) => {
-                let why = if v.trim().starts_with('{') {
-                    "reads the blackboard; the DSL takes a literal"
-                } else {
-                    "is not an integer"
-                };
-                self.error(
-                    self.attr_at(e, attr),
-                    format!("`{attr}=\"{v}\"` of `{id}` {why}"),
-                );
-                None
-            }
-        }
-    }
-
-    fn millis(&mut self, e: X<'_, '_>, id: &str, attr: &str) -> Option<u64> {
-        match self.int(e, id, attr)? {
-            Some(v) if v >= 0 => Some(v as u64),
-            Some(v) => {
-                self.error(
-                    self.attr_at(e, attr),
-                    format!("`{attr}=\"{v}\"` of `{id}` must not be negative"),
-                );
-                None
-            }
-            None => {
-                self.error(
-                    self.at(e),
-                    format!("`{id}` needs `{attr}`, in milliseconds"),
-                );
-                None
-            }
-        }
-    }
-
-    /// PAR-1: a threshold counts back from the children when negative and
-    /// cannot exceed their number; `Parallel`'s cannot be 0, which the DSL
-    /// refuses (semantics section 10).
-    fn threshold(&mut self, e: X<'_, '_>, attr: &str, v: i64, n: usize) -> Option<()> {
-        let n_i = n as i64;
-        let resolved = if v < 0 { n_i + v + 1 } else { v };
-        if resolved == 0 && attr != "max_failures" {
-            let instead = if attr == "success_count" { "1" } else { "-1" };
-            self.error(
-                self.attr_at(e, attr),
-                format!("`{attr}=\"{v}\"` is 0, which makes BT.CPP's Parallel decide after its first child whatever it returned; the DSL refuses it: write {instead}"),
-            );
-            return None;
-        }
-        if (0..=n_i).contains(&resolved) {
-            return Some(());
-        }
-        self.error(
-            self.attr_at(e, attr),
-            format!(
-                "`{attr}=\"{v}\"` does not fit {n} children; use a value from -{} to {n}",
-                n + 1
-            ),
-        );
-        None
-    }
 }
 
-fn with_params(kw: &str, params: &[String]) -> String {
-    if params.is_empty() {
-        kw.to_owned()
-    } else {
-        format!("{kw}({})", params.join(", "))
+/// The parallel nodes keep one bit per child, so the DSL takes at most 128
+/// children there (a rule of the code generator, not of the catalogue).
+fn is_parallel(info: &KindInfo) -> bool {
+    matches!(info.kind, NodeKind::Parallel | NodeKind::ParallelAll)
+}
+
+/// Why `n` children do not fit the arity of `id`'s kind. A branching kind's
+/// keyword names the roles of its children after the condition
+/// (`if_then_else`: condition, then, else).
+fn arity_message(id: &str, info: &KindInfo, n: usize) -> String {
+    match info.arity {
+        Arity::One => format!("`{id}` is a decorator and takes exactly one child, found {n}"),
+        Arity::TwoOrThree => {
+            let roles: Vec<&str> = std::iter::once("condition")
+                .chain(info.keyword.split('_').skip(1))
+                .collect();
+            format!(
+                "`{id}` takes 2 or 3 children ({}), found {n}",
+                roles.join(", ")
+            )
+        }
+        Arity::Many => format!("`{id}` needs at least one child"),
+        Arity::Leaf => format!("`{id}` is a leaf and takes no children"),
     }
 }
 
