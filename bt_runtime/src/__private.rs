@@ -1,4 +1,9 @@
 //! Support for generated code. Not a public API: it may change in any release.
+//!
+//! The helpers are `#[inline]`, not `#[inline(always)]`: an optimised build
+//! inlines them anyway (instructions per tick are the same), while a debug
+//! build, which does not optimise, calls them rather than copying each into
+//! every node that uses it, and builds a large tree about a third faster.
 
 use crate::{IntoStatus, NodeId, Observer, Status};
 use core::time::Duration;
@@ -26,7 +31,7 @@ impl<T> TaskSlot<T> {
     /// three methods are passed in, named by the generated code through
     /// `bt::Task` itself: a value that is not a task is then one error at the
     /// task's expression, with no note about a bound in this function.
-    #[inline(always)]
+    #[inline]
     pub fn run<C: ?Sized, S, R, H>(
         &mut self,
         ctx: &mut C,
@@ -70,20 +75,20 @@ macro_rules! masks {
     ($($t:ty),*) => {$(
         impl Masks<$t> {
             /// Whether child `i` has not completed in this activation.
-            #[inline(always)]
+            #[inline]
             pub fn pending(&self, i: u32) -> bool {
                 self.done & (1 << i) == 0
             }
 
             /// Whether child `i` returned `Running` on its last tick.
-            #[inline(always)]
+            #[inline]
             pub fn runs(&self, i: u32) -> bool {
                 self.running & (1 << i) != 0
             }
 
             /// Records child `i`'s status; 1 if it was skipped, for the count
             /// of children skipped in this tick.
-            #[inline(always)]
+            #[inline]
             pub fn record(&mut self, i: u32, status: Status) -> usize {
                 let bit: $t = 1 << i;
                 match status {
@@ -114,7 +119,7 @@ macro_rules! masks {
             /// children skipped in this tick when `credit` says the threshold
             /// was written negative and not every child was skipped), failure
             /// once the failures reach `failure` or success is out of reach.
-            #[inline(always)]
+            #[inline]
             pub fn verdict(&self, n: usize, success: usize, failure: usize, credit: bool, skipped: usize) -> Option<Status> {
                 let successes = self.ok.count_ones() as usize;
                 let failures = (self.done & !self.ok).count_ones() as usize;
@@ -129,14 +134,14 @@ macro_rules! masks {
 
             /// DIV-3: with a positive success threshold, whether even every
             /// running child succeeding would fall short of it.
-            #[inline(always)]
+            #[inline]
             pub fn unreachable(&self, success: usize) -> bool {
                 ((self.ok.count_ones() + self.running.count_ones()) as usize) < success
             }
 
             /// PALL-1 at the end of a tick: the result once every child has
             /// completed or been skipped.
-            #[inline(always)]
+            #[inline]
             pub fn all_done(&self, n: usize, max_failures: usize, skipped: usize) -> Option<Status> {
                 if skipped + self.done.count_ones() as usize >= n {
                     let failures = (self.done & !self.ok).count_ones() as usize;
@@ -185,7 +190,7 @@ impl Zero for DelayState {
 }
 
 /// INV-1: success and failure swapped; running and skipped pass through.
-#[inline(always)]
+#[inline]
 pub fn invert(status: Status) -> Status {
     match status {
         Status::Success => Status::Failure,
@@ -196,7 +201,7 @@ pub fn invert(status: Status) -> Status {
 
 /// FORCE-1: a completed child gives `forced`; running and skipped pass
 /// through.
-#[inline(always)]
+#[inline]
 pub fn force(status: Status, forced: Status) -> Status {
     match status {
         Status::Success | Status::Failure => forced,
@@ -211,7 +216,7 @@ pub struct Entered<'a, O> {
 }
 
 /// Reports that leaf `id` is ticked, before its expression is evaluated.
-#[inline(always)]
+#[inline]
 pub fn enter<O: Observer>(obs: &mut O, id: NodeId) -> Entered<'_, O> {
     obs.on_enter(id);
     Entered { obs, id }
@@ -219,13 +224,13 @@ pub fn enter<O: Observer>(obs: &mut O, id: NodeId) -> Entered<'_, O> {
 
 impl<O: Observer> Entered<'_, O> {
     /// An action's result, from whatever its expression returned (LEAF-2).
-    #[inline(always)]
+    #[inline]
     pub fn act<T: IntoStatus>(self, value: T) -> Status {
         self.done(value.into_status())
     }
 
     /// Reports and returns the leaf's `status`.
-    #[inline(always)]
+    #[inline]
     pub fn done(self, status: Status) -> Status {
         self.obs.on_result(self.id, status);
         status
@@ -233,7 +238,7 @@ impl<O: Observer> Entered<'_, O> {
 }
 
 /// Whether the action behind `f` can ever return `Running`, from its return type.
-#[inline(always)]
+#[inline]
 pub const fn can_run<A, T: IntoStatus, F: FnOnce(A) -> T>(_: &F) -> bool {
     T::CAN_RUN
 }
@@ -294,7 +299,7 @@ pub trait Cell<T>: Sized {
 
 /// A cursor as its node stops at a child: `at` while that child runs, idle
 /// otherwise; returns the child's `status`.
-#[inline(always)]
+#[inline]
 pub fn stop<T: Zero, C: Cell<T>>(cursor: &mut C, status: Status, at: T) -> Status {
     cursor.set(if matches!(status, Status::Running) {
         at
@@ -307,7 +312,7 @@ pub fn stop<T: Zero, C: Cell<T>>(cursor: &mut C, status: Status, at: T) -> Statu
 /// A sequence's or fallback's child result (SEQ-1, FB-1): whether the node
 /// stops at it. A `go` result (success in a sequence, failure in a
 /// fallback) moves on and means not every child was skipped.
-#[inline(always)]
+#[inline]
 pub fn stops(status: Status, go: Status, skipped: &mut bool) -> bool {
     if status == go {
         *skipped = false;
@@ -319,7 +324,7 @@ pub fn stops(status: Status, go: Status, skipped: &mut bool) -> bool {
 
 /// A reactive node stopping at child `at`: remembers which child stopped it
 /// and returns that child's `status`.
-#[inline(always)]
+#[inline]
 pub fn at<T>(stopped: &mut T, status: Status, at: T) -> Status {
     *stopped = at;
     status
@@ -340,7 +345,7 @@ pub struct Memory<T> {
 
 impl<T: Copy + PartialEq + Zero> Memory<T> {
     /// Resumes at child `from`, which was running if `resumed`.
-    #[inline(always)]
+    #[inline]
     pub fn new(from: T, resumed: bool) -> Self {
         Memory {
             from,
@@ -355,7 +360,7 @@ impl<T: Copy + PartialEq + Zero> Memory<T> {
     /// node stops with that status. With `yields`, a child that was idle
     /// before this tick and succeeded within it makes the node yield
     /// (SEQM-3), so the caller can interrupt.
-    #[inline(always)]
+    #[inline]
     pub fn step(
         &mut self,
         status: Status,
@@ -385,7 +390,7 @@ impl<T: Copy + PartialEq + Zero> Memory<T> {
     }
 
     /// Every child done: back to the first, and the node's result.
-    #[inline(always)]
+    #[inline]
     pub fn done(&mut self) -> Status {
         self.place = T::ZERO;
         self.running = false;
@@ -399,11 +404,11 @@ impl<T: Copy + PartialEq + Zero> Memory<T> {
 
 impl<T: Copy + Zero> Cell<T> for T {
     const IDLE: Self = T::ZERO;
-    #[inline(always)]
+    #[inline]
     fn get(&self) -> T {
         *self
     }
-    #[inline(always)]
+    #[inline]
     fn set(&mut self, value: T) {
         *self = value;
     }
@@ -411,24 +416,24 @@ impl<T: Copy + Zero> Cell<T> for T {
 
 impl<T: Zero> Cell<T> for Off {
     const IDLE: Self = Off;
-    #[inline(always)]
+    #[inline]
     fn get(&self) -> T {
         T::ZERO
     }
-    #[inline(always)]
+    #[inline]
     fn set(&mut self, _: T) {}
 }
 
 macro_rules! typed_slots {
     ($($get:ident $set:ident $t:ty),*) => {$(
         #[doc = concat!("Reads a `", stringify!($t), "` slot: [`Cell::get`] without the type to write.")]
-        #[inline(always)]
+        #[inline]
         pub fn $get<C: Cell<$t>>(slot: &C) -> $t {
             slot.get()
         }
 
         #[doc = concat!("Writes a `", stringify!($t), "` slot: [`Cell::set`] without the type to write.")]
-        #[inline(always)]
+        #[inline]
         pub fn $set<C: Cell<$t>>(slot: &mut C, value: $t) {
             slot.set(value);
         }
@@ -437,7 +442,7 @@ macro_rules! typed_slots {
 typed_slots!(get_bool set_bool bool, get_u8 set_u8 u8, get_u16 set_u16 u16);
 
 /// The idle value of any slot, usable in `const fn new`.
-#[inline(always)]
+#[inline]
 pub const fn idle<T, C: Cell<T>>() -> C {
     C::IDLE
 }
