@@ -7,7 +7,8 @@
 # five builds after touching the crate's source, without incremental
 # compilation (a touched file with the same text would otherwise reuse the
 # previous build's work, which is not what a changed tree costs).
-#   bash bench/compile_time.sh
+#   bash bench/compile_time.sh                   # as a new user's crate builds
+#   bash bench/compile_time.sh --optimised-macro # with the macro itself optimised
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
@@ -29,6 +30,10 @@ bt = { path = "$root" }
 
 [workspace]
 TOML
+if [ "${1:-}" = --optimised-macro ]; then
+  # Cargo builds proc macros unoptimised by default, in release builds too.
+  printf '\n[profile.dev.build-override]\nopt-level = 3\n[profile.release.build-override]\nopt-level = 3\n' >> "$work/Cargo.toml"
+fi
 {
   echo '//! Only the generated benchmark tree and its context.'
   sed -n '/^\/\/\/ The generated tree.s context/,/^bt::bt_file!/p' bench/src/generated.rs \
