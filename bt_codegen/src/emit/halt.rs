@@ -76,14 +76,10 @@ impl Emitter<'_> {
     /// too, as BT.CPP's `haltTree` halts every node. Only a few fields can
     /// hold state while their node is idle; subtrees reset their own.
     pub(super) fn reset_idle(&self) -> TokenStream {
-        let fields = self
-            .fields()
-            .into_iter()
-            .filter(|f| f.held_while_idle)
-            .map(|f| {
-                let (name, init) = (f.name, f.init);
-                quote!(self.#name = #init;)
-            });
+        let fields = self.fields().iter().filter(|f| f.held_while_idle).map(|f| {
+            let (name, init) = (&f.name, &f.init);
+            quote!(self.#name = #init;)
+        });
         let subtrees = self.tree.subtrees().map(|s| self.halt_subtree(s.id));
         quote!(#(#fields)* #(#subtrees)*)
     }
@@ -133,7 +129,7 @@ impl Emitter<'_> {
     /// rather than calling a method (the root keeps its method, which the
     /// tree's `halt` calls).
     fn halted_inline(&self, id: usize) -> bool {
-        id != 0 && self.plain_leaf(id).is_some() && self.node(id).hooks.on_halted.is_none()
+        id != 0 && self.is_plain_leaf(id) && self.node(id).hooks.on_halted.is_none()
     }
 
     /// The call that halts child `c`, if it can run at all.

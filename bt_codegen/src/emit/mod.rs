@@ -20,6 +20,7 @@ pub fn tree(tree: &Tree) -> TokenStream {
     let e = Emitter {
         tree,
         methods: Default::default(),
+        fields: Default::default(),
     };
     let state = e.state_struct();
     let api = e.api();
@@ -37,6 +38,8 @@ pub(crate) struct Emitter<'a> {
     /// The tick method of each node that has one, by node id, collected
     /// while the pass is emitted.
     methods: std::cell::RefCell<std::collections::BTreeMap<usize, TokenStream>>,
+    /// The state fields, computed on first use.
+    fields: std::cell::OnceCell<Vec<state::Field>>,
 }
 
 /// A completed status as tokens: the pass's short name for it, which is
@@ -208,8 +211,8 @@ impl Emitter<'_> {
     fn state_struct(&self) -> TokenStream {
         let Tree { vis, name, .. } = self.tree;
         let docs = self.docs();
-        let fields = self.fields().into_iter().map(|f| {
-            let (name, ty) = (f.name, f.ty);
+        let fields = self.fields().iter().map(|f| {
+            let (name, ty) = (&f.name, &f.ty);
             quote!(#name: #ty,)
         });
         quote! {
@@ -247,8 +250,8 @@ impl Emitter<'_> {
             context,
             ..
         } = self.tree;
-        let inits = self.fields().into_iter().map(|f| {
-            let (name, init) = (f.name, f.init);
+        let inits = self.fields().iter().map(|f| {
+            let (name, init) = (&f.name, &f.init);
             quote!(#name: #init,)
         });
         let surface = api::Surface {

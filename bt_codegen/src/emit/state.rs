@@ -91,8 +91,13 @@ impl Emitter<'_> {
         format_ident!("{}_{}", self.field(id), what)
     }
 
-    /// Each state field with its type and idle value.
-    pub(super) fn fields(&self) -> Vec<Field> {
+    /// Each state field with its type and idle value, worked out once: the
+    /// struct, `new` and the tree's halt all read them.
+    pub(super) fn fields(&self) -> &[Field] {
+        self.fields.get_or_init(|| self.compute_fields())
+    }
+
+    fn compute_fields(&self) -> Vec<Field> {
         let mut out = Vec::new();
         if self.root_runs() && self.root_state().is_none() {
             out.push(Field::slot(

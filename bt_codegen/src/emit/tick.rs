@@ -60,20 +60,32 @@ impl Emitter<'_> {
     /// local first (its one long expression would otherwise be spread over
     /// the `match` line), other children are matched as they are.
     pub(super) fn bind(&self, c: usize, child: TokenStream) -> (TokenStream, TokenStream) {
-        if self.plain_leaf(c).is_some() {
+        if self.is_plain_leaf(c) {
             (quote!(let __bt_c = #child;), quote!(__bt_c))
         } else {
             (TokenStream::new(), child)
         }
     }
 
+    /// Whether node `id` is a condition or action without guards or
+    /// completion hooks, which [`Self::plain_leaf`] writes as one expression.
+    pub(super) fn is_plain_leaf(&self, id: usize) -> bool {
+        let node = self.node(id);
+        !node.hooks.has_guards()
+            && !node.hooks.has_completion_hooks()
+            && matches!(
+                node.kind,
+                Kind::Condition(_) | Kind::Action { inline: false, .. }
+            )
+    }
+
     /// A condition or action without guards or hooks, as one expression:
     /// its `on_enter` is reported before the user's code runs.
     pub(super) fn plain_leaf(&self, id: usize) -> Option<TokenStream> {
-        let node = self.node(id);
-        if node.hooks.has_guards() || node.hooks.has_completion_hooks() {
+        if !self.is_plain_leaf(id) {
             return None;
         }
+        let node = self.node(id);
         let n = Literal::usize_unsuffixed(id);
         let enter = quote!(__bt::enter(__bt_obs, #n));
         match &node.kind {
