@@ -1,5 +1,7 @@
 //! Emission: the tree's struct, its public API, its `bt::Tree` impl and the
-//! hidden items its pass uses. Output order is deterministic.
+//! hidden items its pass uses. What each kind of node stores, does when
+//! ticked and does when halted is in `kinds`, one file per family; the
+//! modules here assemble it. Output order is deterministic.
 
 mod api;
 mod halt;
