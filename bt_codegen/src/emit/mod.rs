@@ -23,6 +23,7 @@ pub fn tree(tree: &Tree) -> TokenStream {
         tree,
         methods: Default::default(),
         fields: Default::default(),
+        used_gates: Default::default(),
     };
     let state = e.state_struct();
     let api = e.api();
@@ -42,6 +43,9 @@ pub(crate) struct Emitter<'a> {
     methods: std::cell::RefCell<std::collections::BTreeMap<usize, TokenStream>>,
     /// The state fields, computed on first use.
     fields: std::cell::OnceCell<Vec<state::Field>>,
+    /// The nodes whose `__BT_RUNS_{id}` constant some code reads, so that
+    /// only those are defined (the run gates are emitted last).
+    used_gates: std::cell::RefCell<std::collections::BTreeSet<usize>>,
 }
 
 /// A completed status as tokens: the pass's short name for it, which is
@@ -94,20 +98,26 @@ impl Emitter<'_> {
     }
 
     /// The constant that says whether node `id` can run: `false` when it
-    /// never can, else its `__BT_RUNS_{id}` gate.
+    /// never can, `true` when it always can, else its `__BT_RUNS_{id}` gate.
     fn gate(&self, id: usize) -> TokenStream {
-        if self.node(id).runs == Runs::Never {
-            return quote!(false);
+        match self.node(id).runs {
+            Runs::Never => return quote!(false),
+            Runs::Always => return quote!(true),
+            Runs::Typed => {}
         }
+        self.used_gates.borrow_mut().insert(id);
         let gate = format_ident!("__BT_RUNS_{}", id);
         quote!(Self::#gate)
     }
 
     /// Whether any child of `id` can run, as a constant expression.
     fn children_gate(&self, id: usize) -> TokenStream {
-        let gates: Vec<TokenStream> = self
-            .node(id)
-            .children
+        let children = &self.node(id).children;
+        // One child that always can run decides it, without reading the rest.
+        if children.iter().any(|&c| self.node(c).runs == Runs::Always) {
+            return quote!(true);
+        }
+        let gates: Vec<TokenStream> = children
             .iter()
             .filter(|&&c| self.node(c).runs != Runs::Never)
             .map(|&c| self.gate(c))
@@ -379,8 +389,11 @@ impl Emitter<'_> {
             ..
         } = self.tree;
         let mut items = Vec::new();
+        // In pre-order: a parent's constant reads its children's, so marks
+        // them used before they are reached.
         for node in &self.tree.nodes {
             let gate = format_ident!("__BT_RUNS_{}", node.id);
+            let used = self.used_gates.borrow().contains(&node.id);
             match (&node.kind, node.runs) {
                 (_, Runs::Never) => {}
                 (
@@ -398,13 +411,17 @@ impl Emitter<'_> {
                         fn #f(#ctx: &mut #ty) -> #ret {
                             #expr
                         }
-                        const #gate: bool = __bt::can_run(&#name::#f);
                     });
+                    if used {
+                        items.push(quote!(const #gate: bool = __bt::can_run(&#name::#f);));
+                    }
                 }
+                (_, _) if !used => {}
                 (Kind::Subtree { tree, .. }, _) => {
                     items.push(quote!(const #gate: bool = <#tree as ::bt::Tree>::__CAN_RUN;));
                 }
-                (_, Runs::Always) => items.push(quote!(const #gate: bool = true;)),
+                // A node that always can run is `true` wherever it is asked.
+                (_, Runs::Always) => {}
                 (_, _) => {
                     let any = self.children_gate(node.id);
                     items.push(quote!(const #gate: bool = #any;));
@@ -418,7 +435,6 @@ impl Emitter<'_> {
     /// time), the run gates, subtree bases and the halt methods.
     fn hidden(&self, tree_impl: TokenStream) -> TokenStream {
         let name = &self.tree.name;
-        let items = self.run_gates();
         let bases = self.subtree_bases();
         let contexts = self
             .tree
@@ -432,6 +448,8 @@ impl Emitter<'_> {
             .filter(|n| matches!(n.kind, Kind::Switch { .. }))
             .map(|n| self.halt_others_method(n.id));
         let meta = self.nodes_tables();
+        // Last, once every reader of a gate has been written.
+        let items = self.run_gates();
         let allowed = allowed_lints();
         let ticks = self.methods.borrow();
         let ticks = ticks.values();

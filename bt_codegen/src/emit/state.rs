@@ -30,9 +30,14 @@ pub(super) struct Field {
 impl Field {
     /// A slot that exists only when `gate` holds.
     pub(super) fn slot(name: Ident, int: TokenStream, gate: TokenStream) -> Field {
+        // A literal needs no braces (and would draw `unused_braces`).
+        let gate = match gate.to_string().as_str() {
+            "true" | "false" => gate,
+            _ => quote!({ #gate }),
+        };
         Field {
             name,
-            ty: quote!(::bt::__private_0_1_0::Slot<#int, { #gate }>),
+            ty: quote!(::bt::__private_0_1_0::Slot<#int, #gate>),
             init: quote!(::bt::__private_0_1_0::idle::<#int, _>()),
             held_while_idle: false,
         }
