@@ -33,7 +33,7 @@ impl Emitter<'_> {
         let n = Literal::usize_unsuffixed(id);
         let code = quote! {
             __bt_obs.on_enter(#n);
-            let __bt_s: ::bt::Status = #body;
+            let __bt_s = #body;
             __bt_obs.on_result(#n, __bt_s);
             __bt_s
         };
