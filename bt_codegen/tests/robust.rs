@@ -51,8 +51,11 @@ fn nesting_within_the_limit_compiles() {
         "{}",
         &out[..out.len().min(300)]
     );
-    // The innermost inverter halts its action, which reports its own halt.
-    assert!(out.contains("__bt_halt_99"));
+    // The root's halt method halts every inverter and the action in turn,
+    // innermost first.
+    assert!(out.contains("__bt_halt_0"));
+    let innermost = out.find("on_halt (100)").expect("the action's halt is reported");
+    assert!(innermost < out.find("on_halt (99)").expect("the innermost inverter's too"));
 }
 
 #[test]

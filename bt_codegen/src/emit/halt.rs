@@ -124,12 +124,22 @@ impl Emitter<'_> {
             .unwrap_or_default()
     }
 
-    /// Whether halting node `id` is only reporting it: a plain action keeps
-    /// no state and has no hook, so its parent reports the halt itself
-    /// rather than calling a method (the root keeps its method, which the
-    /// tree's `halt` calls).
+    /// Whether node `id`'s halt is written where its parent halts it rather
+    /// than as a method: a plain action (it keeps no state, so halting is
+    /// only reporting it) and a decorator that only passes the halt to its
+    /// child (`inverter`, `force_*`, `run_once`), when neither has a guard or
+    /// an `#[on_halted]` hook. The root keeps its method, which the tree's
+    /// `halt` calls.
     fn halted_inline(&self, id: usize) -> bool {
-        id != 0 && self.is_plain_leaf(id) && self.node(id).hooks.on_halted.is_none()
+        use bt_grammar::Decorator as D;
+        let node = self.node(id);
+        let passes = matches!(
+            node.kind,
+            crate::lower::Kind::Decorator(
+                D::Inverter | D::ForceSuccess | D::ForceFailure | D::RunOnce { .. }
+            )
+        ) && !node.hooks.has_guards();
+        id != 0 && node.hooks.on_halted.is_none() && (self.is_plain_leaf(id) || passes)
     }
 
     /// The call that halts child `c`, if it can run at all.
@@ -139,7 +149,12 @@ impl Emitter<'_> {
         }
         if self.halted_inline(c) {
             let n = Literal::usize_unsuffixed(c);
-            return Some(quote!(__bt_obs.on_halt(#n)));
+            // A decorator halts its child first (HALT-1's order).
+            let child = self.node(c).children.first().map(|&g| self.halt_child(g));
+            return Some(match child {
+                Some(child) => quote!({ #child __bt_obs.on_halt(#n); }),
+                None => quote!(__bt_obs.on_halt(#n)),
+            });
         }
         let (ctx, f) = (self.ctx(), format_ident!("__bt_halt_{}", c));
         Some(quote!(self.#f(#ctx, __bt_obs)))
