@@ -54,8 +54,15 @@ fn nesting_within_the_limit_compiles() {
     // The root's halt method halts every inverter and the action in turn,
     // innermost first.
     assert!(out.contains("__bt_halt_0"));
-    let innermost = out.find("on_halt (100)").expect("the action's halt is reported");
-    assert!(innermost < out.find("on_halt (99)").expect("the innermost inverter's too"));
+    let innermost = out
+        .find("on_halt (100)")
+        .expect("the action's halt is reported");
+    assert!(
+        innermost
+            < out
+                .find("on_halt (99)")
+                .expect("the innermost inverter's too")
+    );
 }
 
 #[test]
