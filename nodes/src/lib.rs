@@ -294,7 +294,7 @@ impl NodeKind {
 
     /// The kind whose variant is named `name` (`"SequenceWithMemory"`).
     pub fn from_name(name: &str) -> Option<NodeKind> {
-        KINDS.iter().find(|k| k.kind.name() == name).map(|k| k.kind)
+        KINDS.iter().find(|k| k.name == name).map(|k| k.kind)
     }
 
     /// The variant's name, as generated code writes it.

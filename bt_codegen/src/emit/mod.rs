@@ -187,17 +187,7 @@ impl Emitter<'_> {
     /// Whether the root is running, read off the root's own state where it
     /// has one (a cursor that is 0 when idle), so no flag is stored for it.
     fn root_state(&self) -> Option<TokenStream> {
-        use bt_grammar::Control;
-        let known = matches!(
-            self.node(0).kind,
-            Kind::Control(
-                Control::Sequence
-                    | Control::Fallback
-                    | Control::ReactiveSequence
-                    | Control::ReactiveFallback
-            ) | Kind::Switch { .. }
-        );
-        if !known || !self.root_runs() {
+        if !self.has_cursor(0) || !self.root_runs() {
             return None;
         }
         let get = self.get(0);
@@ -445,7 +435,7 @@ impl Emitter<'_> {
             .tree
             .nodes
             .iter()
-            .filter(|n| matches!(n.kind, Kind::Switch { .. }))
+            .filter(|n| matches!(n.kind, Kind::Switch { .. }) && self.arms_can_run(n.id))
             .map(|n| self.halt_others_method(n.id));
         let meta = self.nodes_tables();
         // Last, once every reader of a gate has been written.

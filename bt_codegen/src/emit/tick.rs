@@ -121,22 +121,15 @@ impl Emitter<'_> {
         let l = block_label("guard_", id);
         let runs = node.runs != Runs::Never;
         let flag = self.field_of(id, super::state::GUARDED_RUNNING);
-        let failure_if = h
-            .failure_if
-            .as_ref()
-            .map(|e| quote!(if #e { break #l __BtFailure; }));
-        let success_if = h
-            .success_if
-            .as_ref()
-            .map(|e| quote!(if #e { break #l __BtSuccess; }));
-        let skip_if = h
-            .skip_if
-            .as_ref()
-            .map(|e| quote!(if #e { break #l __BtSkipped; }));
-        let while_idle = h
-            .while_
-            .as_ref()
-            .map(|e| quote!(if !#e { break #l __BtSkipped; }));
+        let exit = |guard: &Option<TokenStream>, when: TokenStream, status: TokenStream| {
+            guard
+                .as_ref()
+                .map(|e| quote!(if #when #e { break #l #status; }))
+        };
+        let failure_if = exit(&h.failure_if, quote!(), quote!(__BtFailure));
+        let success_if = exit(&h.success_if, quote!(), quote!(__BtSuccess));
+        let skip_if = exit(&h.skip_if, quote!(), quote!(__BtSkipped));
+        let while_idle = exit(&h.while_, quote!(!), quote!(__BtSkipped));
         let idle = quote!(#failure_if #success_if #skip_if #while_idle);
         if !runs {
             return idle;

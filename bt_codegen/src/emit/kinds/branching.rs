@@ -3,7 +3,7 @@
 
 use crate::emit::state::Field;
 use crate::emit::{Emitter, block_label};
-use crate::lower::Kind;
+use crate::lower::{Kind, Runs};
 use proc_macro2::{Literal, TokenStream};
 use quote::quote;
 
@@ -192,9 +192,7 @@ impl Emitter<'_> {
         expr: &TokenStream,
         patterns: &[TokenStream],
     ) -> TokenStream {
-        let can_halt = !self
-            .halt_running_child(id, 1, quote!(__bt_running), None)
-            .is_empty();
+        let can_halt = self.arms_can_run(id);
         let (ctx, others) = (self.ctx(), Self::halt_others(id));
         let arms =
             self.node(id)
@@ -225,6 +223,13 @@ impl Emitter<'_> {
         }}
     }
 
+    /// Whether any arm of switch `id` can run, so that there is ever an arm
+    /// to halt.
+    pub(in crate::emit) fn arms_can_run(&self, id: usize) -> bool {
+        let children = &self.node(id).children;
+        children.iter().any(|&c| self.node(c).runs != Runs::Never)
+    }
+
     /// The name of switch `id`'s method that halts its running arm unless
     /// it is the one chosen.
     fn halt_others(id: usize) -> proc_macro2::Ident {
@@ -235,9 +240,6 @@ impl Emitter<'_> {
     /// one, 0 for none) when the arm chosen (`chosen`) is another.
     pub(in crate::emit) fn halt_others_method(&self, id: usize) -> TokenStream {
         let halt = self.halt_running_child(id, 1, quote!(__bt_running), None);
-        if halt.is_empty() {
-            return TokenStream::new();
-        }
         let (ctx, ty, int) = (self.ctx(), &self.tree.context, self.int(id));
         let f = Self::halt_others(id);
         quote! {

@@ -56,6 +56,21 @@ impl Emitter<'_> {
         }
     }
 
+    /// Whether node `id`'s state is a cursor (the running child plus one, 0
+    /// when idle), which also says whether the node is running: sequences,
+    /// fallbacks, reactive nodes and `switch`.
+    pub(super) fn has_cursor(&self, id: usize) -> bool {
+        matches!(
+            self.node(id).kind,
+            Kind::Control(
+                Control::Sequence
+                    | Control::Fallback
+                    | Control::ReactiveSequence
+                    | Control::ReactiveFallback
+            ) | Kind::Switch { .. }
+        )
+    }
+
     /// What halting node `id` does to its children and its own state.
     pub(super) fn kind_halt(&self, id: usize) -> TokenStream {
         match &self.node(id).kind {
@@ -66,7 +81,7 @@ impl Emitter<'_> {
             Kind::Control(Control::WhileDoElse) => self.halt_while_do_else(id),
             // SEQM-2: keeps its place.
             Kind::Control(Control::SequenceWithMemory) => self.halt_sequence_with_memory(id),
-            Kind::Control(_) | Kind::Switch { .. } => self.halt_cursor(id),
+            _ if self.has_cursor(id) => self.halt_cursor(id),
             Kind::Decorator(d) => self.halt_decorator(id, *d),
             _ => self.halt_leaf(id),
         }
