@@ -102,7 +102,7 @@ fn main() {
     tree.halt(&mut w);
     println!(
         "{} nodes; size_of::<Every>() = {} bytes",
-        <Every as bt::Tree>::NODES.len(),
+        Every::NODES.len(),
         core::mem::size_of::<Every>()
     );
 }

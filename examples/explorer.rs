@@ -199,7 +199,7 @@ bt! {
 ///
 /// The agent's previous decision is cleared first, so a tick that records
 /// nothing shows as `None`.
-pub fn tick_decision<T: bt::Tree<Context = Agent>>(
+pub fn tick_decision<T: bt::Tree<Agent>>(
     tree: &mut T,
     agent: &mut Agent,
 ) -> (Option<Decision>, Status) {
@@ -211,13 +211,10 @@ pub fn tick_decision<T: bt::Tree<Context = Agent>>(
 #[allow(dead_code)] // `tests/explorer.rs` includes this file without using `main`.
 fn main() {
     // The trees as the seed document draws them.
-    println!(
-        "Explorer:\n{}",
-        bt::render::text(<Explorer as bt::Tree>::NODES)
-    );
+    println!("Explorer:\n{}", bt::render::text(Explorer::NODES));
     println!(
         "ExplorerWithResources:\n{}",
-        bt::render::text(<ExplorerWithResources as bt::Tree>::NODES)
+        bt::render::text(ExplorerWithResources::NODES)
     );
 
     const CONFIDENCES: [f64; 4] = [0.3, 0.7, 0.71, 0.9];

@@ -244,7 +244,7 @@ bt! {
 
 #[allow(dead_code)] // tests/game_ai.rs runs the fight, not `main`
 fn main() {
-    println!("{}", bt::render::text(<Enemy as bt::Tree>::NODES));
+    println!("{}", bt::render::text(Enemy::NODES));
     println!("frame  time   enemy x  health  player x  hp  event");
     let mut fight = Fight::new();
     let mut enemy = Enemy::new();

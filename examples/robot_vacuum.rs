@@ -287,7 +287,7 @@ bt! {
 
 #[allow(dead_code)] // tests/robot_vacuum.rs runs the robot, not `main`
 fn main() {
-    println!("{}", bt::render::text(<Robot as bt::Tree>::NODES));
+    println!("{}", bt::render::text(Robot::NODES));
     let mut v = Vacuum::new();
     let mut robot = Robot::new();
     println!("{}", v.render());

@@ -80,7 +80,7 @@ fn inputs() -> Vec<Input> {
 
 /// Ticks `tree` on `agent` and checks the tick against `if_then`: Success,
 /// one decision recorded, and the same decision.
-fn check_tick<T: Tree<Context = Agent>>(
+fn check_tick<T: Tree<Agent>>(
     tree: &mut T,
     agent: &mut Agent,
     if_then: fn(&Agent) -> Decision,
@@ -104,7 +104,7 @@ fn check_tick<T: Tree<Context = Agent>>(
 }
 
 /// A fresh tree and a fresh agent for every input.
-fn agrees_when_fresh<T: Tree<Context = Agent>>(new: fn() -> T, if_then: fn(&Agent) -> Decision) {
+fn agrees_when_fresh<T: Tree<Agent>>(new: fn() -> T, if_then: fn(&Agent) -> Decision) {
     for input in inputs() {
         let mut agent = input.agent();
         check_tick(&mut new(), &mut agent, if_then, "fresh tree");
@@ -115,7 +115,7 @@ fn agrees_when_fresh<T: Tree<Context = Agent>>(new: fn() -> T, if_then: fn(&Agen
 /// One tree and one agent for everything: every input is ticked right after
 /// every input (including itself), so each transition between two inputs is
 /// seen by a tree that has already ticked.
-fn agrees_when_reused<T: Tree<Context = Agent>>(new: fn() -> T, if_then: fn(&Agent) -> Decision) {
+fn agrees_when_reused<T: Tree<Agent>>(new: fn() -> T, if_then: fn(&Agent) -> Decision) {
     let inputs = inputs();
     let mut tree = new();
     let mut agent = Agent::new(0.0, false, false, false);
@@ -180,7 +180,7 @@ impl Observer for Counts {
 
 /// Exactly one action node runs per tick, every node entered returns a
 /// result, and nothing is halted (no node is ever left running).
-fn one_action_per_tick<T: Tree<Context = Agent>>(new: fn() -> T) {
+fn one_action_per_tick<T: Tree<Agent>>(new: fn() -> T) {
     let mut tree = new();
     for input in inputs() {
         let mut agent = input.agent();

@@ -113,7 +113,7 @@ mod tests {
             super::tree_text("Generated", 1000),
             "regenerate: cargo run -p bt_bench --bin generate"
         );
-        let nodes = <super::Generated as bt::Tree>::NODES.len();
+        let nodes = super::Generated::NODES.len();
         assert!((990..=1030).contains(&nodes), "{nodes} nodes");
     }
 }

@@ -114,18 +114,21 @@ pub fn stub(header: &Header) -> TokenStream {
         binding: ctx,
         context: ty,
     };
-    let api = surface.inherent(true, TokenStream::new());
+    let api = surface.inherent(true, TokenStream::new(), quote!(&[]));
     quote! {
         #vis struct #name {}
 
         #api
 
+        #[doc(hidden)]
+        impl #name {
+            pub const __BT_CAN_RUN: bool = false;
+            pub const __BT_YIELDS: bool = false;
+        }
+
         #[allow(unused_variables)]
-        impl ::bt::Tree for #name {
-            type Context = #ty;
+        impl ::bt::Tree<#ty> for #name {
             const NODES: &'static [::bt::NodeInfo] = &[];
-            const __CAN_RUN: bool = false;
-            const __YIELDS: bool = false;
             fn tick_with<O: ::bt::Observer>(&mut self, #ctx: &mut #ty, observer: &mut O) -> ::bt::Status {
                 ::bt::Status::Failure
             }

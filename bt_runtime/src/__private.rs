@@ -569,3 +569,22 @@ impl<const N: usize> Default for Nodes<N> {
         Self::new()
     }
 }
+
+/// A subtree's pass (given `wake`) or halt (without). The context comes
+/// first, so that its type is known before the tree's impl is looked up: a
+/// subtree given the wrong context is then one error naming both types.
+#[inline(always)]
+pub fn subtree<T: crate::Tree<C>, C: ?Sized, O: Observer>(
+    ctx: &mut C,
+    tree: &mut T,
+    obs: &mut O,
+    wake: Option<&mut bool>,
+) -> Status {
+    match wake {
+        Some(wake) => tree.__pass(ctx, obs, wake),
+        None => {
+            tree.halt_with(ctx, obs);
+            Status::Success
+        }
+    }
+}

@@ -42,7 +42,7 @@ pub use observe::{Both, NodeStats, Recorder, Stats, TransitionLogger};
 pub use observer::{NoObserver, Observer, Offset};
 pub use status::{IDLE_WIRE_CODE, Status};
 pub use task::{Task, Ticks, Wait};
-pub use tree::{SubtreeContext, Tree};
+pub use tree::Tree;
 
 #[cfg(test)]
 mod tests {

@@ -244,10 +244,7 @@ fn fb_1_selector_is_fallback() {
     calls!(s, ["x?"]);
     assert_eq!(t.tick(&mut s), F);
     calls!(s, ["x?", "a"]);
-    assert_eq!(
-        <Selector2 as bt::Tree>::NODES[0].kind,
-        bt::NodeKind::Fallback
-    );
+    assert_eq!(Selector2::NODES[0].kind, bt::NodeKind::Fallback);
 }
 
 // FB-1: all skipped returns K; skipped children are passed over.

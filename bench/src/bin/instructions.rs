@@ -5,6 +5,7 @@
 //! `instructions <implementation> <decisions>`; `instructions list` names them.
 
 use bt::Observer;
+use bt_bench::generated::{Gen, Generated};
 use bt_bench::scenarios::{game, seed, vacuum};
 use std::hint::black_box;
 
@@ -35,6 +36,7 @@ const IMPLEMENTATIONS: &[&str] = &[
     "vacuum/box-dyn",
     "vacuum/bonsai",
     "vacuum/behaviortree-rs",
+    "generated-1000/bt",
 ];
 
 fn main() {
@@ -158,6 +160,17 @@ fn main() {
                 vacuum::sense(&mut r, x);
                 t.tick(&mut r);
                 black_box(r.doing);
+            })
+        }
+        "generated-1000/bt" => {
+            let mut rng = bt_bench::inputs::Rng::new(0x1000);
+            let inputs: Vec<u64> = (0..bt_bench::inputs::STATES)
+                .map(|_| rng.next_u64())
+                .collect();
+            let (mut g, mut t) = (Gen::default(), Generated::new());
+            run(&inputs, n, |bits| {
+                g.bits = bits;
+                black_box(t.tick_exactly_once(&mut g));
             })
         }
         other => {

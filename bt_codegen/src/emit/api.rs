@@ -14,8 +14,14 @@ pub(crate) struct Surface<'a> {
 
 impl Surface<'_> {
     /// The inherent constants and methods, and `Default` and `Debug`.
-    /// `inits` are the state fields' idle values.
-    pub(crate) fn inherent(&self, constant: bool, inits: TokenStream) -> TokenStream {
+    /// `inits` are the state fields' idle values, `nodes` the expression of
+    /// the `NODES` table.
+    pub(crate) fn inherent(
+        &self,
+        constant: bool,
+        inits: TokenStream,
+        nodes: TokenStream,
+    ) -> TokenStream {
         let name = self.name;
         let constness = constant.then(|| quote!(const));
         let (ticks, std) = (self.ticks(), self.std_impls());
@@ -24,15 +30,15 @@ impl Surface<'_> {
             impl #name {
                 /// How many nodes the tree has, subtrees included: the size
                 /// of `bt::Recorder`, `bt::Stats` and other observers.
-                pub const NODE_COUNT: usize = <Self as ::bt::Tree>::NODES.len();
+                pub const NODE_COUNT: usize = Self::NODES.len();
 
                 /// Every node's metadata, numbered in pre-order with subtrees
                 /// spliced in (the same table as `bt::Tree::NODES`).
-                pub const NODES: &'static [::bt::NodeInfo] = <Self as ::bt::Tree>::NODES;
+                pub const NODES: &'static [::bt::NodeInfo] = #nodes;
 
                 /// A `bt::Recorder` of this tree's node statuses, for renderings.
                 pub const fn recorder() -> ::bt::Recorder<{ #name::NODE_COUNT }> {
-                    ::bt::Recorder::new(<Self as ::bt::Tree>::NODES)
+                    ::bt::Recorder::new(Self::NODES)
                 }
 
                 /// A tree with every node idle.
@@ -61,32 +67,32 @@ impl Surface<'_> {
                 /// (passes again while a yielding node asks to be woken: TICK-2 of bt's semantics).
                 #[inline]
                 pub fn tick(&mut self, #ctx: &mut #ty) -> ::bt::Status {
-                    <Self as ::bt::Tree>::tick(self, #ctx)
+                    <Self as ::bt::Tree<#ty>>::tick(self, #ctx)
                 }
 
                 /// Ticks the tree, reporting each node's events to `observer`.
                 #[inline]
                 pub fn tick_with<O: ::bt::Observer>(&mut self, #ctx: &mut #ty, observer: &mut O) -> ::bt::Status {
-                    <Self as ::bt::Tree>::tick_with(self, #ctx, observer)
+                    <Self as ::bt::Tree<#ty>>::tick_with(self, #ctx, observer)
                 }
 
                 /// Exactly one pass from the root (TICK-1 of bt's semantics).
                 #[inline]
                 pub fn tick_exactly_once(&mut self, #ctx: &mut #ty) -> ::bt::Status {
-                    <Self as ::bt::Tree>::tick_exactly_once(self, #ctx)
+                    <Self as ::bt::Tree<#ty>>::tick_exactly_once(self, #ctx)
                 }
 
                 /// Halts every running node, so that no action is left running, then
                 /// resets every other node as a halt does (TICK-4).
                 #[inline]
                 pub fn halt(&mut self, #ctx: &mut #ty) {
-                    <Self as ::bt::Tree>::halt(self, #ctx)
+                    <Self as ::bt::Tree<#ty>>::halt(self, #ctx)
                 }
 
                 /// Halts every running node, reporting each halt to `observer`.
                 #[inline]
                 pub fn halt_with<O: ::bt::Observer>(&mut self, #ctx: &mut #ty, observer: &mut O) {
-                    <Self as ::bt::Tree>::halt_with(self, #ctx, observer)
+                    <Self as ::bt::Tree<#ty>>::halt_with(self, #ctx, observer)
                 }
         }
     }

@@ -30,13 +30,14 @@ impl Emitter<'_> {
         }
     }
 
-    /// `const NODES` in the `bt::Tree` impl.
-    pub(super) fn nodes_const(&self) -> TokenStream {
+    /// The `NODES` table: the tree's own nodes, or with subtrees the
+    /// spliced table.
+    pub(super) fn nodes_table(&self) -> TokenStream {
         let name = &self.tree.name;
         if self.tree.subtrees().next().is_none() {
-            quote!(const NODES: &'static [::bt::NodeInfo] = &#name::__BT_OWN;)
+            quote!(&#name::__BT_OWN)
         } else {
-            quote!(const NODES: &'static [::bt::NodeInfo] = &#name::__BT_SPLICED;)
+            quote!(&#name::__BT_SPLICED)
         }
     }
 
@@ -52,14 +53,14 @@ impl Emitter<'_> {
             let Kind::Subtree { tree, .. } = &s.kind else {
                 unreachable!()
             };
-            quote!(<#tree as ::bt::Tree>::NODES.len())
+            quote!(<#tree>::NODES.len())
         });
         let splices = self.tree.subtrees().map(|s| {
             let Kind::Subtree { tree, .. } = &s.kind else {
                 unreachable!()
             };
             let at = Literal::usize_unsuffixed(s.id);
-            quote!(.splice(<#tree as ::bt::Tree>::NODES, #at))
+            quote!(.splice(<#tree>::NODES, #at))
         });
         quote! {
             #table
@@ -80,7 +81,7 @@ impl Emitter<'_> {
             };
             let base = format_ident!("__BT_BASE_{}", s.id);
             out.extend(quote!(const #base: usize = #own #(+ #before)*;));
-            before.push(quote!(<#tree as ::bt::Tree>::NODES.len()));
+            before.push(quote!(<#tree>::NODES.len()));
         }
         out
     }

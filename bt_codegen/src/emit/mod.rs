@@ -204,7 +204,7 @@ impl Emitter<'_> {
             let Kind::Subtree { tree, .. } = &s.kind else {
                 unreachable!()
             };
-            quote!(<#tree as ::bt::Tree>::__YIELDS)
+            quote!(<#tree>::__BT_YIELDS)
         });
         quote!(#own #(|| #subs)*)
     }
@@ -261,7 +261,7 @@ impl Emitter<'_> {
             binding,
             context,
         };
-        surface.inherent(self.const_new(), quote!(#(#inits)*))
+        surface.inherent(self.const_new(), quote!(#(#inits)*), self.nodes_table())
     }
 
     fn tree_impl(&self) -> TokenStream {
@@ -272,21 +272,13 @@ impl Emitter<'_> {
             ..
         } = self.tree;
         let root = self.tick(0);
-        let nodes = self.nodes_const();
         let (record, halt) = self.root_running();
         let reset = self.reset_idle();
         let allowed = allowed_lints();
-        let can_run = self.gate(0);
-        let yields = self.yields();
-        // A private context type in a `pub tree` is reported at the type.
-        let context = quote_spanned!(crate::lower::first_span(ty)=> type Context = #ty;);
         let tick = self.tick_loop();
         quote! {
-            impl ::bt::Tree for #name {
-                #context
-                #nodes
-                const __CAN_RUN: bool = #can_run;
-                const __YIELDS: bool = #yields;
+            impl ::bt::Tree<#ty> for #name {
+                const NODES: &'static [::bt::NodeInfo] = #name::NODES;
 
                 #[inline]
                 fn tick_with<O: ::bt::Observer>(&mut self, #ctx: &mut #ty, observer: &mut O) -> ::bt::Status {
@@ -359,7 +351,7 @@ impl Emitter<'_> {
                 loop {
                     let mut __bt_wake = false;
                     let __bt_s = ::bt::Tree::__pass(self, #ctx, observer, &mut __bt_wake);
-                    if !(<Self as ::bt::Tree>::__YIELDS && __bt_wake && ::core::matches!(__bt_s, ::bt::Status::Running)) {
+                    if !(Self::__BT_YIELDS && __bt_wake && ::core::matches!(__bt_s, ::bt::Status::Running)) {
                         break __bt_s;
                     }
                 }
@@ -408,7 +400,7 @@ impl Emitter<'_> {
                 }
                 (_, _) if !used => {}
                 (Kind::Subtree { tree, .. }, _) => {
-                    items.push(quote!(const #gate: bool = <#tree as ::bt::Tree>::__CAN_RUN;));
+                    items.push(quote!(const #gate: bool = <#tree>::__BT_CAN_RUN;));
                 }
                 // A node that always can run is `true` wherever it is asked.
                 (_, Runs::Always) => {}
@@ -426,10 +418,6 @@ impl Emitter<'_> {
     fn hidden(&self, tree_impl: TokenStream) -> TokenStream {
         let name = &self.tree.name;
         let bases = self.subtree_bases();
-        let contexts = self
-            .tree
-            .subtrees()
-            .map(|s| self.subtree_context_method(s.id));
         let halts = self.halt_methods();
         let switches = self
             .tree
@@ -438,6 +426,15 @@ impl Emitter<'_> {
             .filter(|n| matches!(n.kind, Kind::Switch { .. }) && self.arms_can_run(n.id))
             .map(|n| self.halt_others_method(n.id));
         let meta = self.nodes_tables();
+        let subtrees = self.tree.subtrees().map(|s| self.subtree_method(s.id));
+        let (can_run, yields) = (self.gate(0), self.yields());
+        // Read by parent trees, which cannot name this tree's context.
+        let flags = quote! {
+            #[doc(hidden)]
+            pub const __BT_CAN_RUN: bool = #can_run;
+            #[doc(hidden)]
+            pub const __BT_YIELDS: bool = #yields;
+        };
         // Last, once every reader of a gate has been written.
         let items = self.run_gates();
         let allowed = allowed_lints();
@@ -464,7 +461,8 @@ impl Emitter<'_> {
                 #allowed
                 impl #name {
                     #(#items)*
-                    #(#contexts)*
+                    #flags
+                    #(#subtrees)*
                     #bases
                     #meta
                     #halts

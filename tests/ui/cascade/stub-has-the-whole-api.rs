@@ -38,7 +38,7 @@ fn main() {
     brain.halt(&mut npc);
     brain.halt_with(&mut npc, &mut Stats::<{ Brain::NODE_COUNT }>::new());
     // The trait's side, as generic code uses it.
-    fn drive<T: bt::Tree>(tree: &mut T, ctx: &mut T::Context) -> Status {
+    fn drive<C, T: bt::Tree<C>>(tree: &mut T, ctx: &mut C) -> Status {
         let _ = T::NODES.len();
         let s = tree.tick(ctx);
         tree.halt(ctx);

@@ -75,19 +75,9 @@ impl Emitter<'_> {
             Kind::Builtin(Builtin::AlwaysFailure) => quote!(__BtFailure),
             Kind::Builtin(Builtin::Sleep(0)) => quote!(__BtSuccess),
             Kind::Builtin(Builtin::Sleep(ms)) => self.sleep(id, *ms),
-            Kind::Subtree { tree, .. } => {
-                let field = self.field(id);
-                let on = self.subtree_context(id);
-                let base = format_ident!("__BT_BASE_{}", id);
-                let name = &self.tree.name;
-                quote_spanned! {crate::lower::first_span(tree)=>
-                    <#tree as ::bt::Tree>::__pass(
-                        &mut self.#field,
-                        #on,
-                        &mut ::bt::Offset::new(__bt_obs, #name::#base),
-                        __bt_wake,
-                    )
-                }
+            Kind::Subtree { .. } => {
+                let f = format_ident!("__bt_subtree_{}", id);
+                quote!(self.#f(#ctx, __bt_obs, __BtSome(__bt_wake)))
             }
             // The dispatch sends the other kinds to their own families.
             Kind::Control(_) | Kind::Decorator(_) | Kind::Switch { .. } => TokenStream::new(),
@@ -139,54 +129,54 @@ impl Emitter<'_> {
 
     /// Halts subtree node `id` through its own tree, which also resets it.
     pub(in crate::emit) fn halt_subtree(&self, id: usize) -> TokenStream {
+        let (f, ctx) = (format_ident!("__bt_subtree_{}", id), self.ctx());
+        quote!(self.#f(#ctx, __bt_obs, ::core::option::Option::None);)
+    }
+
+    /// The one method that ticks (given `wake`) or halts subtree node `id`,
+    /// so that a subtree given the wrong context is one error, at its name.
+    pub(in crate::emit) fn subtree_method(&self, id: usize) -> TokenStream {
         let Kind::Subtree { tree, .. } = &self.node(id).kind else {
             return TokenStream::new();
         };
-        let f = self.field(id);
-        let on = self.subtree_context(id);
-        let base = format_ident!("__BT_BASE_{}", id);
-        let name = &self.tree.name;
-        quote! {
-            <#tree as ::bt::Tree>::halt_with(&mut self.#f, #on, &mut ::bt::Offset::new(__bt_obs, #name::#base));
-        }
-    }
-
-    /// The context subtree node `id` runs on, through its one conversion
-    /// method, so that a wrong context is one error wherever it is used.
-    pub(super) fn subtree_context(&self, id: usize) -> TokenStream {
-        let (name, ctx) = (&self.tree.name, self.ctx());
-        let f = format_ident!("__bt_context_{}", id);
-        quote!(#name::#f(#ctx))
-    }
-
-    /// The conversion method of subtree node `id`: the same context, or
-    /// `&mut PLACE`, checked by the subtree's context trait at the
-    /// subtree's name.
-    pub(in crate::emit) fn subtree_context_method(&self, id: usize) -> TokenStream {
-        let Kind::Subtree { tree, place } = &self.node(id).kind else {
-            return TokenStream::new();
-        };
         let at = crate::lower::first_span(tree);
-        let (ctx, ty) = (self.ctx(), &self.tree.context);
-        let on = match place {
-            Some(p) => quote_spanned!(crate::lower::first_span(p)=> &mut #p),
-            None => {
-                let mut ctx = ctx.clone();
-                ctx.set_span(at);
-                quote!(#ctx)
-            }
-        };
-        let f = format_ident!("__bt_context_{}", id);
-        // A trait method called directly: a wrong context is one error in
-        // the runtime's words, with no note about a private bound; through
-        // qualified paths, an unknown subtree stays rustc's one error.
-        let get = quote_spanned! {at=>
-            <_ as ::bt::SubtreeContext<#tree, <#tree as ::bt::Tree>::Context>>::context(#on)
+        let (ctx, ty, name) = (self.ctx(), &self.tree.context, &self.tree.name);
+        let mut field = self.field(id);
+        field.set_span(at);
+        let on = self.subtree_context(id);
+        let (f, base) = (
+            format_ident!("__bt_subtree_{}", id),
+            format_ident!("__BT_BASE_{}", id),
+        );
+        let call = quote_spanned! {at=>
+            __bt::subtree(#on, &mut self.#field, &mut ::bt::Offset::new(__bt_obs, #name::#base), __bt_wake)
         };
         quote! {
             #[inline(always)]
-            fn #f(#ctx: &mut #ty) -> &mut <#tree as ::bt::Tree>::Context {
-                #get
+            fn #f<O: ::bt::Observer>(
+                &mut self,
+                #ctx: &mut #ty,
+                __bt_obs: &mut O,
+                __bt_wake: ::core::option::Option<&mut bool>,
+            ) -> ::bt::Status {
+                #call
+            }
+        }
+    }
+
+    /// The context subtree node `id` runs on: the parent's own, or
+    /// `&mut PLACE`. Its type picks the subtree's `bt::Tree` impl, so a
+    /// subtree given the wrong context is one error at the subtree's name.
+    pub(super) fn subtree_context(&self, id: usize) -> TokenStream {
+        let Kind::Subtree { tree, place } = &self.node(id).kind else {
+            return TokenStream::new();
+        };
+        match place {
+            Some(p) => quote_spanned!(crate::lower::first_span(p)=> &mut #p),
+            None => {
+                let mut ctx = self.ctx().clone();
+                ctx.set_span(crate::lower::first_span(tree));
+                quote!(#ctx)
             }
         }
     }
