@@ -9,6 +9,7 @@ fn ui() {
     t.compile_fail("tests/ui/nodes/*.rs");
     t.compile_fail("tests/ui/files/*.rs");
     t.compile_fail("tests/ui/trees/*.rs");
+    t.compile_fail("tests/ui/generics/*.rs");
     t.compile_fail("tests/ui/cascade/*.rs");
     t.compile_fail("tests/ui/rust/*.rs");
     t.pass("tests/ui/pass/*.rs");

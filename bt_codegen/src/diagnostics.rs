@@ -21,16 +21,22 @@ pub struct Header {
     pub name: proc_macro2::Ident,
     pub binding: proc_macro2::Ident,
     pub context: TokenStream,
+    /// The header's parameters, all of them the methods' (a stub has no
+    /// state to carry them).
+    pub generics: crate::generics::Split,
 }
 
 impl Header {
     /// The header of a tree the grammar could read.
     pub fn of(map: &dyn Source, tree: &bt_grammar::Tree) -> Option<Header> {
+        let generics = crate::lower::header_generics(tree, map).ok()?;
         Header {
             vis: tree.vis.map(|v| map.tokens(v)).unwrap_or_default(),
             name: header_ident(map, tree.name.span).ok()?,
             binding: header_ident(map, tree.binding.span).ok()?,
             context: map.tokens(tree.context),
+            generics: crate::generics::Split::new(&generics, &[])
+                .retain_used(&map.tokens(tree.context)),
         }
         .checked()
     }
@@ -91,6 +97,7 @@ impl Header {
                     name: name.clone(),
                     binding: binding.clone(),
                     context: inner[2..].iter().cloned().collect(),
+                    generics: crate::generics::Split::default(),
                 }
                 .checked(),
             );
@@ -108,12 +115,16 @@ pub fn stub(header: &Header) -> TokenStream {
         name,
         binding: ctx,
         context: ty,
+        generics,
     } = header;
     let surface = crate::emit::Surface {
         name,
         binding: ctx,
         context: ty,
+        generics,
+        node_count: quote!(#name::NODE_COUNT),
     };
+    let (params, clause) = (generics.impl_params(), generics.impl_where());
     let api = surface.inherent(true, TokenStream::new(), quote!(&[]));
     quote! {
         #vis struct #name {}
@@ -127,7 +138,7 @@ pub fn stub(header: &Header) -> TokenStream {
         }
 
         #[allow(unused_variables)]
-        impl ::bt::Tree<#ty> for #name {
+        impl #params ::bt::Tree<#ty> for #name #clause {
             const NODES: &'static [::bt::NodeInfo] = &[];
             fn tick_with<O: ::bt::Observer>(&mut self, #ctx: &mut #ty, observer: &mut O) -> ::bt::Status {
                 ::bt::Status::Failure

@@ -17,6 +17,7 @@
 mod diagnostics;
 mod emit;
 mod file_source;
+mod generics;
 mod limits;
 mod lower;
 mod source_map;

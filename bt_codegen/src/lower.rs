@@ -14,6 +14,8 @@ pub struct Tree {
     pub name: Ident,
     pub binding: Ident,
     pub context: TokenStream,
+    /// The header's generics, split between the struct and the methods.
+    pub generics: crate::generics::Split,
     /// Nodes in pre-order; `nodes[0]` is the root.
     pub nodes: Vec<Node>,
 }
@@ -157,17 +159,44 @@ pub fn lower(tree: &ast::Tree, root: &ast::Node, map: &dyn Source) -> syn::Resul
     if let Err(e) = syn::parse2::<syn::Type>(context.clone()) {
         lowering.error(map.fragment_error(tree.context, e));
     }
+    let generics = lowering.generics(tree, &context);
     if let Some(e) = lowering.errors {
         return Err(e);
+    }
+    let mut nodes = lowering.nodes;
+    if generics.has_types || generics.carries() {
+        for n in &mut nodes {
+            if n.runs == Runs::Typed {
+                n.runs = Runs::Always;
+            }
+        }
     }
     Ok(Tree {
         docs: tree.docs.iter().map(|d| d.text.clone()).collect(),
         vis: tree.vis.map(|v| map.tokens(v)).unwrap_or_default(),
         name: header_ident(map, tree.name.span)?,
         binding: header_ident(map, tree.binding.span)?,
-        context: map.tokens(tree.context),
-        nodes: lowering.nodes,
+        context,
+        generics,
+        nodes,
     })
+}
+
+/// The header's generics and where clause as syn reads them; `None` (after
+/// reporting it) when they are not valid Rust.
+pub fn header_generics(tree: &ast::Tree, map: &dyn Source) -> syn::Result<syn::Generics> {
+    let mut generics = match tree.generics {
+        Some(g) => {
+            syn::parse2::<syn::Generics>(map.tokens(g)).map_err(|e| map.fragment_error(g, e))?
+        }
+        None => syn::Generics::default(),
+    };
+    if let Some(w) = tree.where_clause {
+        let clause =
+            syn::parse2::<syn::WhereClause>(map.tokens(w)).map_err(|e| map.fragment_error(w, e))?;
+        generics.where_clause = Some(clause);
+    }
+    Ok(generics)
 }
 
 /// The identifier token at `range`, keeping its span.
@@ -182,6 +211,52 @@ struct Lowering<'a> {
 }
 
 impl Lowering<'_> {
+    /// Splits the header's generics by what the state's types mention, and
+    /// reports a parameter that neither the context nor the state uses, and
+    /// a generic state with subtrees, whose node tables stable Rust cannot
+    /// size.
+    fn generics(&mut self, tree: &ast::Tree, context: &TokenStream) -> crate::generics::Split {
+        let generics = match header_generics(tree, self.map) {
+            Ok(g) => g,
+            Err(e) => {
+                self.error(e);
+                return crate::generics::Split::default();
+            }
+        };
+        let state: Vec<&TokenStream> = self
+            .nodes
+            .iter()
+            .filter_map(|n| match &n.kind {
+                Kind::Task { ty, .. } => Some(ty),
+                Kind::Subtree { tree, .. } => Some(tree),
+                _ => None,
+            })
+            .collect();
+        let split = crate::generics::Split::new(&generics, &state);
+        let mut in_context = std::collections::BTreeSet::new();
+        crate::generics::idents(context, &mut in_context);
+        for (name, param) in split.method_names() {
+            if !in_context.contains(&name) {
+                self.error(syn::Error::new_spanned(
+                    param,
+                    format!(
+                        "the parameter `{name}` is not used: a tree's parameters must appear in its context's type or in the type of a task or subtree"
+                    ),
+                ));
+            }
+        }
+        if split.carries()
+            && let Some(sub) = self
+                .nodes
+                .iter()
+                .find(|n| matches!(n.kind, Kind::Subtree { .. }))
+        {
+            let message = "a tree whose state is generic (a task or subtree of a generic type) cannot have subtrees yet: their node tables would need generic array lengths, which stable Rust does not allow";
+            self.error(syn::Error::new(sub.keyword, message));
+        }
+        split
+    }
+
     fn error(&mut self, e: syn::Error) {
         match &mut self.errors {
             Some(all) => all.combine(e),

@@ -52,6 +52,12 @@ pub struct Tree {
     pub binding: Ident,
     /// The context type's text.
     pub context: Span,
+    /// The generic parameters, `<` and `>` included, as written after the
+    /// name (`<'w, B: Brain + 'w>`); `None` for a tree without.
+    pub generics: Option<Span>,
+    /// The where clause, `where` included (`where B: Clone`); `None` for a
+    /// tree without.
+    pub where_clause: Option<Span>,
     /// The root node; `None` when the body had errors (reported separately).
     pub root: Option<Node>,
     /// The whole tree definition.

@@ -176,7 +176,7 @@ impl Formatter<'_> {
         self.own_lines_before(head_start, 0);
         let close = self.token_end(tree.span.start, tree.span.end) - 1;
         let body = tree.root.as_ref().map_or(close, node_start);
-        let open = self.open_brace(tree.context.end, body);
+        let open = self.open_brace(tree.where_clause.unwrap_or(tree.context).end, body);
         let header = self.header(tree, head_start, open);
         self.open_block(0, &header, open);
         if let Some(root) = &tree.root {
@@ -209,8 +209,16 @@ impl Formatter<'_> {
             .vis
             .map(|v| format!("{} ", collapse(v.text(self.text))))
             .unwrap_or_default();
+        let generics = tree
+            .generics
+            .map(|g| collapse(g.text(self.text)))
+            .unwrap_or_default();
+        let where_clause = tree
+            .where_clause
+            .map(|w| format!(" {}", collapse(w.text(self.text))))
+            .unwrap_or_default();
         format!(
-            "{vis}tree {}({}: {})",
+            "{vis}tree {}{generics}({}: {}){where_clause}",
             tree.name.text,
             tree.binding.text,
             collapse(tree.context.text(self.text))
@@ -415,6 +423,15 @@ mod tests {
     fn switch_arms_and_docs() {
         let text = "/// Docs.\ntree S(c: C) { switch(c.m) { M::A => always_success M::B | M::C => sequence { always_failure } } }";
         let expected = "/// Docs.\ntree S(c: C) {\n    switch(c.m) {\n        M::A => always_success\n        M::B | M::C => sequence {\n            always_failure\n        }\n    }\n}\n";
+        assert_eq!(format(text).unwrap(), expected);
+        assert_eq!(format(expected).unwrap(), expected);
+    }
+
+    #[test]
+    fn generics_and_where_clauses_are_kept() {
+        // The Rust in them is written as it was, its whitespace collapsed.
+        let text = "pub tree G<'w,  B: Brain + 'w,\n F: Fn(u8) -> Option<u8>>(w:World<'w, B>)\nwhere B: Clone,\n    F: Copy{always_success}";
+        let expected = "pub tree G<'w, B: Brain + 'w, F: Fn(u8) -> Option<u8>>(w: World<'w, B>) where B: Clone, F: Copy {\n    always_success\n}\n";
         assert_eq!(format(text).unwrap(), expected);
         assert_eq!(format(expected).unwrap(), expected);
     }

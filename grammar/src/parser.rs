@@ -37,6 +37,8 @@ pub(crate) struct RawTree {
     pub name: Ident,
     pub binding: Ident,
     pub context: Span,
+    pub generics: Option<Span>,
+    pub where_clause: Option<Span>,
     pub body: Vec<RawNode>,
     pub body_span: Span,
     pub span: Span,
@@ -147,6 +149,7 @@ fn raw_tree(pair: Pair<'_, Rule>) -> RawTree {
     let mut name = None;
     let mut binding = None;
     let mut context = Span::default();
+    let (mut generics, mut where_clause) = (None, None);
     let mut body = Vec::new();
     let mut body_start = None;
     for p in pair.into_inner() {
@@ -156,6 +159,8 @@ fn raw_tree(pair: Pair<'_, Rule>) -> RawTree {
             Rule::tree_name => name = Some(ident(p)),
             Rule::binding => binding = Some(ident(p)),
             Rule::context_type => context = trimmed(text_span(&p)),
+            Rule::generics => generics = Some(span(&p)),
+            Rule::where_clause => where_clause = Some(trimmed(text_span(&p))),
             Rule::node => {
                 body_start.get_or_insert(span(&p).start);
                 body.push(raw_node(p));
@@ -171,6 +176,8 @@ fn raw_tree(pair: Pair<'_, Rule>) -> RawTree {
         name,
         binding: binding.required("a tree has a binding"),
         context,
+        generics,
+        where_clause,
         body,
         body_span,
         span: whole,

@@ -36,6 +36,8 @@ fn validate_tree(raw: RawTree, errors: &mut Vec<Error>) -> Tree {
         name,
         binding,
         context,
+        generics,
+        where_clause,
         body,
         body_span,
         span,
@@ -47,6 +49,8 @@ fn validate_tree(raw: RawTree, errors: &mut Vec<Error>) -> Tree {
         name,
         binding,
         context,
+        generics,
+        where_clause,
         root: root.filter(|_| errors.len() == before),
         span,
     }

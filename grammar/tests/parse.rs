@@ -112,6 +112,26 @@ fn every_construct_parses() {
 }
 
 #[test]
+fn generics_and_where_clause_are_the_header_s() {
+    let text = "pub tree G<'w, B: Brain<Out = Vec<u8>> + 'w, F: Fn(u8) -> bool>(w: World<'w, B>)\nwhere B: Clone, [u8; 2]: Copy { condition(w.ok()) }";
+    let tree = one_tree(text);
+    assert_eq!(
+        at(text, tree.generics.unwrap()),
+        "<'w, B: Brain<Out = Vec<u8>> + 'w, F: Fn(u8) -> bool>"
+    );
+    assert_eq!(at(text, tree.context), "World<'w, B>");
+    assert_eq!(
+        at(text, tree.where_clause.unwrap()),
+        "where B: Clone, [u8; 2]: Copy"
+    );
+    let plain = one_tree("tree P(c: World<'_>) { always_success }");
+    assert_eq!((plain.generics, plain.where_clause), (None, None));
+    // `where` is a keyword only as a word: a type named `wherever` is not one.
+    let text = "tree W(c: wherever::Ctx) { always_success }";
+    assert_eq!(at(text, one_tree(text).context), "wherever::Ctx");
+}
+
+#[test]
 fn token_rendered_text_parses_the_same() {
     // What the macro hands the grammar: one space between tokens, none
     // after joint punctuation, doc comments as attributes.

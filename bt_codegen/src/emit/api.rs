@@ -2,6 +2,7 @@
 //! no trait in scope. A tree with errors gets the same through its stub, so
 //! one mistake in a tree is one error however much code uses it.
 
+use crate::generics::Split;
 use proc_macro2::{Ident, TokenStream};
 use quote::quote;
 
@@ -10,6 +11,11 @@ pub(crate) struct Surface<'a> {
     pub name: &'a Ident,
     pub binding: &'a Ident,
     pub context: &'a TokenStream,
+    pub generics: &'a Split,
+    /// The node count as a constant expression `Recorder` can take: a
+    /// literal for a struct with parameters, whose own constants a type
+    /// cannot name on stable Rust.
+    pub node_count: TokenStream,
 }
 
 impl Surface<'_> {
@@ -25,9 +31,14 @@ impl Surface<'_> {
         let name = self.name;
         let constness = constant.then(|| quote!(const));
         let (ticks, std) = (self.ticks(), self.std_impls());
+        let (own, own_where, count) = (
+            self.generics.own_params(),
+            self.generics.own_where(),
+            &self.node_count,
+        );
         quote! {
             #[allow(dead_code)]
-            impl #name {
+            impl #own #name #own #own_where {
                 /// How many nodes the tree has, subtrees included: the size
                 /// of `bt::Recorder`, `bt::Stats` and other observers.
                 pub const NODE_COUNT: usize = Self::NODES.len();
@@ -37,7 +48,7 @@ impl Surface<'_> {
                 pub const NODES: &'static [::bt::NodeInfo] = #nodes;
 
                 /// A `bt::Recorder` of this tree's node statuses, for renderings.
-                pub const fn recorder() -> ::bt::Recorder<{ #name::NODE_COUNT }> {
+                pub const fn recorder() -> ::bt::Recorder<{ #count }> {
                     ::bt::Recorder::new(Self::NODES)
                 }
 
@@ -60,38 +71,44 @@ impl Surface<'_> {
         let Surface {
             binding: ctx,
             context: ty,
+            generics,
             ..
         } = self;
+        let (plain, clause) = (
+            generics.method_params(TokenStream::new()),
+            generics.method_where(),
+        );
+        let observed = generics.method_params(quote!(O: ::bt::Observer));
         quote! {
                 /// Ticks the tree from the root and returns the root's status
                 /// (passes again while a yielding node asks to be woken: TICK-2 of bt's semantics).
                 #[inline]
-                pub fn tick(&mut self, #ctx: &mut #ty) -> ::bt::Status {
+                pub fn tick #plain (&mut self, #ctx: &mut #ty) -> ::bt::Status #clause {
                     <Self as ::bt::Tree<#ty>>::tick(self, #ctx)
                 }
 
                 /// Ticks the tree, reporting each node's events to `observer`.
                 #[inline]
-                pub fn tick_with<O: ::bt::Observer>(&mut self, #ctx: &mut #ty, observer: &mut O) -> ::bt::Status {
+                pub fn tick_with #observed (&mut self, #ctx: &mut #ty, observer: &mut O) -> ::bt::Status #clause {
                     <Self as ::bt::Tree<#ty>>::tick_with(self, #ctx, observer)
                 }
 
                 /// Exactly one pass from the root (TICK-1 of bt's semantics).
                 #[inline]
-                pub fn tick_exactly_once(&mut self, #ctx: &mut #ty) -> ::bt::Status {
+                pub fn tick_exactly_once #plain (&mut self, #ctx: &mut #ty) -> ::bt::Status #clause {
                     <Self as ::bt::Tree<#ty>>::tick_exactly_once(self, #ctx)
                 }
 
                 /// Halts every running node, so that no action is left running, then
                 /// resets every other node as a halt does (TICK-4).
                 #[inline]
-                pub fn halt(&mut self, #ctx: &mut #ty) {
+                pub fn halt #plain (&mut self, #ctx: &mut #ty) #clause {
                     <Self as ::bt::Tree<#ty>>::halt(self, #ctx)
                 }
 
                 /// Halts every running node, reporting each halt to `observer`.
                 #[inline]
-                pub fn halt_with<O: ::bt::Observer>(&mut self, #ctx: &mut #ty, observer: &mut O) {
+                pub fn halt_with #observed (&mut self, #ctx: &mut #ty, observer: &mut O) #clause {
                     <Self as ::bt::Tree<#ty>>::halt_with(self, #ctx, observer)
                 }
         }
@@ -101,14 +118,15 @@ impl Surface<'_> {
     /// listing its state.
     fn std_impls(&self) -> TokenStream {
         let name = self.name;
+        let (own, own_where) = (self.generics.own_params(), self.generics.own_where());
         quote! {
-            impl ::core::default::Default for #name {
+            impl #own ::core::default::Default for #name #own #own_where {
                 fn default() -> Self {
                     Self::new()
                 }
             }
 
-            impl ::core::fmt::Debug for #name {
+            impl #own ::core::fmt::Debug for #name #own #own_where {
                 fn fmt(&self, f: &mut ::core::fmt::Formatter<'_>) -> ::core::fmt::Result {
                     f.debug_struct(::core::stringify!(#name)).finish_non_exhaustive()
                 }

@@ -39,9 +39,10 @@ impl Emitter<'_> {
                     let gate = self.gate(node.id);
                     quote!(if !#gate { return; })
                 });
+                let (params, clause) = self.method_generics(true);
                 quote! {
                     #[inline]
-                    fn #name<O: ::bt::Observer>(&mut self, #ctx: &mut #ty, __bt_obs: &mut O) {
+                    fn #name #params (&mut self, #ctx: &mut #ty, __bt_obs: &mut O) #clause {
                         #gate
                         #body
                         #guard

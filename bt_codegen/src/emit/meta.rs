@@ -35,7 +35,7 @@ impl Emitter<'_> {
     pub(super) fn nodes_table(&self) -> TokenStream {
         let name = &self.tree.name;
         if self.tree.subtrees().next().is_none() {
-            quote!(&#name::__BT_OWN)
+            quote!(&Self::__BT_OWN)
         } else {
             quote!(&#name::__BT_SPLICED)
         }

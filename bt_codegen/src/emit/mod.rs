@@ -99,6 +99,19 @@ impl Emitter<'_> {
 
     /// The constant that says whether node `id` can run: `false` when it
     /// never can, `true` when it always can, else its `__BT_RUNS_{id}` gate.
+    /// The generics of a method taking the context: the header's
+    /// parameters the struct does not carry, then an observer's `O` if
+    /// `observer`; and their where clause.
+    pub(super) fn method_generics(&self, observer: bool) -> (TokenStream, TokenStream) {
+        let g = &self.tree.generics;
+        let extra = if observer {
+            quote!(O: ::bt::Observer)
+        } else {
+            TokenStream::new()
+        };
+        (g.method_params(extra), g.method_where())
+    }
+
     fn gate(&self, id: usize) -> TokenStream {
         match self.node(id).runs {
             Runs::Never => return quote!(false),
@@ -217,9 +230,13 @@ impl Emitter<'_> {
             let (name, ty) = (&f.name, &f.ty);
             quote!(#name: #ty,)
         });
+        let (params, clause) = (
+            self.tree.generics.own_params(),
+            self.tree.generics.own_where(),
+        );
         quote! {
             #docs
-            #vis struct #name {
+            #vis struct #name #params #clause {
                 #(#fields)*
             }
         }
@@ -244,6 +261,17 @@ impl Emitter<'_> {
         self.tree.subtrees().next().is_none() && self.tree.tasks().next().is_none()
     }
 
+    /// `NODE_COUNT` where a type needs it (`recorder()`'s): a literal for a
+    /// struct with parameters, which has no subtrees.
+    fn node_count(&self) -> TokenStream {
+        if self.tree.generics.carries() {
+            let n = proc_macro2::Literal::usize_unsuffixed(self.tree.nodes.len());
+            return quote!(#n);
+        }
+        let name = &self.tree.name;
+        quote!(#name::NODE_COUNT)
+    }
+
     /// The inherent API, shared with the stub.
     fn api(&self) -> TokenStream {
         let Tree {
@@ -260,6 +288,8 @@ impl Emitter<'_> {
             name,
             binding,
             context,
+            generics: &self.tree.generics,
+            node_count: self.node_count(),
         };
         surface.inherent(self.const_new(), quote!(#(#inits)*), self.nodes_table())
     }
@@ -276,9 +306,11 @@ impl Emitter<'_> {
         let reset = self.reset_idle();
         let allowed = allowed_lints();
         let tick = self.tick_loop();
+        let g = &self.tree.generics;
+        let (impl_params, own, impl_where) = (g.impl_params(), g.own_params(), g.impl_where());
         quote! {
-            impl ::bt::Tree<#ty> for #name {
-                const NODES: &'static [::bt::NodeInfo] = #name::NODES;
+            impl #impl_params ::bt::Tree<#ty> for #name #own #impl_where {
+                const NODES: &'static [::bt::NodeInfo] = <#name #own>::NODES;
 
                 #[inline]
                 fn tick_with<O: ::bt::Observer>(&mut self, #ctx: &mut #ty, observer: &mut O) -> ::bt::Status {
@@ -388,9 +420,10 @@ impl Emitter<'_> {
                     let f = format_ident!("__bt_action_{}", node.id);
                     let span = crate::lower::first_span(expr);
                     let ret = quote_spanned!(span=> impl ::bt::IntoStatus);
+                    let (params, clause) = self.method_generics(false);
                     items.push(quote! {
                         #[inline(always)]
-                        fn #f(#ctx: &mut #ty) -> #ret {
+                        fn #f #params (#ctx: &mut #ty) -> #ret #clause {
                             #expr
                         }
                     });
@@ -438,6 +471,10 @@ impl Emitter<'_> {
         // Last, once every reader of a gate has been written.
         let items = self.run_gates();
         let allowed = allowed_lints();
+        let (own, own_where) = (
+            self.tree.generics.own_params(),
+            self.tree.generics.own_where(),
+        );
         let ticks = self.methods.borrow();
         let ticks = ticks.values();
         // In an anonymous const, so that the short names (of the statuses,
@@ -459,7 +496,7 @@ impl Emitter<'_> {
                 #[doc(hidden)]
                 #[allow(dead_code, unused_variables, unused_mut, unused_assignments, unreachable_code, non_upper_case_globals)]
                 #allowed
-                impl #name {
+                impl #own #name #own #own_where {
                     #(#items)*
                     #flags
                     #(#subtrees)*

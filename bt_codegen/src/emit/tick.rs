@@ -44,11 +44,12 @@ impl Emitter<'_> {
         }
         let (ctx, ty) = (self.ctx(), &self.tree.context);
         let f = format_ident!("__bt_tick_{}", id);
+        let (params, clause) = self.method_generics(true);
         self.methods.borrow_mut().insert(
             id,
             quote! {
                 #[inline]
-                fn #f<O: ::bt::Observer>(&mut self, #ctx: &mut #ty, __bt_obs: &mut O, __bt_wake: &mut bool) -> ::bt::Status {
+                fn #f #params (&mut self, #ctx: &mut #ty, __bt_obs: &mut O, __bt_wake: &mut bool) -> ::bt::Status #clause {
                     #code
                 }
             },

@@ -242,9 +242,10 @@ impl Emitter<'_> {
         let halt = self.halt_running_child(id, 1, quote!(__bt_running), None);
         let (ctx, ty, int) = (self.ctx(), &self.tree.context, self.int(id));
         let f = Self::halt_others(id);
+        let (params, clause) = self.method_generics(true);
         quote! {
             #[inline]
-            fn #f<O: ::bt::Observer>(&mut self, #ctx: &mut #ty, __bt_obs: &mut O, __bt_running: #int, __bt_chosen: #int) {
+            fn #f #params (&mut self, #ctx: &mut #ty, __bt_obs: &mut O, __bt_running: #int, __bt_chosen: #int) #clause {
                 if __bt_running != __bt_chosen {
                     #halt
                 }

@@ -67,8 +67,7 @@ impl Emitter<'_> {
             }
             Kind::Action { inline: false, .. } => {
                 let f = format_ident!("__bt_action_{}", id);
-                let name = &self.tree.name;
-                quote!(::bt::IntoStatus::into_status(#name::#f(#ctx)))
+                quote!(::bt::IntoStatus::into_status(Self::#f(#ctx)))
             }
             Kind::Task { expr, .. } => self.run_task(id, expr, false),
             Kind::Builtin(Builtin::AlwaysSuccess) => quote!(__BtSuccess),
@@ -140,7 +139,7 @@ impl Emitter<'_> {
             return TokenStream::new();
         };
         let at = crate::lower::first_span(tree);
-        let (ctx, ty, name) = (self.ctx(), &self.tree.context, &self.tree.name);
+        let (ctx, ty) = (self.ctx(), &self.tree.context);
         let mut field = self.field(id);
         field.set_span(at);
         let on = self.subtree_context(id);
@@ -149,16 +148,17 @@ impl Emitter<'_> {
             format_ident!("__BT_BASE_{}", id),
         );
         let call = quote_spanned! {at=>
-            __bt::subtree(#on, &mut self.#field, &mut ::bt::Offset::new(__bt_obs, #name::#base), __bt_wake)
+            __bt::subtree(#on, &mut self.#field, &mut ::bt::Offset::new(__bt_obs, Self::#base), __bt_wake)
         };
+        let (params, clause) = self.method_generics(true);
         quote! {
             #[inline(always)]
-            fn #f<O: ::bt::Observer>(
+            fn #f #params (
                 &mut self,
                 #ctx: &mut #ty,
                 __bt_obs: &mut O,
                 __bt_wake: ::core::option::Option<&mut bool>,
-            ) -> ::bt::Status {
+            ) -> ::bt::Status #clause {
                 #call
             }
         }

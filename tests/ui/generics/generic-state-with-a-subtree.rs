@@ -1,0 +1,32 @@
+use bt::{Status, Task, bt};
+
+struct Wait<B>(core::marker::PhantomData<B>);
+
+impl<B> Wait<B> {
+    fn new() -> Self {
+        Wait(core::marker::PhantomData)
+    }
+}
+
+impl<B> Task<B> for Wait<B> {
+    fn on_start(&mut self, _: &mut B) -> Status {
+        Status::Running
+    }
+    fn on_running(&mut self, _: &mut B) -> Status {
+        Status::Success
+    }
+}
+
+bt! {
+    tree Outer<B>(b: B) {
+        sequence {
+            task(Wait::<B>::new())
+            subtree(Inner)
+        }
+    }
+    tree Inner<B>(b: B) {
+        always_success
+    }
+}
+
+fn main() {}
