@@ -55,7 +55,8 @@ impl Header {
     }
 
     /// Headers found by scanning the tokens when the grammar could not read
-    /// the input at all: `VIS? tree NAME(BINDING: TYPE)` at the top level.
+    /// the input at all: `VIS? tree NAME<..>?(BINDING: TYPE) where ..?` at
+    /// the top level.
     pub fn scan(input: &TokenStream) -> Vec<Header> {
         let tokens: Vec<TokenTree> = input.clone().into_iter().collect();
         let mut out = Vec::new();
@@ -64,9 +65,11 @@ impl Header {
             if kw != "tree" {
                 continue;
             }
-            let (Some(TokenTree::Ident(name)), Some(TokenTree::Group(params))) =
-                (tokens.get(i + 1), tokens.get(i + 2))
-            else {
+            let Some(TokenTree::Ident(name)) = tokens.get(i + 1) else {
+                continue;
+            };
+            let (generics, at) = scan_generics(&tokens, i + 2);
+            let Some(TokenTree::Group(params)) = tokens.get(at) else {
                 continue;
             };
             if params.delimiter() != Delimiter::Parenthesis {
@@ -97,13 +100,58 @@ impl Header {
                     name: name.clone(),
                     binding: binding.clone(),
                     context: inner[2..].iter().cloned().collect(),
-                    generics: crate::generics::Split::default(),
+                    generics: crate::generics::Split::new(
+                        &with_where(generics, &tokens[at + 1..]),
+                        &[],
+                    )
+                    .retain_used(&inner[2..].iter().cloned().collect()),
                 }
                 .checked(),
             );
         }
         out
     }
+}
+
+/// The `<..>` after a tree's name at `start`, if any, and where the token
+/// after it is; generics that are not valid Rust count as none.
+fn scan_generics(tokens: &[TokenTree], start: usize) -> (syn::Generics, usize) {
+    let opens =
+        |t: Option<&TokenTree>, c: char| matches!(t, Some(TokenTree::Punct(p)) if p.as_char() == c);
+    if !opens(tokens.get(start), '<') {
+        return (syn::Generics::default(), start);
+    }
+    let mut depth = 0usize;
+    for (k, t) in tokens.iter().enumerate().skip(start) {
+        let TokenTree::Punct(p) = t else { continue };
+        // The `>` of `->` closes nothing.
+        let arrow = k > 0 && opens(tokens.get(k - 1), '-');
+        match p.as_char() {
+            '<' => depth += 1,
+            '>' if !arrow => {
+                depth -= 1;
+                if depth == 0 {
+                    let text: TokenStream = tokens[start..=k].iter().cloned().collect();
+                    return (syn::parse2(text).unwrap_or_default(), k + 1);
+                }
+            }
+            _ => {}
+        }
+    }
+    (syn::Generics::default(), start)
+}
+
+/// `generics` with the `where ..` that `rest` starts with, up to the body.
+fn with_where(mut generics: syn::Generics, rest: &[TokenTree]) -> syn::Generics {
+    if matches!(rest.first(), Some(TokenTree::Ident(w)) if w == "where") {
+        let clause: TokenStream = rest
+            .iter()
+            .take_while(|t| !matches!(t, TokenTree::Group(g) if g.delimiter() == Delimiter::Brace))
+            .cloned()
+            .collect();
+        generics.where_clause = syn::parse2(clause).ok();
+    }
+    generics
 }
 
 /// The tree's struct and the whole API a compiled tree has (the same
