@@ -171,10 +171,13 @@ pub fn stub(header: &Header) -> TokenStream {
         context: ty,
         generics,
         node_count: quote!(#name::NODE_COUNT),
+        fields: Vec::new(),
     };
     let (params, clause) = (generics.impl_params(), generics.impl_where());
     let api = surface.inherent(true, TokenStream::new(), quote!(&[]));
+    let derives = surface.derives();
     quote! {
+        #derives
         #vis struct #name {}
 
         #api

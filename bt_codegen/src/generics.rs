@@ -146,6 +146,11 @@ impl Split {
         quote!(<#(#own),*>)
     }
 
+    /// The struct's predicates, for an impl that adds its own.
+    pub fn own_predicates(&self) -> &[WherePredicate] {
+        &self.own_where
+    }
+
     /// `where ..` for the struct and its impls.
     pub fn own_where(&self) -> TokenStream {
         let preds = &self.own_where;

@@ -11,7 +11,7 @@ use core::time::Duration;
 pub use core;
 
 /// A task stored in the tree, with whether it is running.
-#[derive(Debug)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct TaskSlot<T> {
     task: T,
     running: bool,
@@ -24,6 +24,12 @@ impl<T> TaskSlot<T> {
             task,
             running: false,
         }
+    }
+
+    /// Whether the task returned `Running` on its last tick.
+    #[inline]
+    pub const fn running(&self) -> bool {
+        self.running
     }
 
     /// Ticks the task as LEAF-3 says (`on_start` while idle, `on_running`
@@ -61,7 +67,7 @@ impl<T> TaskSlot<T> {
 }
 
 /// Bit masks of a parallel node's children: done, succeeded, running.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub struct Masks<T> {
     /// Children that completed in this activation.
     pub done: T,
@@ -174,7 +180,7 @@ impl Zero for Option<Duration> {
 }
 
 /// A `delay`'s state: when it started, and whether its child is running.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub struct DelayState {
     /// When the delay's first tick happened.
     pub start: Option<Duration>,
@@ -265,8 +271,20 @@ impl<T: Copy + Zero> Pick<T> for Flag<false> {
 pub type Slot<T, const ON: bool> = <Flag<ON> as Pick<T>>::Slot;
 
 /// A zero-sized slot.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub struct Off;
+
+/// Adds a piece of state to a tree's `Debug` if it is not idle (every
+/// idle value is its type's default).
+pub fn show<T: PartialEq + Default + core::fmt::Debug>(
+    s: &mut core::fmt::DebugStruct<'_, '_>,
+    name: &str,
+    value: &T,
+) {
+    if *value != T::default() {
+        s.field(name, value);
+    }
+}
 
 /// Values with an idle state.
 pub trait Zero {

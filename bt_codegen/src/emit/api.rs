@@ -2,6 +2,7 @@
 //! no trait in scope. A tree with errors gets the same through its stub, so
 //! one mistake in a tree is one error however much code uses it.
 
+use super::state::FieldKind;
 use crate::generics::Split;
 use proc_macro2::{Ident, TokenStream};
 use quote::quote;
@@ -16,6 +17,8 @@ pub(crate) struct Surface<'a> {
     /// literal for a struct with parameters, whose own constants a type
     /// cannot name on stable Rust.
     pub node_count: TokenStream,
+    /// The state's fields: name, type and whose type it is.
+    pub fields: Vec<(Ident, TokenStream, FieldKind)>,
 }
 
 impl Surface<'_> {
@@ -114,11 +117,117 @@ impl Surface<'_> {
         }
     }
 
-    /// `Default` (an idle tree) and a `Debug` that names the tree without
-    /// listing its state.
+    /// Whether the state holds only the runtime's types: it then derives
+    /// `Clone`, `Copy`, `PartialEq`, `Eq` and `Hash`.
+    fn plain_data(&self) -> bool {
+        self.fields.iter().all(|f| f.2 == FieldKind::Runtime)
+    }
+
+    /// The derives the struct carries.
+    pub(crate) fn derives(&self) -> TokenStream {
+        if !self.plain_data() {
+            return TokenStream::new();
+        }
+        quote! {
+            #[derive(
+                ::core::clone::Clone, ::core::marker::Copy, ::core::cmp::PartialEq,
+                ::core::cmp::Eq, ::core::hash::Hash,
+            )]
+        }
+    }
+
+    /// `Default` (an idle tree), and the state as plain data: `Clone`,
+    /// `Copy`, `PartialEq`, `Eq`, `Hash` and a `Debug` that shows only what
+    /// is not idle (the running nodes' state). Each holds where the tasks
+    /// and subtrees allow it: their bounds are higher-ranked so that a
+    /// task that is not `Clone` makes the impl not apply rather than an
+    /// error.
     fn std_impls(&self) -> TokenStream {
         let name = self.name;
         let (own, own_where) = (self.generics.own_params(), self.generics.own_where());
+        let names: Vec<&Ident> = self.fields.iter().map(|f| &f.0).collect();
+        // `tr` of every task and subtree, and `sub` of every subtree.
+        let bounds = |tr: TokenStream, sub: TokenStream| {
+            let preds: Vec<TokenStream> = self
+                .fields
+                .iter()
+                .filter_map(|(_, ty, kind)| match kind {
+                    FieldKind::Runtime => None,
+                    FieldKind::Task => Some(quote!(for<'__bt> #ty: #tr)),
+                    FieldKind::Subtree => Some(quote!(for<'__bt> #ty: #tr #sub)),
+                })
+                .collect();
+            let own = self.generics.own_predicates();
+            match (own.is_empty(), preds.is_empty()) {
+                (true, true) => TokenStream::new(),
+                _ => quote!(where #(#own,)* #(#preds),*),
+            }
+        };
+        let std = |tr: TokenStream| bounds(tr, TokenStream::new());
+        let clone_where = std(quote!(::core::clone::Clone));
+        let copy_where = std(quote!(::core::marker::Copy));
+        let eq_where = std(quote!(::core::cmp::PartialEq));
+        let full_eq_where = std(quote!(::core::cmp::Eq));
+        let hash_where = std(quote!(::core::hash::Hash));
+        // A subtree is shown when it is not idle, which asks for its `==`.
+        let debug_where = bounds(
+            quote!(::core::fmt::Debug),
+            quote!(+ ::core::cmp::PartialEq + ::core::default::Default),
+        );
+        let eq = if names.is_empty() {
+            quote!(let _ = other; true)
+        } else {
+            quote!(#(self.#names == other.#names)&&*)
+        };
+        let hash = if names.is_empty() {
+            quote!(let _ = state;)
+        } else {
+            quote!(#(::core::hash::Hash::hash(&self.#names, state);)*)
+        };
+        // A task or subtree is shown through its own impls, named with its
+        // type, so that the impl's own bounds are what proves them.
+        let shown = self.fields.iter().map(|(f, ty, kind)| {
+            let label = f.to_string();
+            match kind {
+                FieldKind::Runtime => quote!(::bt::__private_0_1_0::show(&mut s, #label, &self.#f);),
+                FieldKind::Task => quote!(if self.#f.running() { s.field(#label, &self.#f); }),
+                FieldKind::Subtree => quote! {
+                    if self.#f != <#ty as ::core::default::Default>::default() { s.field(#label, &self.#f); }
+                },
+            }
+        });
+        // A state of the runtime's types only derives them, as rustc builds
+        // derives faster than written impls.
+        let data = if self.plain_data() {
+            TokenStream::new()
+        } else {
+            quote! {
+            #[allow(clippy::non_canonical_clone_impl)]
+            impl #own ::core::clone::Clone for #name #own #clone_where {
+                #[inline]
+                fn clone(&self) -> Self {
+                    Self { #(#names: ::core::clone::Clone::clone(&self.#names),)* }
+                }
+            }
+
+            impl #own ::core::marker::Copy for #name #own #copy_where {}
+
+            impl #own ::core::cmp::PartialEq for #name #own #eq_where {
+                #[inline]
+                fn eq(&self, other: &Self) -> bool {
+                    #eq
+                }
+            }
+
+            impl #own ::core::cmp::Eq for #name #own #full_eq_where {}
+
+            impl #own ::core::hash::Hash for #name #own #hash_where {
+                fn hash<H: ::core::hash::Hasher>(&self, state: &mut H) {
+                    #hash
+                }
+            }
+            }
+        };
         quote! {
             impl #own ::core::default::Default for #name #own #own_where {
                 fn default() -> Self {
@@ -126,9 +235,14 @@ impl Surface<'_> {
                 }
             }
 
-            impl #own ::core::fmt::Debug for #name #own #own_where {
+            #data
+
+            impl #own ::core::fmt::Debug for #name #own #debug_where {
+                #[allow(unused_mut)]
                 fn fmt(&self, f: &mut ::core::fmt::Formatter<'_>) -> ::core::fmt::Result {
-                    f.debug_struct(::core::stringify!(#name)).finish_non_exhaustive()
+                    let mut s = f.debug_struct(::core::stringify!(#name));
+                    #(#shown)*
+                    s.finish_non_exhaustive()
                 }
             }
         }

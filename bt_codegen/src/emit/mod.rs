@@ -234,8 +234,10 @@ impl Emitter<'_> {
             self.tree.generics.own_params(),
             self.tree.generics.own_where(),
         );
+        let derives = self.surface().derives();
         quote! {
             #docs
+            #derives
             #vis struct #name #params #clause {
                 #(#fields)*
             }
@@ -274,24 +276,34 @@ impl Emitter<'_> {
 
     /// The inherent API, shared with the stub.
     fn api(&self) -> TokenStream {
+        let inits = self.fields().iter().map(|f| {
+            let (name, init) = (&f.name, &f.init);
+            quote!(#name: #init,)
+        });
+        self.surface()
+            .inherent(self.const_new(), quote!(#(#inits)*), self.nodes_table())
+    }
+
+    /// What code outside the tree sees of it.
+    fn surface(&self) -> api::Surface<'_> {
         let Tree {
             name,
             binding,
             context,
             ..
         } = self.tree;
-        let inits = self.fields().iter().map(|f| {
-            let (name, init) = (&f.name, &f.init);
-            quote!(#name: #init,)
-        });
-        let surface = api::Surface {
+        api::Surface {
             name,
             binding,
             context,
             generics: &self.tree.generics,
             node_count: self.node_count(),
-        };
-        surface.inherent(self.const_new(), quote!(#(#inits)*), self.nodes_table())
+            fields: self
+                .fields()
+                .iter()
+                .map(|f| (f.name.clone(), f.ty.clone(), f.kind))
+                .collect(),
+        }
     }
 
     fn tree_impl(&self) -> TokenStream {

@@ -25,6 +25,20 @@ pub(super) struct Field {
     /// clears it, so halting the tree resets it even when the node is not
     /// running (TICK-4): a `repeat` or `retry` count kept since a skip.
     pub held_while_idle: bool,
+    /// Whose type the field has, which decides what the tree's standard
+    /// impls ask of it.
+    pub kind: FieldKind,
+}
+
+/// Whose type a state field has.
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub(crate) enum FieldKind {
+    /// The runtime's: plain data with an idle value, every standard trait.
+    Runtime,
+    /// A task slot: the tree has a standard trait where its task does.
+    Task,
+    /// A subtree's state: likewise, where the subtree does.
+    Subtree,
 }
 
 impl Field {
@@ -40,6 +54,7 @@ impl Field {
             ty: quote!(::bt::__private_0_1_0::Slot<#int, #gate>),
             init: quote!(::bt::__private_0_1_0::idle::<#int, _>()),
             held_while_idle: false,
+            kind: FieldKind::Runtime,
         }
     }
 
@@ -49,7 +64,13 @@ impl Field {
             ty,
             init,
             held_while_idle: false,
+            kind: FieldKind::Runtime,
         }
+    }
+
+    /// The field with a type of `kind`.
+    pub(super) fn of_kind(self, kind: FieldKind) -> Field {
+        Field { kind, ..self }
     }
 
     pub(super) fn held_while_idle(self) -> Field {

@@ -2,7 +2,7 @@
 //! leaves) and subtrees: their state, tick and halt.
 
 use crate::emit::Emitter;
-use crate::emit::state::Field;
+use crate::emit::state::{Field, FieldKind};
 use crate::lower::Kind;
 use bt_grammar::Builtin;
 use proc_macro2::TokenStream;
@@ -26,6 +26,7 @@ impl Emitter<'_> {
                     quote!(::bt::__private_0_1_0::TaskSlot<#ty>),
                     quote_spanned!(span=> ::bt::__private_0_1_0::TaskSlot::<#ty>::new(#expr)),
                 )
+                .of_kind(FieldKind::Task)
             }
             Kind::Subtree { tree, .. } => Field::plain(
                 field,
@@ -33,7 +34,8 @@ impl Emitter<'_> {
                 // A qualified path, so that an unknown name is one error, the same
                 // as at the field's type.
                 quote_spanned!(crate::lower::first_span(tree)=> <#tree as ::core::default::Default>::default()),
-            ),
+            )
+            .of_kind(FieldKind::Subtree),
             _ => return Vec::new(),
         };
         vec![field]
