@@ -3,7 +3,9 @@
 //! original does (save games, rollback netcode). The tree below has every
 //! kind of state a tree can hold at once: a running action under a
 //! timeout, a `retry` and a `repeat` part-way, a `delay` counting, a
-//! task's own fields and a subtree's state.
+//! task's own fields and a subtree's state. With the `serde` feature
+//! (`cargo test --features serde --test state`), the snapshot also goes
+//! through JSON.
 
 use bt::{Clock, Status, Task, bt};
 use std::collections::hash_map::DefaultHasher;
@@ -72,6 +74,7 @@ impl Sim {
 
 /// A task with state of its own: rounds left to reload.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 struct Reload {
     left: u32,
 }
@@ -284,4 +287,30 @@ fn a_task_without_the_traits_leaves_the_tree_without_them() {
     // And a tree over it, which gets the same impls as its subtree.
     let mut above = AboveOpaque::new();
     assert_eq!(above.tick(&mut Sim::default()), Status::Success);
+}
+
+// With serde: the state saved as JSON mid-run (a save game) and loaded into
+// a new value makes the same decisions as the original.
+#[cfg(feature = "serde")]
+#[test]
+fn a_state_saved_as_json_and_loaded_decides_as_the_original() {
+    const FRAMES: u32 = 60;
+    let mut mid_run = 0;
+    for at in 0..FRAMES {
+        let (mut tree, mut sim) = (Soldier::new(), Sim::default());
+        run(&mut tree, &mut sim, 0, at);
+        let saved = serde_json::to_string(&tree).expect("a tree serializes");
+        let saved_sim = sim.clone();
+        let original = run(&mut tree, &mut sim, at, FRAMES);
+
+        let mut loaded: Soldier = serde_json::from_str(&saved).expect("and deserializes");
+        mid_run += usize::from(loaded != Soldier::new());
+        let mut sim = saved_sim;
+        let again = run(&mut loaded, &mut sim, at, FRAMES);
+        assert_eq!(again, original, "loaded at frame {at}: {saved}");
+    }
+    assert!(
+        mid_run > FRAMES as usize / 2,
+        "only {mid_run} saves were mid-run"
+    );
 }

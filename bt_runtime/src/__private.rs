@@ -9,9 +9,13 @@ use crate::{IntoStatus, NodeId, Observer, Status};
 use core::time::Duration;
 
 pub use core;
+/// The serde the trees' derives name, whatever the user's crate calls it.
+#[cfg(feature = "serde")]
+pub use serde;
 
 /// A task stored in the tree, with whether it is running.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct TaskSlot<T> {
     task: T,
     running: bool,
@@ -68,6 +72,7 @@ impl<T> TaskSlot<T> {
 
 /// Bit masks of a parallel node's children: done, succeeded, running.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Masks<T> {
     /// Children that completed in this activation.
     pub done: T,
@@ -181,6 +186,7 @@ impl Zero for Option<Duration> {
 
 /// A `delay`'s state: when it started, and whether its child is running.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct DelayState {
     /// When the delay's first tick happened.
     pub start: Option<Duration>,
@@ -272,6 +278,7 @@ pub type Slot<T, const ON: bool> = <Flag<ON> as Pick<T>>::Slot;
 
 /// A zero-sized slot.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Off;
 
 /// Adds a piece of state to a tree's `Debug` if it is not idle (every

@@ -125,14 +125,37 @@ impl Surface<'_> {
 
     /// The derives the struct carries.
     pub(crate) fn derives(&self) -> TokenStream {
-        if !self.plain_data() {
-            return TokenStream::new();
-        }
+        let std = self.plain_data().then(|| {
+            quote! {
+                #[derive(
+                    ::core::clone::Clone, ::core::marker::Copy, ::core::cmp::PartialEq,
+                    ::core::cmp::Eq, ::core::hash::Hash,
+                )]
+            }
+        });
+        let serde = cfg!(feature = "serde").then(|| self.serde_derives());
+        quote!(#std #serde)
+    }
+
+    /// `Serialize` and `Deserialize` through the runtime's serde, bounded
+    /// as the other impls are by what the tasks and subtrees have.
+    fn serde_derives(&self) -> TokenStream {
+        let serde = quote!(::bt::__private_0_1_0::serde);
+        let bound = |tr: TokenStream| {
+            let preds: Vec<String> = self
+                .fields
+                .iter()
+                .filter(|f| f.2 != FieldKind::Runtime)
+                .map(|(_, ty, _)| quote!(for<'__bt> #ty: #tr).to_string())
+                .collect();
+            preds.join(", ")
+        };
+        let ser = bound(quote!(#serde::Serialize));
+        let de = bound(quote!(#serde::Deserialize<'de>));
+        let krate = serde.to_string();
         quote! {
-            #[derive(
-                ::core::clone::Clone, ::core::marker::Copy, ::core::cmp::PartialEq,
-                ::core::cmp::Eq, ::core::hash::Hash,
-            )]
+            #[derive(#serde::Serialize, #serde::Deserialize)]
+            #[serde(crate = #krate, bound(serialize = #ser, deserialize = #de))]
         }
     }
 

@@ -226,8 +226,10 @@ impl Emitter<'_> {
     fn state_struct(&self) -> TokenStream {
         let Tree { vis, name, .. } = self.tree;
         let docs = self.docs();
+        // The gates in field types are named through the tree, not `Self`,
+        // so that derives which copy the types elsewhere still find them.
         let fields = self.fields().iter().map(|f| {
-            let (name, ty) = (&f.name, &f.ty);
+            let (name, ty) = (&f.name, self_to(&self.tree.name, f.ty.clone()));
             quote!(#name: #ty,)
         });
         let (params, clause) = (
@@ -521,4 +523,21 @@ impl Emitter<'_> {
             };
         }
     }
+}
+
+/// `tokens` with every `Self` replaced by `name`.
+fn self_to(name: &proc_macro2::Ident, tokens: TokenStream) -> TokenStream {
+    use proc_macro2::{Group, TokenTree};
+    tokens
+        .into_iter()
+        .map(|t| match t {
+            TokenTree::Ident(i) if i == "Self" => TokenTree::Ident(name.clone()),
+            TokenTree::Group(g) => {
+                let mut inner = Group::new(g.delimiter(), self_to(name, g.stream()));
+                inner.set_span(g.span());
+                TokenTree::Group(inner)
+            }
+            other => other,
+        })
+        .collect()
 }
