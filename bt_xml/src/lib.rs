@@ -186,6 +186,12 @@
 
 #![forbid(unsafe_code)]
 
+/// The start of the XML comment in which export keeps a generic tree's
+/// header (`<!-- bt header: <B: Brain>(b: B) where B: Clone -->`, before
+/// its `<BehaviorTree>`), and from which import writes it back: BT.CPP's
+/// XML has no place for generics.
+pub const HEADER_COMMENT: &str = "bt header:";
+
 mod error;
 mod export;
 mod expr;

@@ -249,3 +249,40 @@ fn a_name_is_a_label_both_ways() {
         "{out}"
     );
 }
+
+/// BT.CPP's XML has no generics: export keeps a generic tree's header in a
+/// comment before its `<BehaviorTree>`, and import writes it back, with the
+/// header's binding used throughout the tree's body.
+#[test]
+fn a_generic_tree_s_header_survives_export_and_import() {
+    let text = "/// Guards.\npub tree Guard<'w, B: Brain + 'w>(b: World<'w, B>) where B: Clone {\n    fallback {\n        condition(b.safe())\n        action(b.flee())\n    }\n}\n";
+    let parsed = bt_grammar::parse(text);
+    assert!(parsed.errors.is_empty(), "{:?}", parsed.errors);
+    let xml = bt_xml::export(&parsed.file, text).unwrap_or_else(|e| panic!("{e:#?}"));
+    assert!(
+        xml.contains("<!-- bt header: <'w, B: Brain + 'w>(b: World<'w, B>) where B: Clone -->"),
+        "{xml}"
+    );
+    let imported = bt_xml::import(&xml).unwrap_or_else(|e| panic!("{e:#?}\n{xml}"));
+    let back = bt_grammar::parse(&imported.bt);
+    assert!(back.errors.is_empty(), "{}\n{:?}", imported.bt, back.errors);
+    let tree = &back.file.trees[0];
+    let at = |s: bt_grammar::Span| s.text(&imported.bt).to_owned();
+    assert_eq!(at(tree.generics.unwrap()), "<'w, B: Brain + 'w>");
+    assert_eq!(at(tree.where_clause.unwrap()), "where B: Clone");
+    assert_eq!(tree.binding.text, "b");
+    assert_eq!(at(tree.context), "World<'w, B>");
+    assert!(
+        imported.bt.contains("b.safe()") && imported.bt.contains("b.flee()"),
+        "{}",
+        imported.bt
+    );
+    assert_eq!(
+        tree.docs
+            .iter()
+            .map(|d| d.text.as_str())
+            .collect::<Vec<_>>(),
+        [" Guards."],
+        "the header is not a doc line"
+    );
+}

@@ -316,6 +316,7 @@ impl Exporter<'_> {
             let mut e = Element::new("BehaviorTree");
             e.attr("ID", t.name.text.clone());
             e.comments = t.docs.iter().map(|d| d.text.clone()).collect();
+            e.comments.extend(generic_header(t, self.text));
             e.children.extend(root);
             trees.push(e);
         }
@@ -415,4 +416,27 @@ fn remapping(node_text: &str) -> Result<(Vec<(String, String)>, bool), String> {
         }
     }
     Ok((remaps, autoremap))
+}
+
+/// A generic tree's header, as a comment import reads back: generics,
+/// binding, context and where clause, their whitespace collapsed.
+fn generic_header(t: &bt_grammar::Tree, text: &str) -> Option<String> {
+    if t.generics.is_none() && t.where_clause.is_none() {
+        return None;
+    }
+    let collapse = |s: &str| s.split_whitespace().collect::<Vec<_>>().join(" ");
+    let generics = t
+        .generics
+        .map(|g| collapse(slice(text, g)))
+        .unwrap_or_default();
+    let clause = t
+        .where_clause
+        .map(|w| format!(" {}", collapse(slice(text, w))))
+        .unwrap_or_default();
+    Some(format!(
+        " {} {generics}({}: {}){clause} ",
+        crate::HEADER_COMMENT,
+        t.binding.text,
+        collapse(slice(text, t.context))
+    ))
 }

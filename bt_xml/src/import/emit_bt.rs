@@ -25,6 +25,8 @@ pub struct Emitter<'a> {
     /// The text so far.
     pub out: String,
     tree: usize,
+    /// The current tree's binding: the options', or its exported header's.
+    binding: String,
 }
 
 const INDENT: &str = "    ";
@@ -48,6 +50,7 @@ impl<'a> Emitter<'a> {
             errors,
             out: String::new(),
             tree: 0,
+            binding: opts.binding.clone(),
         }
     }
 
@@ -58,8 +61,21 @@ impl<'a> Emitter<'a> {
             self.out.push_str(&format!("///{d}\n"));
         }
         let o = self.opts;
-        self.out
-            .push_str(&format!("pub tree {}({}: {})", t.id, o.binding, o.context));
+        match t
+            .header
+            .as_deref()
+            .and_then(|h| header_binding(h).map(|b| (h, b)))
+        {
+            Some((header, binding)) => {
+                self.binding = binding;
+                self.out.push_str(&format!("pub tree {}{header}", t.id));
+            }
+            None => {
+                self.binding = o.binding.clone();
+                self.out
+                    .push_str(&format!("pub tree {}({}: {})", t.id, o.binding, o.context));
+            }
+        }
         self.out.push_str(" {\n");
         if let Some(root) = &t.root {
             self.out.push_str(INDENT);
@@ -79,7 +95,7 @@ impl<'a> Emitter<'a> {
         let field_of = |k: &str| self.key(k).0;
         let ty_of = |k: &str| self.key(k).1;
         let env = Env {
-            binding: &self.opts.binding,
+            binding: &self.binding,
             field: &field_of,
             ty: &ty_of,
         };
@@ -196,7 +212,7 @@ impl<'a> Emitter<'a> {
         depth: usize,
     ) -> String {
         let (f, ty) = self.key(key);
-        let place = format!("{}.{f}", self.opts.binding);
+        let place = format!("{}.{f}", self.binding);
         let (scrutinee, patterns): (String, Vec<String>) = match &ty {
             Ty::Str => (
                 format!("{place}.as_str()"),
@@ -298,15 +314,11 @@ impl<'a> Emitter<'a> {
             }
             args.push(format!("{comment} {value}"));
         }
-        Some(format!(
-            "{}.{method}({})",
-            self.opts.binding,
-            args.join(", ")
-        ))
+        Some(format!("{}.{method}({})", self.binding, args.join(", ")))
     }
 
     fn argument(&mut self, id: &str, p: &PortDecl, a: &PortArg, by_ref: bool) -> String {
-        let b = &self.opts.binding;
+        let b = &self.binding;
         match &a.value {
             Value::Key(k) if p.dir != Dir::In => format!("|b| &mut b.{}", self.key(k).0),
             Value::Key(k) => {
@@ -389,4 +401,25 @@ fn literal(v: &str, ty: &Ty) -> Option<String> {
         Ty::Str => rust_string(v),
         Ty::User(_) => format!("{}.into()", rust_string(v)),
     })
+}
+
+/// The binding of an exported header `<..>(BINDING: TYPE) where ..`: the
+/// name after the `(` that follows the generics.
+fn header_binding(header: &str) -> Option<String> {
+    let mut depth = 0usize;
+    let mut prev = ' ';
+    for (i, c) in header.char_indices() {
+        match c {
+            '<' => depth += 1,
+            '>' if prev != '-' => depth = depth.saturating_sub(1),
+            '(' if depth == 0 => {
+                let rest = &header[i + 1..];
+                let name = rest.split(':').next()?.trim();
+                return crate::names::is_ident(name).then(|| name.to_owned());
+            }
+            _ => {}
+        }
+        prev = c;
+    }
+    None
 }

@@ -12,6 +12,9 @@ pub struct Tree {
     pub id: String,
     /// The XML comments right before it, which become doc comments.
     pub docs: Vec<String>,
+    /// The header a generic tree was exported with (its comment
+    /// `bt header: <B: Brain>(b: B) where B: Clone`), written back as it was.
+    pub header: Option<String>,
     /// Its one root node; `None` after an error.
     pub root: Option<Node>,
     /// Where it is.

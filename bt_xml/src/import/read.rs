@@ -79,7 +79,7 @@ impl<'a> Reader<'a> {
     }
 
     /// Reads one `<BehaviorTree>`.
-    pub fn tree(&mut self, e: X<'_, '_>, id: String, docs: Vec<String>) -> Tree {
+    pub fn tree(&mut self, e: X<'_, '_>, id: String, mut docs: Vec<String>) -> Tree {
         let pos = self.at(e);
         self.count = 0;
         for a in e.attributes() {
@@ -106,9 +106,18 @@ impl<'a> Reader<'a> {
                 None
             }
         };
+        let header = docs
+            .iter()
+            .position(|d| d.trim_start().starts_with(crate::HEADER_COMMENT))
+            .map(|i| {
+                docs.remove(i).trim_start()[crate::HEADER_COMMENT.len()..]
+                    .trim()
+                    .to_owned()
+            });
         Tree {
             id,
             docs,
+            header,
             root,
             pos,
         }
