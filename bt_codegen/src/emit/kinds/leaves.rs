@@ -137,7 +137,7 @@ impl Emitter<'_> {
     /// The one method that ticks (given `wake`) or halts subtree node `id`,
     /// so that a subtree given the wrong context is one error, at its name.
     pub(in crate::emit) fn subtree_method(&self, id: usize) -> TokenStream {
-        let Kind::Subtree { tree, .. } = &self.node(id).kind else {
+        let Kind::Subtree { tree, place } = &self.node(id).kind else {
             return TokenStream::new();
         };
         let at = crate::lower::first_span(tree);
@@ -149,8 +149,26 @@ impl Emitter<'_> {
             format_ident!("__bt_subtree_{}", id),
             format_ident!("__BT_BASE_{}", id),
         );
-        let call = quote_spanned! {at=>
-            __bt::subtree(#on, &mut self.#field, &mut ::bt::Offset::new(__bt_obs, Self::#base), __bt_wake)
+        let offset = quote!(&mut ::bt::Offset::new(__bt_obs, Self::#base));
+        // On the parent's own context, whose type is known here, the trait
+        // is named with it: a wrong context is then the trait's own error.
+        // A place's type is not known, so a helper takes it from the value.
+        let call = match place {
+            None => {
+                let ty = crate::file_source::respan(ty.clone(), at);
+                quote_spanned! {at=>
+                    match __bt_wake {
+                        __BtSome(__bt_wake) => <#tree as ::bt::Tree<#ty>>::__pass(&mut self.#field, #on, #offset, __bt_wake),
+                        ::core::option::Option::None => {
+                            <#tree as ::bt::Tree<#ty>>::halt_with(&mut self.#field, #on, #offset);
+                            __BtSuccess
+                        }
+                    }
+                }
+            }
+            Some(_) => quote_spanned! {at=>
+                __bt::subtree(#on, &mut self.#field, #offset, __bt_wake)
+            },
         };
         let (params, clause) = self.method_generics(true);
         quote! {
