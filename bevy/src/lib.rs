@@ -58,7 +58,10 @@
 use bevy_ecs::change_detection::DetectChangesMut;
 use bevy_ecs::component::{Component, Mutable, StorageType};
 use bevy_ecs::lifecycle::{ComponentHook, HookContext};
+use bevy_ecs::query::{IterQueryData, QueryItem};
+use bevy_ecs::system::Query;
 use bevy_ecs::world::{DeferredWorld, EntityMut};
+use bt::Status;
 use core::ops::{Deref, DerefMut};
 
 /// How a tree halts on the entity it runs on: builds its context from the
@@ -117,4 +120,34 @@ fn halt_discarded<T: HaltOnEntity>(mut world: DeferredWorld<'_>, context: HookCo
     };
     let mut tree = core::mem::take(&mut behavior.bypass_change_detection().0);
     tree.halt_on(entity.reborrow());
+}
+
+/// A tree that builds its context from the components a query gives it, so
+/// that [`tick_trees`] and [`tick_trees_in_parallel`] can tick it. A tree
+/// whose context needs more than the entity's components (a resource, the
+/// time) is ticked by a system of its own, written as these are.
+pub trait EntityTree: HaltOnEntity {
+    /// The components one tick borrows, as a query names them:
+    /// `(&'static mut Position, &'static Health)`.
+    type Data: IterQueryData;
+
+    /// Ticks the tree on one entity's components.
+    fn tick_on(&mut self, data: QueryItem<'_, '_, Self::Data>) -> Status;
+}
+
+/// A system ticking every entity's `Behavior<T>` on its own components,
+/// one entity after another.
+pub fn tick_trees<T: EntityTree>(mut trees: Query<(&'static mut Behavior<T>, T::Data)>) {
+    for (mut tree, data) in &mut trees {
+        tree.0.tick_on(data);
+    }
+}
+
+/// As [`tick_trees`], with Bevy's parallel iteration over the entities.
+pub fn tick_trees_in_parallel<T: EntityTree>(
+    mut trees: Query<(&'static mut Behavior<T>, T::Data)>,
+) {
+    trees.par_iter_mut().for_each(|(mut tree, data)| {
+        tree.0.tick_on(data);
+    });
 }

@@ -204,3 +204,45 @@ fn despawning_an_entity_halts_its_running_tree_on_its_components() {
     world.despawn(running);
     assert_eq!(HALTS.load(Ordering::SeqCst), 1);
 }
+
+impl bt_bevy::EntityTree for Dig {
+    type Data = (&'static mut Digger, &'static Tool);
+
+    fn tick_on(
+        &mut self,
+        (mut digger, tool): bevy_ecs::query::QueryItem<'_, '_, Self::Data>,
+    ) -> Status {
+        self.tick(&mut Ctx {
+            digger: &mut digger,
+            tool,
+        })
+    }
+}
+
+/// The library's systems, one after another and in parallel, tick each
+/// entity as a system written by hand does.
+#[test]
+fn the_library_systems_tick_every_entity_the_same() {
+    bevy_tasks::ComputeTaskPool::get_or_init(bevy_tasks::TaskPool::default);
+    let logs = |parallel: bool| {
+        let (mut world, _, es) = world_with(50);
+        for (i, e) in es.iter().enumerate() {
+            world.get_mut::<Tool>(*e).unwrap().sharp = i % 3 != 0;
+        }
+        let mut schedule = Schedule::default();
+        if parallel {
+            schedule.add_systems(bt_bevy::tick_trees_in_parallel::<Dig>);
+        } else {
+            schedule.add_systems(bt_bevy::tick_trees::<Dig>);
+        }
+        for _ in 0..4 {
+            schedule.run(&mut world);
+        }
+        es.iter().map(|e| log(&world, *e)).collect::<Vec<_>>()
+    };
+    let (one_by_one, parallel) = (logs(false), logs(true));
+    assert_eq!(one_by_one, parallel);
+    // Three ticks to dig down, then a fresh run that is done at once.
+    assert_eq!(one_by_one[1], ["dig", "dig", "dig", "dig"]);
+    assert!(one_by_one[0].is_empty());
+}
