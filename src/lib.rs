@@ -28,6 +28,29 @@
 //! assert_eq!(tree.tick(&mut agent), Status::Running);
 //! assert_eq!(agent.shots, 1);
 //! ```
+//!
+//! A tree's state is plain data: `Guard` above is `Copy`, `Eq` and `Hash`,
+//! so a save game or a rollback copies it with the world.
+//!
+//! ```
+//! # use bt::{bt, Status};
+//! # pub struct Agent { pub enemy_visible: bool }
+//! bt! {
+//!     tree Watch(agent: Agent) {
+//!         sequence { condition(agent.enemy_visible) action(Status::Running) }
+//!     }
+//! }
+//! let mut agent = Agent { enemy_visible: true };
+//! let mut tree = Watch::new();
+//! tree.tick(&mut agent);
+//! let saved = tree; // mid-run: the action is running
+//! assert_ne!(saved, Watch::new());
+//! assert_eq!(format!("{saved:?}"), "Watch { sequence_0: 2, .. }");
+//! ```
+//!
+//! Features: `std` (on by default) adds the `.btlog` writer; `serde` adds
+//! `Serialize` and `Deserialize` of every tree's state where its tasks and
+//! subtrees have them.
 #![no_std]
 
 pub use bt_macros::{bt, bt_file};
