@@ -220,3 +220,34 @@ fn a_generic_task_makes_the_struct_generic() {
     assert_eq!(Counted::<Rabbit>::NODE_COUNT, 1);
     let _ = Counted::<Knight>::recorder();
 }
+
+bt! {
+    /// A generic struct (its task is generic) with a subtree whose struct is
+    /// not: the node tables are held apart from the generic struct.
+    tree CountedThenGuard<B: Brain>(b: B) {
+        sequence {
+            task(Count::<B>::new(1))
+            subtree(Guard)
+        }
+    }
+}
+
+#[test]
+fn a_generic_struct_can_have_a_subtree_whose_struct_is_not_generic() {
+    let mut tree: CountedThenGuard<Rabbit> = CountedThenGuard::new();
+    let mut rabbit = Rabbit {
+        scared: true,
+        ..Rabbit::default()
+    };
+    assert_eq!(tree.tick(&mut rabbit), Status::Success);
+    // One flee from the task, one from the guard's fallback.
+    assert_eq!(rabbit.fled, 2);
+    assert_eq!(CountedThenGuard::<Rabbit>::NODE_COUNT, 3 + 3);
+    let names: Vec<_> = CountedThenGuard::<Knight>::NODES
+        .iter()
+        .map(|n| n.kind.name())
+        .collect();
+    assert_eq!(names.len(), 6);
+    let recorder = CountedThenGuard::<Rabbit>::recorder();
+    let _ = recorder;
+}

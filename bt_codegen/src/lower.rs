@@ -212,9 +212,7 @@ struct Lowering<'a> {
 
 impl Lowering<'_> {
     /// Splits the header's generics by what the state's types mention, and
-    /// reports a parameter that neither the context nor the state uses, and
-    /// a generic state with subtrees, whose node tables stable Rust cannot
-    /// size.
+    /// reports a parameter that neither the context nor the state uses.
     fn generics(&mut self, tree: &ast::Tree, context: &TokenStream) -> crate::generics::Split {
         let generics = match header_generics(tree, self.map) {
             Ok(g) => g,
@@ -244,15 +242,6 @@ impl Lowering<'_> {
                     ),
                 ));
             }
-        }
-        if split.carries()
-            && let Some(sub) = self
-                .nodes
-                .iter()
-                .find(|n| matches!(n.kind, Kind::Subtree { .. }))
-        {
-            let message = "a tree whose state is generic (a task or subtree of a generic type) cannot have subtrees yet: their node tables would need generic array lengths, which stable Rust does not allow";
-            self.error(syn::Error::new(sub.keyword, message));
         }
         split
     }

@@ -34,20 +34,58 @@ impl Emitter<'_> {
     /// spliced table.
     pub(super) fn nodes_table(&self) -> TokenStream {
         let name = &self.tree.name;
-        if self.tree.subtrees().next().is_none() {
-            quote!(&Self::__BT_OWN)
-        } else {
-            quote!(&#name::__BT_SPLICED)
+        match (self.tree.subtrees().next(), self.table_holder()) {
+            (None, _) => quote!(&Self::__BT_OWN),
+            (Some(_), Some(holder)) => quote!(&#holder::__BT_SPLICED),
+            (Some(_), None) => quote!(&#name::__BT_SPLICED),
         }
     }
 
-    /// With subtrees, the table is assembled from the trees' own tables.
-    pub(super) fn nodes_tables(&self) -> TokenStream {
+    /// For a struct with parameters and subtrees, the hidden unit struct
+    /// that holds the node tables: their lengths are types, which cannot
+    /// name a generic struct's constants on stable Rust, and the tables do
+    /// not depend on the parameters.
+    pub(super) fn table_holder(&self) -> Option<proc_macro2::Ident> {
+        let subtrees = self.tree.subtrees().next().is_some();
+        (subtrees && self.tree.generics.carries())
+            .then(|| format_ident!("__BtNodesOf{}", self.tree.name))
+    }
+
+    /// The holder's definition, beside the tree's struct.
+    pub(super) fn table_holder_struct(&self) -> TokenStream {
+        let Some(holder) = self.table_holder() else {
+            return TokenStream::new();
+        };
+        let vis = &self.tree.vis;
+        quote! {
+            #[doc(hidden)]
+            #[allow(non_camel_case_types)]
+            #vis struct #holder;
+        }
+    }
+
+    /// The tables in the tree's hidden impl, or for a holder, `(impl of the
+    /// holder)` to be placed beside it.
+    pub(super) fn nodes_tables(&self) -> (TokenStream, TokenStream) {
+        match self.table_holder() {
+            None => (self.tables_of(&self.tree.name), TokenStream::new()),
+            Some(holder) => {
+                let tables = self.tables_of(&holder);
+                (
+                    TokenStream::new(),
+                    quote!(#[allow(non_upper_case_globals)] impl #holder { #tables }),
+                )
+            }
+        }
+    }
+
+    /// With subtrees, the table is assembled from the trees' own tables,
+    /// named through `name`, the type whose impl holds them.
+    fn tables_of(&self, name: &proc_macro2::Ident) -> TokenStream {
         let table = self.own_table();
         if self.tree.subtrees().next().is_none() {
             return table;
         }
-        let name = &self.tree.name;
         let own = Literal::usize_unsuffixed(self.tree.nodes.len());
         let lens = self.tree.subtrees().map(|s| {
             let Kind::Subtree { tree, .. } = &s.kind else {

@@ -26,11 +26,13 @@ pub fn tree(tree: &Tree) -> TokenStream {
         used_gates: Default::default(),
     };
     let state = e.state_struct();
+    let holder = e.table_holder_struct();
     let api = e.api();
     let imp = e.tree_impl();
     let hidden = e.hidden(imp);
     quote! {
         #state
+        #holder
         #api
         #hidden
     }
@@ -265,9 +267,13 @@ impl Emitter<'_> {
         self.tree.subtrees().next().is_none() && self.tree.tasks().next().is_none()
     }
 
-    /// `NODE_COUNT` where a type needs it (`recorder()`'s): a literal for a
-    /// struct with parameters, which has no subtrees.
+    /// `NODE_COUNT` where a type needs it (`recorder()`'s), which cannot
+    /// name a generic struct's constant: a literal for a struct with
+    /// parameters, or with subtrees too, the length its table holder has.
     fn node_count(&self) -> TokenStream {
+        if let Some(holder) = self.table_holder() {
+            return quote!(#holder::__BT_LEN);
+        }
         if self.tree.generics.carries() {
             let n = proc_macro2::Literal::usize_unsuffixed(self.tree.nodes.len());
             return quote!(#n);
@@ -472,7 +478,7 @@ impl Emitter<'_> {
             .iter()
             .filter(|n| matches!(n.kind, Kind::Switch { .. }) && self.arms_can_run(n.id))
             .map(|n| self.halt_others_method(n.id));
-        let meta = self.nodes_tables();
+        let (meta, holder) = self.nodes_tables();
         let subtrees = self.tree.subtrees().map(|s| self.subtree_method(s.id));
         let (can_run, yields) = (self.gate(0), self.yields());
         // Read by parent trees, which cannot name this tree's context.
@@ -506,6 +512,8 @@ impl Emitter<'_> {
                 };
 
                 #tree_impl
+
+                #holder
 
                 #[doc(hidden)]
                 #[allow(dead_code, unused_variables, unused_mut, unused_assignments, unreachable_code, non_upper_case_globals)]

@@ -21,11 +21,12 @@ bt! {
     tree Outer<B>(b: B) {
         sequence {
             task(Wait::<B>::new())
-            subtree(Inner)
+            subtree(Inner<B>)
         }
     }
+    // Inner's struct is generic over `B`, through its task.
     tree Inner<B>(b: B) {
-        always_success
+        task(Wait::<B>::new())
     }
 }
 
