@@ -141,22 +141,33 @@ impl Surface<'_> {
     /// as the other impls are by what the tasks and subtrees have.
     fn serde_derives(&self) -> TokenStream {
         let serde = quote!(::bt::__private_0_1_0::serde);
-        let bound = |tr: TokenStream| {
-            let preds: Vec<String> = self
-                .fields
-                .iter()
-                .filter(|f| f.2 != FieldKind::Runtime)
-                .map(|(_, ty, _)| quote!(for<'__bt> #ty: #tr).to_string())
-                .collect();
-            preds.join(", ")
-        };
-        let ser = bound(quote!(#serde::Serialize));
-        let de = bound(quote!(#serde::Deserialize<'de>));
         let krate = serde.to_string();
         quote! {
             #[derive(#serde::Serialize, #serde::Deserialize)]
-            #[serde(crate = #krate, bound(serialize = #ser, deserialize = #de))]
+            #[serde(crate = #krate)]
         }
+    }
+
+    /// With the `serde` feature, a task's or subtree's field is bounded by
+    /// its own type's serde impls (higher-ranked, as the other impls are).
+    /// The bound is a string, which serde reads with the string's span: it
+    /// is given the type's, so a mistake in the type is reported once.
+    pub(crate) fn serde_field_attr(ty: &TokenStream, kind: FieldKind) -> TokenStream {
+        if !cfg!(feature = "serde") || kind == FieldKind::Runtime {
+            return TokenStream::new();
+        }
+        let serde = quote!(::bt::__private_0_1_0::serde);
+        let span = crate::lower::first_span(ty);
+        let lit = |tr: TokenStream| {
+            let mut l = proc_macro2::Literal::string(&quote!(for<'__bt> #ty: #tr).to_string());
+            l.set_span(span);
+            l
+        };
+        let (ser, de) = (
+            lit(quote!(#serde::Serialize)),
+            lit(quote!(#serde::Deserialize<'de>)),
+        );
+        quote!(#[serde(bound(serialize = #ser, deserialize = #de))])
     }
 
     /// `Default` (an idle tree), and the state as plain data: `Clone`,

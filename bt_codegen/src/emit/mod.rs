@@ -232,7 +232,8 @@ impl Emitter<'_> {
         // so that derives which copy the types elsewhere still find them.
         let fields = self.fields().iter().map(|f| {
             let (name, ty) = (&f.name, self_to(&self.tree.name, f.ty.clone()));
-            quote!(#name: #ty,)
+            let serde = api::Surface::serde_field_attr(&f.ty, f.kind);
+            quote!(#serde #name: #ty,)
         });
         let (params, clause) = (
             self.tree.generics.own_params(),
