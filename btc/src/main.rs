@@ -63,7 +63,8 @@ enum Command {
         /// Where to write the .bt file (standard output without it).
         #[arg(long)]
         bt: Option<PathBuf>,
-        /// Where to write the Rust (standard output without it).
+        /// Where to write the Rust for the leaves (not written without it:
+        /// standard output holds the .bt text alone).
         #[arg(long)]
         rust: Option<PathBuf>,
     },
@@ -191,9 +192,13 @@ fn run(command: Command) -> Result<ExitCode, Failure> {
                 Some(path) => write(path, &imported.bt)?,
                 None => print!("{}", imported.bt),
             }
+            // Standard output holds the `.bt` text alone, so that
+            // `btc import FILE > FILE.bt` gives a file that checks.
             match &rust {
                 Some(path) => write(path, &imported.rust)?,
-                None => print!("\n// ---- Rust for the leaves ----\n\n{}", imported.rust),
+                None => eprintln!(
+                    "btc: the leaves' Rust (a context struct and a trait) was not written; pass `--rust FILE.rs` to write it"
+                ),
             }
         }
         Command::Export { file, out, main } => {

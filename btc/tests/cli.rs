@@ -263,6 +263,22 @@ fn import_and_export_bt_cpp_xml() {
         back.contains("<BehaviorTree ID=\"Main\">") && back.contains("<CheckBattery"),
         "{back}"
     );
+    // Without `--bt`, standard output is the `.bt` text alone: redirected
+    // to a file, it checks.
+    let o = btc(&["import", xml.path()]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let redirected = dir.join("redirected.bt");
+    std::fs::write(&redirected, stdout(&o)).unwrap();
+    let checked = btc(&["check", redirected.to_str().unwrap()]);
+    assert_eq!(
+        checked.status.code(),
+        Some(0),
+        "{}\n{}",
+        stdout(&o),
+        stderr(&checked)
+    );
+    assert_eq!(stdout(&o), text, "the same text as `--bt` writes");
+    assert!(stderr(&o).contains("--rust"), "{}", stderr(&o));
     // Malformed XML is an error with a line and column, exit 1.
     let broken = Temp::new(
         "broken.xml",
