@@ -286,3 +286,51 @@ fn a_generic_tree_s_header_survives_export_and_import() {
         "the header is not a doc line"
     );
 }
+
+/// Literal ports take the model's type: a `double` is an `f64` literal, a
+/// `bool` a `bool`, a `std::chrono::milliseconds` (or nav2's
+/// `chrono::milliseconds`) a `Duration`, and export gives each back as the
+/// text BT.CPP reads.
+#[test]
+fn literal_ports_take_the_model_s_types_both_ways() {
+    let xml = r#"<root BTCPP_format="4" main_tree_to_execute="Main">
+  <BehaviorTree ID="Main">
+    <Wait hz="1.5" pause="250" timeout="2" strict="true"/>
+  </BehaviorTree>
+  <TreeNodesModel>
+    <Action ID="Wait">
+      <input_port name="hz" type="double"/>
+      <input_port name="pause" type="std::chrono::milliseconds"/>
+      <input_port name="timeout" type="chrono::seconds"/>
+      <input_port name="strict" type="bool"/>
+    </Action>
+  </TreeNodesModel>
+</root>"#;
+    let imported = bt_xml::import(xml).unwrap_or_else(|e| panic!("{e:#?}"));
+    for arg in [
+        "/* hz: double */ 1.5",
+        "/* pause: std::chrono::milliseconds */ ::core::time::Duration::from_millis(250)",
+        "/* timeout: chrono::seconds */ ::core::time::Duration::from_secs(2)",
+        "/* strict: bool */ true",
+    ] {
+        assert!(imported.bt.contains(arg), "{arg}\n{}", imported.bt);
+    }
+    assert!(
+        imported.rust.contains("pause: ::core::time::Duration"),
+        "{}",
+        imported.rust
+    );
+    let parsed = bt_grammar::parse(&imported.bt);
+    let back = bt_xml::export(&parsed.file, &imported.bt).unwrap_or_else(|e| panic!("{e:#?}"));
+    common::assert_equivalent(xml, &back);
+
+    // A literal that is not its port's type is an error at its line.
+    let bad = xml.replace("pause=\"250\"", "pause=\"soon\"");
+    let errors = bt_xml::import(&bad).expect_err("`soon` is not a duration");
+    let text = format!("{errors:?}");
+    assert!(
+        text.contains("pause") && text.contains("duration"),
+        "{text}"
+    );
+    assert_eq!(errors[0].line, 3, "{text}");
+}

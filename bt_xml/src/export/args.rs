@@ -146,6 +146,19 @@ fn literal(toks: &[&Tok], text: &str) -> Option<Arg> {
         [Tok::Punct("-"), Tok::Float(f)] => Arg::Literal(format!("-{f}"), Some("double")),
         [b] if ident(b, "true") || ident(b, "false") => Arg::Literal(text.to_owned(), Some("bool")),
         [Tok::Str(s)] => Arg::Literal(s.clone(), Some("std::string")),
+        // `::core::time::Duration::from_millis(500)`, as import writes a
+        // chrono port: the count, in the constructor's unit.
+        [
+            ..,
+            Tok::Ident(d),
+            Tok::Punct("::"),
+            Tok::Ident(ctor),
+            Tok::Open('('),
+            Tok::Int(n),
+            Tok::Close(')'),
+        ] if d == "Duration" && chrono_type(ctor).is_some() => {
+            Arg::Literal(n.clone(), chrono_type(ctor))
+        }
         [
             Tok::Str(s),
             Tok::Punct("."),
@@ -155,6 +168,18 @@ fn literal(toks: &[&Tok], text: &str) -> Option<Arg> {
         ] if matches!(m.as_str(), "into" | "to_owned" | "to_string") => {
             Arg::Literal(s.clone(), None)
         }
+        _ => return None,
+    })
+}
+
+/// The chrono type of a `Duration` constructor: `from_millis` is
+/// `std::chrono::milliseconds`.
+fn chrono_type(ctor: &str) -> Option<&'static str> {
+    Some(match ctor {
+        "from_nanos" => "std::chrono::nanoseconds",
+        "from_micros" => "std::chrono::microseconds",
+        "from_millis" => "std::chrono::milliseconds",
+        "from_secs" => "std::chrono::seconds",
         _ => return None,
     })
 }

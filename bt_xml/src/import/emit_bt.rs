@@ -399,6 +399,7 @@ fn literal(v: &str, ty: &Ty) -> Option<String> {
         Ty::Double => rustify::rust_float(t)?,
         Ty::Bool => parse_bool(t)?.to_string(),
         Ty::Str => rust_string(v),
+        Ty::Duration(ctor) => format!("::core::time::Duration::{ctor}({})", t.parse::<u64>().ok()?),
         Ty::User(_) => format!("{}.into()", rust_string(v)),
     })
 }

@@ -19,6 +19,9 @@ pub enum Ty {
     Bool,
     /// `String` (a `&str` argument), for `std::string` and untyped ports.
     Str,
+    /// `core::time::Duration`, for `std::chrono::milliseconds` and its
+    /// kin (nanoseconds to seconds): the unit's `Duration` constructor.
+    Duration(&'static str),
     /// A type the user defines, named by the last segment of the C++ type.
     User(String),
 }
@@ -38,6 +41,7 @@ impl Ty {
             "bool" => Ty::Bool,
             "std::string" | "string" | "std::string_view" | "BT::StringView" => Ty::Str,
             _ if t.contains("basic_string<char") => Ty::Str,
+            _ if chrono(t).is_some() => Ty::Duration(chrono(t)?),
             _ => {
                 let last = t.rsplit("::").next()?;
                 let path_ok = t.split("::").all(crate::names::is_ident);
@@ -57,6 +61,7 @@ impl Ty {
             Ty::Double => "f64".into(),
             Ty::Bool => "bool".into(),
             Ty::Str => "String".into(),
+            Ty::Duration(..) => "::core::time::Duration".into(),
             Ty::User(t) => t.clone(),
         }
     }
@@ -71,7 +76,10 @@ impl Ty {
 
     /// Whether a value is copied rather than cloned.
     pub fn is_copy(&self) -> bool {
-        matches!(self, Ty::Int | Ty::UInt | Ty::Double | Ty::Bool)
+        matches!(
+            self,
+            Ty::Int | Ty::UInt | Ty::Double | Ty::Bool | Ty::Duration(..)
+        )
     }
 
     /// Whether it is a number.
@@ -81,9 +89,34 @@ impl Ty {
 
     /// How messages name it.
     pub fn describe(&self) -> String {
-        format!("`{}`", self.field())
+        match self {
+            Ty::Duration(..) => "duration (a whole number of the port's unit)".into(),
+            other => format!("`{}`", other.field()),
+        }
     }
 }
+
+/// `std::chrono::milliseconds` and its kin (nav2 writes `chrono::..`):
+/// the `Duration` constructor of the unit. Minutes and hours have none, and
+/// stay types for the user to define.
+fn chrono(t: &str) -> Option<&'static str> {
+    let unit = t
+        .strip_prefix("std::")
+        .unwrap_or(t)
+        .strip_prefix("chrono::")?;
+    CHRONO
+        .iter()
+        .find(|(u, _)| *u == unit)
+        .map(|(_, ctor)| *ctor)
+}
+
+/// Each chrono unit with its `Duration` constructor, read both ways.
+const CHRONO: [(&str, &str); 4] = [
+    ("nanoseconds", "from_nanos"),
+    ("microseconds", "from_micros"),
+    ("milliseconds", "from_millis"),
+    ("seconds", "from_secs"),
+];
 
 /// What a type variable stands for.
 #[derive(Clone, PartialEq, Eq, Hash, Debug)]
