@@ -235,12 +235,60 @@ impl Default for ImportOptions {
 /// Converts BehaviorTree.CPP v4 XML to DSL text and Rust, with the default
 /// [`ImportOptions`]; every problem is an [`XmlError`] at its line and column.
 pub fn import(xml: &str) -> Result<Imported, Vec<XmlError>> {
-    import::import(xml, &ImportOptions::default())
+    import::import(xml, &Models::default(), &ImportOptions::default())
 }
 
 /// [`import`](fn@import) with the names of `options`.
 pub fn import_with(xml: &str, options: &ImportOptions) -> Result<Imported, Vec<XmlError>> {
-    import::import(xml, options)
+    import::import(xml, &Models::default(), options)
+}
+
+/// Node models read from documents other than the trees' own, as nav2
+/// keeps its `<TreeNodesModel>` in a file of its own.
+#[derive(Clone, Debug, Default)]
+pub struct Models {
+    decls: std::collections::BTreeMap<String, import::LeafDecl>,
+}
+
+impl Models {
+    /// Reads every `<TreeNodesModel>` of `xml` (a `<root>` document; its
+    /// trees, if any, are not read). Errors are at lines and columns of
+    /// `xml`.
+    pub fn read(xml: &str) -> Result<Models, Vec<XmlError>> {
+        import::read_models(xml).map(|decls| Models { decls })
+    }
+
+    /// Adds `other`'s models; an ID both have keeps the first one read.
+    pub fn extend(&mut self, other: Models) {
+        for (id, decl) in other.decls {
+            self.decls.entry(id).or_insert(decl);
+        }
+    }
+
+    /// How many node IDs the models declare.
+    pub fn len(&self) -> usize {
+        self.decls.len()
+    }
+
+    /// Whether the models declare no node.
+    pub fn is_empty(&self) -> bool {
+        self.decls.is_empty()
+    }
+
+    pub(crate) fn decls(&self) -> &std::collections::BTreeMap<String, import::LeafDecl> {
+        &self.decls
+    }
+}
+
+/// [`import_with`] where the leaves the document itself does not model are
+/// taken from `models`: their ports and types, as if the document declared
+/// them.
+pub fn import_with_models(
+    xml: &str,
+    models: &Models,
+    options: &ImportOptions,
+) -> Result<Imported, Vec<XmlError>> {
+    import::import(xml, models, options)
 }
 
 /// What an export may choose.

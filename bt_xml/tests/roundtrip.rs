@@ -334,3 +334,59 @@ fn literal_ports_take_the_model_s_types_both_ways() {
     );
     assert_eq!(errors[0].line, 3, "{text}");
 }
+
+/// Models from another document, as nav2 keeps them: the tree's leaves get
+/// their ports' types from there; a model the document has itself wins.
+#[test]
+fn leaves_modelled_in_another_document_take_its_types() {
+    let models = r#"<root BTCPP_format="4">
+  <TreeNodesModel>
+    <Action ID="Spin">
+      <input_port name="spin_dist" type="double"/>
+      <input_port name="server_timeout" type="chrono::milliseconds"/>
+    </Action>
+    <Condition ID="GoalReached">
+      <input_port name="goal" type="geometry_msgs::msg::PoseStamped"/>
+    </Condition>
+    <Control ID="PersistentSequence">
+      <bidirectional_port name="current_child_idx" type="int"/>
+    </Control>
+  </TreeNodesModel>
+</root>"#;
+    let tree = r#"<root BTCPP_format="4" main_tree_to_execute="Recover">
+  <BehaviorTree ID="Recover">
+    <Fallback>
+      <GoalReached goal="{goal}"/>
+      <Spin spin_dist="1.57" server_timeout="20"/>
+    </Fallback>
+  </BehaviorTree>
+</root>"#;
+    let models = bt_xml::Models::read(models).unwrap_or_else(|e| panic!("{e:#?}"));
+    // nav2's `bidirectional_port` is an inout port.
+    assert_eq!(models.len(), 3);
+    let options = bt_xml::ImportOptions::default();
+    let imported =
+        bt_xml::import_with_models(tree, &models, &options).unwrap_or_else(|e| panic!("{e:#?}"));
+    assert!(
+        imported.bt.contains("/* spin_dist: double */ 1.57")
+            && imported
+                .bt
+                .contains("::core::time::Duration::from_millis(20)"),
+        "{}",
+        imported.bt
+    );
+    // The key takes the C++ type's name, for the user to define.
+    assert!(
+        imported.rust.contains("goal: PoseStamped"),
+        "{}",
+        imported.rust
+    );
+    // Without the models, the same literal is a string: the type came
+    // from the other document.
+    let alone = bt_xml::import(tree).unwrap_or_else(|e| panic!("{e:#?}"));
+    assert!(alone.bt.contains("\"1.57\""), "{}", alone.bt);
+
+    // A models document without models is an error, at its root.
+    let empty = bt_xml::Models::read("<root BTCPP_format=\"4\"/>").expect_err("no models");
+    assert!(empty[0].message.contains("TreeNodesModel"), "{empty:?}");
+}

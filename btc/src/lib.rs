@@ -53,7 +53,23 @@ pub fn expand(text: &str, path: &str) -> Result<String, Errors> {
 /// context struct and a trait with one method per leaf ID). Errors are
 /// `path:line:col: message`.
 pub fn import(xml: &str, path: &str) -> Result<bt_xml::Imported, Errors> {
-    bt_xml::import(xml)
+    import_with_models(xml, path, &bt_xml::Models::default())
+}
+
+/// [`import`] with the leaves the document does not model taken from
+/// `models` (read with [`models`]).
+pub fn import_with_models(
+    xml: &str,
+    path: &str,
+    models: &bt_xml::Models,
+) -> Result<bt_xml::Imported, Errors> {
+    bt_xml::import_with_models(xml, models, &bt_xml::ImportOptions::default())
+        .map_err(|errors| Errors(errors.iter().map(|e| format!("{path}:{e}")).collect()))
+}
+
+/// The node models of a document of models, its errors named by `path`.
+pub fn models(xml: &str, path: &str) -> Result<bt_xml::Models, Errors> {
+    bt_xml::Models::read(xml)
         .map_err(|errors| Errors(errors.iter().map(|e| format!("{path}:{e}")).collect()))
 }
 

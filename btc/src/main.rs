@@ -67,6 +67,10 @@ enum Command {
         /// standard output holds the .bt text alone).
         #[arg(long)]
         rust: Option<PathBuf>,
+        /// A document whose <TreeNodesModel> models the leaves the file
+        /// does not (repeatable), as nav2 keeps its models in a file apart.
+        #[arg(long = "models", value_name = "FILE")]
+        models: Vec<PathBuf>,
     },
     /// Convert a .bt file to BehaviorTree.CPP v4 XML that Groot2 opens.
     Export {
@@ -185,9 +189,18 @@ fn run(command: Command) -> Result<ExitCode, Failure> {
             let shown = file.display().to_string();
             print!("{}", btc::expand(&read(&file)?, &shown)?);
         }
-        Command::Import { file, bt, rust } => {
+        Command::Import {
+            file,
+            bt,
+            rust,
+            models,
+        } => {
             let shown = file.display().to_string();
-            let imported = btc::import(&read(&file)?, &shown)?;
+            let mut all = bt_xml::Models::default();
+            for path in &models {
+                all.extend(btc::models(&read(path)?, &path.display().to_string())?);
+            }
+            let imported = btc::import_with_models(&read(&file)?, &shown, &all)?;
             match &bt {
                 Some(path) => write(path, &imported.bt)?,
                 None => print!("{}", imported.bt),

@@ -279,6 +279,22 @@ fn import_and_export_bt_cpp_xml() {
     );
     assert_eq!(stdout(&o), text, "the same text as `--bt` writes");
     assert!(stderr(&o).contains("--rust"), "{}", stderr(&o));
+    // `--models FILE` types leaves from another document's models.
+    let models = Temp::new(
+        "models.xml",
+        r#"<root BTCPP_format="4"><TreeNodesModel><Action ID="Wait"><input_port name="secs" type="double"/></Action></TreeNodesModel></root>"#,
+    );
+    let uses = Temp::new(
+        "uses.xml",
+        r#"<root BTCPP_format="4"><BehaviorTree ID="W"><Wait secs="0.5"/></BehaviorTree></root>"#,
+    );
+    let o = btc(&["import", uses.path(), "--models", models.path()]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(
+        stdout(&o).contains("/* secs: double */ 0.5"),
+        "{}",
+        stdout(&o)
+    );
     // Malformed XML is an error with a line and column, exit 1.
     let broken = Temp::new(
         "broken.xml",

@@ -14,6 +14,7 @@ mod types;
 
 use crate::error::{Errors, Pos, XmlError};
 use crate::{ImportOptions, Imported};
+pub(crate) use model::LeafDecl;
 use roxmltree::{Document, Node as X, ParsingOptions};
 use std::collections::{BTreeMap, BTreeSet};
 
@@ -26,8 +27,40 @@ pub fn is_builtin(id: &str) -> bool {
     id == "SubTree" || builtins::builtin(id).is_some()
 }
 
-/// Imports `xml` with the names of `opts`.
-pub fn import(xml: &str, opts: &ImportOptions) -> Result<Imported, Vec<XmlError>> {
+/// The `<TreeNodesModel>` entries of a document of models.
+pub fn read_models(xml: &str) -> Result<BTreeMap<String, LeafDecl>, Vec<XmlError>> {
+    let mut errors = Errors::default();
+    let Some(doc) = parse(xml, &mut errors) else {
+        return errors.finish(BTreeMap::new());
+    };
+    let pos = |offset: usize| {
+        let p = doc.text_pos_at(offset);
+        Pos {
+            line: p.row,
+            column: p.col,
+        }
+    };
+    let root = doc.root_element();
+    let mut decls = BTreeMap::new();
+    for model in root.children().filter(|c| c.has_tag_name("TreeNodesModel")) {
+        model::read(model, &pos, &mut decls, &mut errors);
+    }
+    if decls.is_empty() && errors.len() == 0 {
+        errors.push(
+            pos(root.range().start),
+            "the document has no <TreeNodesModel> entries",
+        );
+    }
+    errors.finish(decls)
+}
+
+/// Imports `xml` with the names of `opts`, the leaves it does not model
+/// taken from `models`.
+pub fn import(
+    xml: &str,
+    models: &crate::Models,
+    opts: &ImportOptions,
+) -> Result<Imported, Vec<XmlError>> {
     let mut errors = Errors::default();
     check_options(opts, &mut errors);
     let Some(doc) = parse(xml, &mut errors) else {
@@ -52,7 +85,13 @@ pub fn import(xml: &str, opts: &ImportOptions) -> Result<Imported, Vec<XmlError>
         return errors.finish(Imported::default());
     }
     let main_attr = root_attributes(root, &pos, &mut errors);
-    let parts = root_children(root, &pos, &mut errors);
+    let mut parts = root_children(root, &pos, &mut errors);
+    for (id, decl) in models.decls() {
+        parts
+            .decls
+            .entry(id.clone())
+            .or_insert_with(|| decl.clone());
+    }
     if parts.trees.is_empty() && errors.len() == 0 {
         errors.push(
             pos(root.range().start),

@@ -156,7 +156,8 @@ fn ports(
         let dir = match port.tag_name().name() {
             "input_port" => Dir::In,
             "output_port" => Dir::Out,
-            "inout_port" => Dir::InOut,
+            // nav2 and Groot 1 write `bidirectional_port` for an inout one.
+            "inout_port" | "bidirectional_port" => Dir::InOut,
             "description" | "MetadataFields" => continue,
             other => {
                 errors.push(p_at, format!("unknown element <{other}> in the model of `{id}`; expected <input_port>, <output_port> or <inout_port>"));
