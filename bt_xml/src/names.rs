@@ -155,6 +155,16 @@ pub fn xml_attr(value: &str) -> Option<String> {
     Some(out)
 }
 
+/// BT.CPP's chrono port types that a `core::time::Duration` constructor
+/// takes whole: import writes `Duration::from_millis(N)` for the first,
+/// export reads the second back to the first.
+pub const CHRONO: [(&str, &str); 4] = [
+    ("std::chrono::nanoseconds", "from_nanos"),
+    ("std::chrono::microseconds", "from_micros"),
+    ("std::chrono::milliseconds", "from_millis"),
+    ("std::chrono::seconds", "from_secs"),
+];
+
 #[cfg(test)]
 mod tests {
     use super::*;

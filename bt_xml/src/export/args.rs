@@ -175,13 +175,10 @@ fn literal(toks: &[&Tok], text: &str) -> Option<Arg> {
 /// The chrono type of a `Duration` constructor: `from_millis` is
 /// `std::chrono::milliseconds`.
 fn chrono_type(ctor: &str) -> Option<&'static str> {
-    Some(match ctor {
-        "from_nanos" => "std::chrono::nanoseconds",
-        "from_micros" => "std::chrono::microseconds",
-        "from_millis" => "std::chrono::milliseconds",
-        "from_secs" => "std::chrono::seconds",
-        _ => return None,
-    })
+    crate::names::CHRONO
+        .iter()
+        .find(|(_, c)| *c == ctor)
+        .map(|(cpp, _)| *cpp)
 }
 
 /// Whether `t` is the identifier `s`.

@@ -33,13 +33,7 @@ pub fn read_models(xml: &str) -> Result<BTreeMap<String, LeafDecl>, Vec<XmlError
     let Some(doc) = parse(xml, &mut errors) else {
         return errors.finish(BTreeMap::new());
     };
-    let pos = |offset: usize| {
-        let p = doc.text_pos_at(offset);
-        Pos {
-            line: p.row,
-            column: p.col,
-        }
-    };
+    let pos = positions(&doc);
     let root = doc.root_element();
     let mut decls = BTreeMap::new();
     for model in root.children().filter(|c| c.has_tag_name("TreeNodesModel")) {
@@ -66,13 +60,7 @@ pub fn import(
     let Some(doc) = parse(xml, &mut errors) else {
         return errors.finish(Imported::default());
     };
-    let pos = |offset: usize| {
-        let p = doc.text_pos_at(offset);
-        Pos {
-            line: p.row,
-            column: p.col,
-        }
-    };
+    let pos = positions(&doc);
     let root = doc.root_element();
     if root.tag_name().name() != "root" {
         errors.push(
@@ -112,6 +100,17 @@ pub fn import(
         return errors.finish(Imported::default());
     }
     emit(opts, trees, &decls, errors)
+}
+
+/// The line and column of a byte offset of `doc`'s text.
+fn positions<'d>(doc: &'d Document<'_>) -> impl Fn(usize) -> Pos + 'd {
+    |offset| {
+        let p = doc.text_pos_at(offset);
+        Pos {
+            line: p.row,
+            column: p.col,
+        }
+    }
 }
 
 /// The parsed document; `None` after an error. Nesting is checked before

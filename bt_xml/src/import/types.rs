@@ -100,23 +100,12 @@ impl Ty {
 /// the `Duration` constructor of the unit. Minutes and hours have none, and
 /// stay types for the user to define.
 fn chrono(t: &str) -> Option<&'static str> {
-    let unit = t
-        .strip_prefix("std::")
-        .unwrap_or(t)
-        .strip_prefix("chrono::")?;
-    CHRONO
+    let t = t.strip_prefix("std::").unwrap_or(t);
+    crate::names::CHRONO
         .iter()
-        .find(|(u, _)| *u == unit)
+        .find(|(cpp, _)| cpp.strip_prefix("std::") == Some(t))
         .map(|(_, ctor)| *ctor)
 }
-
-/// Each chrono unit with its `Duration` constructor, read both ways.
-const CHRONO: [(&str, &str); 4] = [
-    ("nanoseconds", "from_nanos"),
-    ("microseconds", "from_micros"),
-    ("milliseconds", "from_millis"),
-    ("seconds", "from_secs"),
-];
 
 /// What a type variable stands for.
 #[derive(Clone, PartialEq, Eq, Hash, Debug)]
