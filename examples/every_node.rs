@@ -1,7 +1,7 @@
 #![allow(missing_docs)]
 //! A tree that uses every node, guard and hook, with a clock and tasks:
 //! `cargo run --example every_node` ticks it and prints what its state costs.
-use bt::{Clock, ManualClock, Status, Ticks, Wait, bt};
+use bt::{Child, Children, Clock, Control, Decorator, ManualClock, Status, Ticks, Wait, bt};
 use core::time::Duration;
 
 #[derive(Clone, Copy)]
@@ -48,6 +48,35 @@ impl World {
     }
 }
 
+/// A control node of our own: its children in turn, one a tick.
+#[derive(Default)]
+pub struct Turns {
+    next: usize,
+}
+
+impl<C: ?Sized> Control<C> for Turns {
+    fn tick<K: Children<C>>(&mut self, ctx: &mut C, children: &mut K) -> Status {
+        let status = children.tick(self.next, ctx);
+        if status != Status::Running {
+            self.next = (self.next + 1) % children.len();
+        }
+        status
+    }
+
+    fn on_halted(&mut self, _: &mut C) {
+        self.next = 0;
+    }
+}
+
+/// A decorator of our own: what its child returns.
+pub struct Passing;
+
+impl<C: ?Sized> Decorator<C> for Passing {
+    fn tick<K: Child<C>>(&mut self, ctx: &mut C, child: &mut K) -> Status {
+        child.tick(ctx)
+    }
+}
+
 bt! {
     pub tree Every(w: World) {
         reactive_sequence {
@@ -65,6 +94,8 @@ bt! {
                 sequence_with_memory { always_success task(Ticks::new(2)) }
                 if_then_else { condition(w.ok) always_success always_failure }
                 while_do_else { condition(w.ok) action(w.step()) always_success }
+                control(Turns::default()) { always_success action(w.step()) }
+                "passing": decorator(Passing) { always_success }
                 switch(w.mode) {
                     Mode::Search => repeat(2) { always_success }
                     Mode::Rescue { urgent } if urgent => keep_running_until_failure { always_failure }

@@ -48,6 +48,45 @@
 //! assert_eq!(format!("{saved:?}"), "Watch { sequence_0: 2, .. }");
 //! ```
 //!
+//! # Custom nodes
+//!
+//! `control(EXPR) { .. }` and `decorator(EXPR) { .. }` take your own
+//! [`Control`] or [`Decorator`]: its `tick` gets a handle on the children
+//! ([`Children`], [`Child`]) that the generated code implements with a
+//! `match` on the child's index.
+//!
+//! ```
+//! use bt::{bt, Child, Decorator, Status};
+//!
+//! /// Fails once its child has been ticked `limit` times.
+//! struct Budget {
+//!     left: u32,
+//! }
+//!
+//! impl<C: ?Sized> Decorator<C> for Budget {
+//!     fn tick<K: Child<C>>(&mut self, ctx: &mut C, child: &mut K) -> Status {
+//!         if self.left == 0 {
+//!             return Status::Failure; // a running child is halted for us
+//!         }
+//!         self.left -= 1;
+//!         child.tick(ctx)
+//!     }
+//! }
+//!
+//! bt! {
+//!     tree Limited(count: u32) {
+//!         decorator(Budget { left: 2 }) {
+//!             action(*count += 1)
+//!         }
+//!     }
+//! }
+//!
+//! let (mut tree, mut count) = (Limited::new(), 0);
+//! let statuses: Vec<_> = (0..3).map(|_| tree.tick(&mut count)).collect();
+//! assert_eq!(statuses, [Status::Success, Status::Success, Status::Failure]);
+//! assert_eq!(count, 2);
+//! ```
+//!
 //! Features: `std` (on by default) adds the `.btlog` writer; `serde` adds
 //! `Serialize` and `Deserialize` of every tree's state where its tasks and
 //! subtrees have them.

@@ -251,3 +251,66 @@ fn a_generic_struct_can_have_a_subtree_whose_struct_is_not_generic() {
     let recorder = CountedThenGuard::<Rabbit>::recorder();
     let _ = recorder;
 }
+
+/// A custom control over any context: ticks its children in turn, one a
+/// tick, as nav2's `RoundRobin` does.
+#[derive(Default)]
+struct Turns {
+    next: usize,
+}
+
+impl<C: ?Sized> bt::Control<C> for Turns {
+    fn tick<K: bt::Children<C>>(&mut self, ctx: &mut C, children: &mut K) -> Status {
+        let status = children.tick(self.next, ctx);
+        if status != Status::Running {
+            self.next = (self.next + 1) % children.len();
+        }
+        status
+    }
+}
+
+/// A custom decorator generic over the agent, so the struct carries `B`.
+struct Flees<B> {
+    agent: core::marker::PhantomData<fn(&mut B)>,
+}
+
+impl<B: Brain> bt::Decorator<B> for Flees<B> {
+    fn tick<K: bt::Child<B>>(&mut self, b: &mut B, child: &mut K) -> Status {
+        b.flee();
+        child.tick(b)
+    }
+}
+
+bt! {
+    tree Shifts(w: World<'_>) {
+        control(Turns::default()) {
+            action(w.log.push("first"))
+            action(w.heal())
+        }
+    }
+
+    tree Skittish<B: Brain>(b: B) {
+        decorator(Flees::<B> { agent: core::marker::PhantomData }) {
+            subtree(Guard)
+        }
+    }
+}
+
+#[test]
+fn custom_nodes_run_on_borrowed_and_generic_contexts() {
+    let mut tree = Shifts::new();
+    let (mut hp, mut log) = (1, Vec::new());
+    for _ in 0..3 {
+        tree.tick(&mut World {
+            hp: &mut hp,
+            log: &mut log,
+        });
+    }
+    assert_eq!(log, ["first", "heal", "heal"]);
+
+    let mut tree: Skittish<Rabbit> = Skittish::new();
+    let mut rabbit = Rabbit::default();
+    tree.tick(&mut rabbit);
+    assert_eq!(rabbit.fled, 1);
+    assert_eq!(Skittish::<Rabbit>::NODES[0].type_name, Some("Flees"));
+}

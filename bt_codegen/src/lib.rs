@@ -94,6 +94,8 @@ pub struct NodeDescription {
     pub parent: Option<usize>,
     /// For a `switch` arm's node, the arm's pattern with its guard.
     pub arm: Option<String>,
+    /// For a custom control or decorator, its type's name.
+    pub type_name: Option<String>,
     /// The 1-based source line.
     pub line: u32,
     /// The name of the tree whose source defines the node.
@@ -143,6 +145,7 @@ fn splice(
             labelled: n.labelled,
             parent: n.parent.map(|p| p + base).or(parent),
             arm: n.arm.clone(),
+            type_name: emit::type_name(&n.kind),
             line: n.line,
             tree: name.to_owned(),
         });

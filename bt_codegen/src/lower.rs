@@ -89,6 +89,12 @@ pub enum Kind {
         expr: TokenStream,
         ty: TokenStream,
     },
+    /// `control(EXPR)` and `decorator(EXPR)`: the user's node, of type `ty`.
+    Custom {
+        expr: TokenStream,
+        ty: TokenStream,
+        decorator: bool,
+    },
     Builtin(ast::Builtin),
     Subtree {
         tree: TokenStream,
@@ -120,6 +126,13 @@ impl Tree {
         self.nodes
             .iter()
             .filter(|n| matches!(n.kind, Kind::Task { .. }))
+    }
+
+    /// The custom `control` and `decorator` nodes, in pre-order.
+    pub fn customs(&self) -> impl Iterator<Item = &Node> {
+        self.nodes
+            .iter()
+            .filter(|n| matches!(n.kind, Kind::Custom { .. }))
     }
 
     /// Whether the tree's own nodes can yield (TICK-2).
@@ -225,7 +238,7 @@ impl Lowering<'_> {
             .nodes
             .iter()
             .filter_map(|n| match &n.kind {
-                Kind::Task { ty, .. } => Some(ty),
+                Kind::Task { ty, .. } | Kind::Custom { ty, .. } => Some(ty),
                 Kind::Subtree { tree, .. } => Some(tree),
                 _ => None,
             })
@@ -322,8 +335,25 @@ impl Lowering<'_> {
             },
             ast::NodeKind::Task(f) => {
                 let expr = self.value(*f);
-                let ty = self.task_type(*f);
+                let ty = self.value_type(*f, "task");
                 Kind::Task { expr, ty }
+            }
+            ast::NodeKind::CustomControl(f, _) | ast::NodeKind::CustomDecorator(f, _) => {
+                let decorator = matches!(node.kind, ast::NodeKind::CustomDecorator(..));
+                if in_switch {
+                    self.error(syn::Error::new(
+                        self.map.span_at(node.keyword.start),
+                        format!(
+                            "`{}(...)` cannot be inside a `switch` arm: its children are ticked from the node's own code, where the arm's bindings are not in scope",
+                            node.keyword_text()
+                        ),
+                    ));
+                }
+                Kind::Custom {
+                    expr: self.value(*f),
+                    ty: self.value_type(*f, node.keyword_text()),
+                    decorator,
+                }
             }
             ast::NodeKind::Builtin(b) => Kind::Builtin(*b),
             ast::NodeKind::Subtree { tree, place } => Kind::Subtree {
@@ -361,7 +391,11 @@ impl Lowering<'_> {
             // The fragments' own tokens, not what `located` wraps them in.
             (
                 None,
-                ast::NodeKind::Condition(f) | ast::NodeKind::Action(f) | ast::NodeKind::Task(f),
+                ast::NodeKind::Condition(f)
+                | ast::NodeKind::Action(f)
+                | ast::NodeKind::Task(f)
+                | ast::NodeKind::CustomControl(f, _)
+                | ast::NodeKind::CustomDecorator(f, _),
             ) => tidy(&self.map.tokens(f.inner)),
             (None, ast::NodeKind::Subtree { tree, .. }) => tidy(&self.map.tokens(tree.span)),
             (None, ast::NodeKind::Switch { expr, .. }) => {
@@ -465,7 +499,9 @@ impl Lowering<'_> {
     /// The type a `task(EXPR)` stores, read off the expression: `Type`,
     /// `Type { .. }` or `Type::constructor(..)`. The struct field needs a
     /// type the macro can write, and rustc checks that EXPR has it.
-    fn task_type(&mut self, f: ast::Fragment) -> TokenStream {
+    /// The type of the value a `task`, `control` or `decorator` expression
+    /// builds, read off the expression: `Type::new(..)`, `Type { .. }`, `Type`.
+    fn value_type(&mut self, f: ast::Fragment, keyword: &str) -> TokenStream {
         let tokens = self.map.tokens(f.inner);
         let Ok(expr) = syn::parse2::<syn::Expr>(tokens.clone()) else {
             return quote::quote!(());
@@ -489,7 +525,9 @@ impl Lowering<'_> {
             None => {
                 let e = syn::Error::new_spanned(
                     &tokens,
-                    "cannot tell this task's type: write `task(Type::new(..))`, `task(Type { .. })` or `task(Type)`",
+                    format!(
+                        "cannot tell this {keyword}'s type: write `{keyword}(Type::new(..))`, `{keyword}(Type {{ .. }})` or `{keyword}(Type)`"
+                    ),
                 );
                 let e = self.map.fragment_error(f.inner, e);
                 self.error(e);

@@ -113,6 +113,8 @@ fn every_node() {
                         sequence_with_memory { always_success task(Ticks::new(2)) }
                         if_then_else { condition(w.ok) always_success always_failure }
                         while_do_else { condition(w.ok) action(w.step()) always_success }
+                        control(Turns::default()) { always_success action(w.step()) }
+                        "passing": decorator(Passing) { always_success }
                         switch(w.mode) {
                             Mode::Search => repeat(2) { always_success }
                             Mode::Rescue { urgent } if urgent => keep_running_until_failure { always_failure }

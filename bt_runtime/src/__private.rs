@@ -487,6 +487,7 @@ pub const fn node(
         labelled: false,
         parent: Some(parent),
         arm: None,
+        type_name: None,
         line,
         tree: "",
     }
@@ -504,6 +505,14 @@ pub const fn labelled(node: crate::NodeInfo) -> crate::NodeInfo {
 pub const fn arm(node: crate::NodeInfo, pattern: &'static str) -> crate::NodeInfo {
     crate::NodeInfo {
         arm: Some(pattern),
+        ..node
+    }
+}
+
+/// A custom node, with its type's name.
+pub const fn typed(node: crate::NodeInfo, name: &'static str) -> crate::NodeInfo {
+    crate::NodeInfo {
+        type_name: Some(name),
         ..node
     }
 }
@@ -539,6 +548,7 @@ const PLACEHOLDER: crate::NodeInfo = crate::NodeInfo {
     labelled: false,
     parent: None,
     arm: None,
+    type_name: None,
     line: 0,
     tree: "",
 };
@@ -611,5 +621,180 @@ pub fn subtree<T: crate::Tree<C>, C: ?Sized, O: Observer>(
             tree.halt_with(ctx, obs);
             Status::Success
         }
+    }
+}
+
+/// A custom node's value stored in the tree, with whether it is running.
+///
+/// The value is taken out while the node ticks, so that its `tick` can hold
+/// it and the tree (through the children handle) at once without `unsafe`;
+/// it is `None` only if a tick panicked, and the tree then refuses to go on.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct NodeSlot<T> {
+    node: Option<T>,
+    running: bool,
+}
+
+impl<T> NodeSlot<T> {
+    /// An idle node.
+    pub const fn new(node: T) -> Self {
+        NodeSlot {
+            node: Some(node),
+            running: false,
+        }
+    }
+
+    /// Whether the node returned `Running` on its last tick and has not
+    /// been halted since.
+    #[inline]
+    pub const fn running(&self) -> bool {
+        self.running
+    }
+
+    /// The node, out of the tree for its tick.
+    #[inline]
+    pub fn take(&mut self) -> T {
+        match self.node.take() {
+            Some(node) => node,
+            None => poisoned(),
+        }
+    }
+
+    /// The node back after its tick, which returned `status`.
+    #[inline]
+    pub fn put(&mut self, node: T, status: Status) {
+        self.node = Some(node);
+        self.running = matches!(status, Status::Running);
+    }
+
+    /// The node, to halt it; it is idle afterwards.
+    #[inline]
+    pub fn halt(&mut self) -> &mut T {
+        self.running = false;
+        match &mut self.node {
+            Some(node) => node,
+            None => poisoned(),
+        }
+    }
+}
+
+#[cold]
+#[inline(never)]
+fn poisoned() -> ! {
+    panic!("a custom node of this tree panicked in its tick; the tree cannot be used again")
+}
+
+/// The children of custom node `NODE`, as the tree implements them: each
+/// method is a `match` on the child's index over the children's code, with
+/// a mask of the children that are running.
+pub trait Kids<C: ?Sized, const NODE: usize> {
+    /// How many children the node has.
+    const LEN: usize;
+    /// The node's name, for the panic of a wrong index.
+    const NAME: &'static str;
+
+    /// Ticks child `i` and records whether it is running.
+    fn tick_kid<O: Observer>(
+        &mut self,
+        i: usize,
+        ctx: &mut C,
+        obs: &mut O,
+        wake: &mut bool,
+    ) -> Status;
+
+    /// Halts child `i` if it is running.
+    fn halt_kid<O: Observer>(&mut self, i: usize, ctx: &mut C, obs: &mut O);
+
+    /// Halts every running child, in order.
+    fn halt_kids<O: Observer>(&mut self, ctx: &mut C, obs: &mut O);
+
+    /// Whether child `i` is running.
+    fn kid_running(&self, i: usize) -> bool;
+}
+
+/// The handle a custom node's `tick` gets: the tree, the observer and the
+/// pass's wake flag, lent for the tick.
+pub struct Handle<'a, T, O, const NODE: usize> {
+    tree: &'a mut T,
+    obs: &'a mut O,
+    wake: &'a mut bool,
+}
+
+impl<'a, T, O, const NODE: usize> Handle<'a, T, O, NODE> {
+    /// The handle on node `NODE`'s children.
+    #[inline]
+    pub fn new(tree: &'a mut T, obs: &'a mut O, wake: &'a mut bool) -> Self {
+        Handle { tree, obs, wake }
+    }
+}
+
+/// Child `i` of a node that has `len`: panics when there is none.
+#[inline]
+#[track_caller]
+pub fn check_kid(name: &str, i: usize, len: usize) {
+    if i >= len {
+        no_kid(name, i, len);
+    }
+}
+
+#[cold]
+#[inline(never)]
+#[track_caller]
+fn no_kid(name: &str, i: usize, len: usize) -> ! {
+    panic!("child {i} of `{name}` was asked for, but it has {len}")
+}
+
+impl<C: ?Sized, T: Kids<C, NODE>, O: Observer, const NODE: usize> crate::Children<C>
+    for Handle<'_, T, O, NODE>
+{
+    #[inline]
+    fn len(&self) -> usize {
+        T::LEN
+    }
+
+    #[inline]
+    #[track_caller]
+    fn tick(&mut self, i: usize, ctx: &mut C) -> Status {
+        check_kid(T::NAME, i, T::LEN);
+        self.tree.tick_kid(i, ctx, self.obs, self.wake)
+    }
+
+    #[inline]
+    #[track_caller]
+    fn halt(&mut self, i: usize, ctx: &mut C) {
+        check_kid(T::NAME, i, T::LEN);
+        self.tree.halt_kid(i, ctx, self.obs);
+    }
+
+    #[inline]
+    fn halt_all(&mut self, ctx: &mut C) {
+        self.tree.halt_kids(ctx, self.obs);
+    }
+
+    #[inline]
+    #[track_caller]
+    fn is_running(&self, i: usize) -> bool {
+        check_kid(T::NAME, i, T::LEN);
+        self.tree.kid_running(i)
+    }
+}
+
+impl<C: ?Sized, T: Kids<C, NODE>, O: Observer, const NODE: usize> crate::Child<C>
+    for Handle<'_, T, O, NODE>
+{
+    #[inline]
+    fn tick(&mut self, ctx: &mut C) -> Status {
+        self.tree.tick_kid(0, ctx, self.obs, self.wake)
+    }
+
+    #[inline]
+    fn halt(&mut self, ctx: &mut C) {
+        self.tree.halt_kids(ctx, self.obs);
+    }
+
+    #[inline]
+    fn is_running(&self) -> bool {
+        self.tree.kid_running(0)
     }
 }

@@ -136,10 +136,12 @@ fn uids(nodes: &[NodeInfo]) -> Vec<u16> {
 }
 
 /// BT.CPP's element name for a node: the catalogue's, except for the
-/// user's leaves, which are named after their source text.
+/// user's leaves, which are named after their source text, and custom
+/// nodes, after their type.
 pub fn element(n: &NodeInfo) -> String {
     match n.kind {
         NodeKind::Condition | NodeKind::Action | NodeKind::Task => leaf_id(n),
+        _ if n.type_name.is_some() => n.type_name.unwrap_or_default().into(),
         kind => kind.info().btcpp.into(),
     }
 }
@@ -261,18 +263,15 @@ fn tree_xml(nodes: &[NodeInfo], uids: &[u16]) -> String {
     }
     xml.push_str("    <TreeNodesModel>\n");
     let mut seen: Vec<(String, &str)> = Vec::new();
-    for n in nodes.iter().filter(|n| {
-        matches!(
-            n.kind,
-            NodeKind::Condition | NodeKind::Action | NodeKind::Task
-        )
-    }) {
-        let id = leaf_id(n);
-        let kind = if n.kind == NodeKind::Condition {
-            "Condition"
-        } else {
-            "Action"
+    for n in nodes {
+        let kind = match n.kind {
+            NodeKind::Condition => "Condition",
+            NodeKind::Action | NodeKind::Task => "Action",
+            NodeKind::CustomControl => "Control",
+            NodeKind::CustomDecorator => "Decorator",
+            _ => continue,
         };
+        let id = element(n);
         if !seen.iter().any(|(s, _)| *s == id) {
             seen.push((id, kind));
         }
@@ -297,6 +296,7 @@ mod tests {
             labelled: false,
             parent: None,
             arm: None,
+            type_name: None,
             line: 1,
             tree: "Main",
         },
@@ -307,6 +307,7 @@ mod tests {
             labelled: false,
             parent: Some(0),
             arm: None,
+            type_name: None,
             line: 2,
             tree: "Main",
         },
@@ -317,6 +318,7 @@ mod tests {
             labelled: false,
             parent: Some(0),
             arm: None,
+            type_name: None,
             line: 3,
             tree: "Main",
         },
@@ -327,6 +329,7 @@ mod tests {
             labelled: false,
             parent: Some(1),
             arm: None,
+            type_name: None,
             line: 1,
             tree: "Door",
         },
@@ -389,6 +392,7 @@ mod tests {
                 labelled,
                 parent: None,
                 arm: None,
+                type_name: None,
                 line: 0,
                 tree: "T",
             })

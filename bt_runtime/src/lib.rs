@@ -20,6 +20,7 @@ pub mod btlog;
 
 mod action;
 mod clock;
+mod custom;
 mod node;
 mod observe;
 mod observer;
@@ -37,6 +38,7 @@ pub mod __private_0_1_0;
 
 pub use action::IntoStatus;
 pub use clock::{Clock, ManualClock};
+pub use custom::{Child, Children, Control, Decorator};
 pub use node::{NodeId, NodeInfo, NodeKind};
 pub use observe::{Both, NodeStats, Recorder, Stats, TransitionLogger};
 pub use observer::{NoObserver, Observer, Offset};

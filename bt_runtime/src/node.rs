@@ -27,6 +27,10 @@ pub struct NodeInfo {
     /// the node's label shows source (`Mode::Rescue { urgent } if urgent`);
     /// `None` for every other node.
     pub arm: Option<&'static str>,
+    /// For a custom control or decorator, the name of its type as written
+    /// (`RecoveryNode`): renderings and exporters show it where a built-in
+    /// node shows its kind. `None` for every other node.
+    pub type_name: Option<&'static str>,
     /// The 1-based source line of the node, 0 where unknown.
     pub line: u32,
     /// The name of the tree whose source defines this node.

@@ -7,9 +7,9 @@
 //! ```
 //! use bt_runtime::{NodeInfo, NodeKind, render};
 //! const NODES: &[NodeInfo] = &[
-//!     NodeInfo { id: 0, kind: NodeKind::Fallback, label: "fallback", labelled: false, parent: None, arm: None, line: 1, tree: "T" },
-//!     NodeInfo { id: 1, kind: NodeKind::Condition, label: "ctx.safe", labelled: false, parent: Some(0), arm: None, line: 2, tree: "T" },
-//!     NodeInfo { id: 2, kind: NodeKind::Action, label: "hide", labelled: true, parent: Some(0), arm: None, line: 3, tree: "T" },
+//!     NodeInfo { id: 0, kind: NodeKind::Fallback, label: "fallback", labelled: false, parent: None, arm: None, type_name: None, line: 1, tree: "T" },
+//!     NodeInfo { id: 1, kind: NodeKind::Condition, label: "ctx.safe", labelled: false, parent: Some(0), arm: None, type_name: None, line: 2, tree: "T" },
+//!     NodeInfo { id: 2, kind: NodeKind::Action, label: "hide", labelled: true, parent: Some(0), arm: None, type_name: None, line: 3, tree: "T" },
 //! ];
 //! assert_eq!(render::text(NODES).to_string(), "fallback\n├─ ctx.safe\n└─ hide\n");
 //! ```
@@ -225,6 +225,9 @@ impl Display for Title<'_> {
         let n = self.0;
         match (n.labelled, n.kind) {
             (true, NodeKind::Subtree) => write!(f, "{} (subtree)", n.label),
+            (true, _) if n.type_name.is_some() => {
+                write!(f, "{} ({})", n.label, n.type_name.unwrap_or_default())
+            }
             (true, kind) if !kind.is_leaf() => write!(f, "{} ({})", n.label, kind.keyword()),
             _ => f.write_str(n.label),
         }
@@ -579,6 +582,7 @@ mod tests {
             labelled: false,
             parent,
             arm,
+            type_name: None,
             line: 0,
             tree,
         }

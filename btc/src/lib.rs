@@ -155,6 +155,7 @@ fn infos(nodes: &[bt_codegen::NodeDescription]) -> Vec<NodeInfo> {
             labelled: n.labelled,
             parent: n.parent,
             arm: n.arm.as_deref().map(leak),
+            type_name: n.type_name.as_deref().map(leak),
             line: n.line,
             tree: leak(&n.tree),
         })

@@ -188,6 +188,10 @@ pub enum NodeKind {
         /// The arms, in order.
         arms: Vec<Arm>,
     },
+    /// `control(EXPR) { CHILDREN }`: the user's control node, built by EXPR (CUSTOM-1).
+    CustomControl(Fragment, Vec<Node>),
+    /// `decorator(EXPR) { CHILD }`: the user's decorator, built by EXPR (CUSTOM-1).
+    CustomDecorator(Fragment, Box<Node>),
     /// `condition(EXPR)`.
     Condition(Fragment),
     /// `action(EXPR)`.
@@ -365,8 +369,10 @@ impl Node {
     /// The node's children, in order.
     pub fn children(&self) -> &[Node] {
         match &self.kind {
-            NodeKind::Control(_, children) => children,
-            NodeKind::Decorator(_, child) => core::slice::from_ref(child),
+            NodeKind::Control(_, children) | NodeKind::CustomControl(_, children) => children,
+            NodeKind::Decorator(_, child) | NodeKind::CustomDecorator(_, child) => {
+                core::slice::from_ref(child)
+            }
             _ => &[],
         }
     }
@@ -386,6 +392,8 @@ impl Node {
             NodeKind::Control(c, _) => c.keyword(),
             NodeKind::Decorator(d, _) => d.keyword(),
             NodeKind::Switch { .. } => K::Switch.keyword(),
+            NodeKind::CustomControl(..) => K::CustomControl.keyword(),
+            NodeKind::CustomDecorator(..) => K::CustomDecorator.keyword(),
             NodeKind::Condition(_) => K::Condition.keyword(),
             NodeKind::Action(_) => K::Action.keyword(),
             NodeKind::Task(_) => K::Task.keyword(),

@@ -181,6 +181,7 @@ fn node_kind(mut raw: RawNode, errors: &mut Vec<Error>) -> Option<NodeKind> {
         K::Task => leaf(kind, &mut raw, errors).map(NodeKind::Task),
         K::Subtree => subtree(kind, &mut raw, errors),
         K::Switch => switch(raw, errors),
+        K::CustomControl | K::CustomDecorator => custom(kind, raw, errors),
         K::AlwaysSuccess | K::AlwaysFailure | K::Sleep => builtin(kind, &mut raw, errors),
         K::Parallel | K::ParallelAll => parallel(kind, raw, errors),
         _ if !kind.info().params.is_empty() => decorator_with_params(kind, raw, errors),
@@ -497,6 +498,46 @@ fn roles(kind: K) -> &'static str {
     }
 }
 
+/// `control(EXPR) { .. }` and `decorator(EXPR) { .. }`: the expression
+/// that builds the node, and the children the catalogue's arity allows.
+fn custom(kind: K, mut raw: RawNode, errors: &mut Vec<Error>) -> Option<NodeKind> {
+    let word = kind.keyword();
+    let example = kind.info().example.unwrap_or_default();
+    let expr = match &raw.form {
+        Form::Leaf(f) if f.inner.start < f.inner.end => Some(*f),
+        Form::Leaf(f) => {
+            errors.push(
+                Error::new(
+                    f.outer,
+                    format!("`{word}(...)` needs the Rust expression that builds the node"),
+                )
+                .with_help(format!("as in `{example}`")),
+            );
+            None
+        }
+        _ => {
+            errors.push(
+                Error::new(
+                    raw.keyword.span,
+                    format!(
+                        "`{word}` needs the Rust expression that builds the node, in parentheses"
+                    ),
+                )
+                .with_help(format!("as in `{example}`")),
+            );
+            None
+        }
+    };
+    let children = children(kind, &mut raw, errors);
+    let (expr, children) = (expr?, children?);
+    if kind == K::CustomDecorator {
+        let child = children.into_iter().next()?;
+        return Some(NodeKind::CustomDecorator(expr, Box::new(child)));
+    }
+    check_width(word, children.len(), raw.keyword.span, errors)?;
+    Some(NodeKind::CustomControl(expr, children))
+}
+
 fn control_node(c: Control, mut raw: RawNode, errors: &mut Vec<Error>) -> Option<NodeKind> {
     let children = children(c.kind(), &mut raw, errors)?;
     Some(NodeKind::Control(c, children))
@@ -508,7 +549,7 @@ fn parallel(kind: K, mut raw: RawNode, errors: &mut Vec<Error>) -> Option<NodeKi
     let params = Params::of(&raw, errors, kind);
     let children = children(kind, &mut raw, errors)?;
     let n = children.len();
-    check_parallel_width(n, raw.keyword.span, errors)?;
+    check_width("a parallel node", n, raw.keyword.span, errors)?;
     let control = if kind == K::Parallel {
         let success = params.integer(errors, "success")?;
         let failure = params.integer(errors, "failure")?;
@@ -529,11 +570,15 @@ fn parallel(kind: K, mut raw: RawNode, errors: &mut Vec<Error>) -> Option<NodeKi
 }
 
 /// The state keeps one bit per child of a parallel node.
-fn check_parallel_width(n: usize, keyword: Span, errors: &mut Vec<Error>) -> Option<()> {
+fn check_width(what: &str, n: usize, keyword: Span, errors: &mut Vec<Error>) -> Option<()> {
     if n > 128 {
+        let what = match what {
+            "control" => "`control(...)`",
+            other => other,
+        };
         errors.push(Error::new(
             keyword,
-            format!("a parallel node takes at most 128 children, found {n}"),
+            format!("{what} takes at most 128 children, found {n}"),
         ));
         return None;
     }

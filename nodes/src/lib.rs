@@ -250,6 +250,10 @@ catalogue! {
     Action: "action", &[], "Action", Leaf, Family::Leaf, &[], Inherited, false, None;
     /// `task(EXPR)`: a stateful action.
     Task: "task", &[], "Action", Leaf, Family::Leaf, &[], Always, false, None;
+    /// `control(EXPR) { ... }`: the user's control node, whose type implements `bt::Control`.
+    CustomControl: "control", &[], "Control", Many, Control, &[], Always, false, Some("control(RoundRobin::new()) { ... }");
+    /// `decorator(EXPR) { ... }`: the user's decorator, whose type implements `bt::Decorator`.
+    CustomDecorator: "decorator", &[], "Decorator", One, Decorator, &[], Always, false, Some("decorator(RateController::hz(10.0)) { ... }");
     /// `always_success`
     AlwaysSuccess: "always_success", &[], "AlwaysSuccess", Leaf, Family::Leaf, &[], Never, false, None;
     /// `always_failure`

@@ -6,6 +6,7 @@ mod script;
 mod conditional;
 mod conformance;
 mod control;
+mod custom;
 mod decorators;
 mod decorators_more;
 mod divergences;

@@ -22,6 +22,9 @@ impl Emitter<'_> {
             if let Some(pattern) = &n.arm {
                 info = quote!(__bt::arm(#info, #pattern));
             }
+            if let Some(name) = type_name(&n.kind) {
+                info = quote!(__bt::typed(#info, #name));
+            }
             info
         });
         let own = Literal::usize_unsuffixed(self.tree.nodes.len());
@@ -135,6 +138,22 @@ pub fn kind_of(kind: &Kind) -> NodeKind {
         Kind::Condition(_) => NodeKind::Condition,
         Kind::Action { .. } => NodeKind::Action,
         Kind::Task { .. } => NodeKind::Task,
+        Kind::Custom {
+            decorator: false, ..
+        } => NodeKind::CustomControl,
+        Kind::Custom {
+            decorator: true, ..
+        } => NodeKind::CustomDecorator,
         Kind::Subtree { .. } => NodeKind::Subtree,
     }
+}
+
+/// A custom node's type name, as `NODES` shows it: the last segment of its
+/// path without generic arguments (`RecoveryNode`).
+pub fn type_name(kind: &Kind) -> Option<String> {
+    let Kind::Custom { ty, .. } = kind else {
+        return None;
+    };
+    let path: syn::Path = syn::parse2(ty.clone()).ok()?;
+    path.segments.last().map(|s| s.ident.to_string())
 }

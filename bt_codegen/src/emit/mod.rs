@@ -15,7 +15,7 @@ use proc_macro2::{Ident, TokenStream};
 use quote::{format_ident, quote, quote_spanned};
 
 pub(crate) use api::Surface;
-pub use meta::kind_of;
+pub use meta::{kind_of, type_name};
 
 /// Emits one lowered tree.
 pub fn tree(tree: &Tree) -> TokenStream {
@@ -64,7 +64,7 @@ fn status(success: bool) -> TokenStream {
 /// The clippy lints node code can trigger: it is written for every shape
 /// of node, so some of it is trivial for a given tree (a `match` on one
 /// status, a block that only returns its binding). Nothing broader.
-fn allowed_lints() -> TokenStream {
+pub(crate) fn allowed_lints() -> TokenStream {
     quote! {
         #[allow(
             clippy::assign_op_pattern,
@@ -265,7 +265,9 @@ impl Emitter<'_> {
     /// for tasks (built by the user's expression) or for subtrees defined
     /// elsewhere, whose `new` might not be `const`.
     fn const_new(&self) -> bool {
-        self.tree.subtrees().next().is_none() && self.tree.tasks().next().is_none()
+        self.tree.subtrees().next().is_none()
+            && self.tree.tasks().next().is_none()
+            && self.tree.customs().next().is_none()
     }
 
     /// `NODE_COUNT` where a type needs it (`recorder()`'s), which cannot
@@ -324,6 +326,7 @@ impl Emitter<'_> {
         } = self.tree;
         let root = self.tick(0);
         let (record, halt) = self.root_running();
+        let (idle_customs, halt_idle_customs) = self.halt_idle_customs();
         let reset = self.reset_idle();
         let allowed = allowed_lints();
         let tick = self.tick_loop();
@@ -340,8 +343,10 @@ impl Emitter<'_> {
                 }
 
                 fn halt_with<O: ::bt::Observer>(&mut self, #ctx: &mut #ty, __bt_obs: &mut O) {
+                    #idle_customs
                     #halt
                     #reset
+                    #halt_idle_customs
                 }
 
                 #[inline]
@@ -471,6 +476,8 @@ impl Emitter<'_> {
     /// time), the run gates, subtree bases and the halt methods.
     fn hidden(&self, tree_impl: TokenStream) -> TokenStream {
         let name = &self.tree.name;
+        // First: the children's code they hold registers methods and gates.
+        let kids = self.kids_impls();
         let bases = self.subtree_bases();
         let halts = self.halt_methods();
         let switches = self
@@ -513,6 +520,8 @@ impl Emitter<'_> {
                 };
 
                 #tree_impl
+
+                #kids
 
                 #holder
 

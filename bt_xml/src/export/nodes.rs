@@ -46,12 +46,32 @@ impl Exporter<'_> {
                 })
             }
             NodeKind::Switch { expr, arms } => self.switch(node, expr.inner, arms),
+            NodeKind::CustomControl(f, children) => {
+                let mut e = self.custom(f.inner)?;
+                self.children(children).map(|c| {
+                    e.children = c;
+                    e
+                })
+            }
+            NodeKind::CustomDecorator(f, child) => {
+                let mut e = self.custom(f.inner)?;
+                self.node(child).map(|c| {
+                    e.children = vec![c];
+                    e
+                })
+            }
             NodeKind::Condition(f) => self.leaf(LeafKind::Condition, f.inner),
             NodeKind::Action(f) => self.leaf(LeafKind::Action, f.inner),
             NodeKind::Task(f) => self.leaf(LeafKind::Task, f.inner),
             NodeKind::Builtin(b) => Some(self.catalogued(node, b.kind().info())),
             NodeKind::Subtree { tree, place } => self.subtree(node, &tree.text, place.as_ref()),
         }
+    }
+
+    /// A custom node's element: not yet written.
+    fn custom(&mut self, inner: bt_grammar::Span) -> Option<Element> {
+        self.error(inner.start, "custom nodes do not export yet".to_owned());
+        None
     }
 
     fn children(&mut self, children: &[Node]) -> Option<Vec<Element>> {

@@ -329,6 +329,8 @@ fn node_shape(n: &bt_grammar::Node, text: &str, depth: usize, out: &mut String) 
         K::Condition(f) => format!("condition({})", frag(f.inner, text)),
         K::Action(f) => format!("action({})", frag(f.inner, text)),
         K::Task(f) => format!("task({})", frag(f.inner, text)),
+        K::CustomControl(f, _) => format!("control({})", frag(f.inner, text)),
+        K::CustomDecorator(f, _) => format!("decorator({})", frag(f.inner, text)),
         K::Builtin(b) => format!("{b:?}"),
         K::Subtree { tree, place } => format!(
             "subtree({}, {:?})",

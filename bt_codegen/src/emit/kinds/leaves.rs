@@ -81,7 +81,9 @@ impl Emitter<'_> {
                 quote!(self.#f(#ctx, __bt_obs, __BtSome(__bt_wake)))
             }
             // The dispatch sends the other kinds to their own families.
-            Kind::Control(_) | Kind::Decorator(_) | Kind::Switch { .. } => TokenStream::new(),
+            Kind::Control(_) | Kind::Decorator(_) | Kind::Switch { .. } | Kind::Custom { .. } => {
+                TokenStream::new()
+            }
         }
     }
 

@@ -4,6 +4,7 @@
 //! functions below, and its code in its family's file.
 
 mod branching;
+mod custom;
 mod decorators;
 mod leaves;
 mod parallel;
@@ -28,6 +29,7 @@ impl Emitter<'_> {
             }
             Kind::Control(c) => self.sequence_fields(id, *c),
             Kind::Decorator(d) => self.decorator_fields(id, *d),
+            Kind::Custom { .. } => self.custom_fields(id),
             _ => self.leaf_fields(id),
         }
     }
@@ -52,6 +54,7 @@ impl Emitter<'_> {
             },
             Kind::Decorator(d) => self.decorator(id, *d),
             Kind::Switch { expr, patterns } => self.switch(id, expr, patterns),
+            Kind::Custom { .. } => self.custom_tick(id),
             _ => self.leaf(id),
         }
     }
@@ -83,6 +86,7 @@ impl Emitter<'_> {
             Kind::Control(Control::SequenceWithMemory) => self.halt_sequence_with_memory(id),
             _ if self.has_cursor(id) => self.halt_cursor(id),
             Kind::Decorator(d) => self.halt_decorator(id, *d),
+            Kind::Custom { .. } => self.halt_custom(id),
             _ => self.halt_leaf(id),
         }
     }

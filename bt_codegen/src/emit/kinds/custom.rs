@@ -1,0 +1,235 @@
+//! The user's own nodes, `control(EXPR)` and `decorator(EXPR)` (CUSTOM-1
+//! to CUSTOM-4): the value stored inline, the mask of its running children,
+//! its tick through a children handle, and the `Kids` impl that handle
+//! reaches the children through (a `match` on the index per method).
+
+use crate::emit::state::{Field, FieldKind, mask_type};
+use crate::emit::{Emitter, type_name};
+use crate::lower::{Kind, Runs};
+use proc_macro2::{Literal, TokenStream};
+use quote::{format_ident, quote, quote_spanned};
+
+/// The suffix of a custom node's mask of running children.
+const KIDS_RUNNING: &str = "running_children";
+
+impl Emitter<'_> {
+    /// The node's value, and the mask of its children that are running
+    /// (zero-sized when none can run).
+    pub(super) fn custom_fields(&self, id: usize) -> Vec<Field> {
+        let Kind::Custom { expr, ty, .. } = &self.node(id).kind else {
+            return Vec::new();
+        };
+        let span = crate::lower::first_span(expr);
+        let slot = Field::plain(
+            self.field(id),
+            quote!(::bt::__private_0_1_0::NodeSlot<#ty>),
+            quote_spanned!(span=> ::bt::__private_0_1_0::NodeSlot::<#ty>::new(#expr)),
+        )
+        .of_kind(FieldKind::Task);
+        let mask = Field::slot(
+            self.field_of(id, KIDS_RUNNING),
+            self.kids_mask(id),
+            self.children_gate(id),
+        );
+        vec![slot, mask]
+    }
+
+    fn kids_mask(&self, id: usize) -> TokenStream {
+        mask_type(self.node(id).children.len())
+    }
+
+    /// The node's trait, its method `method` named through it with the
+    /// expression's span, so that a value of the wrong type is one error
+    /// there, however many places call the node.
+    fn custom_call(&self, id: usize, method: &str) -> TokenStream {
+        let Kind::Custom {
+            expr,
+            ty,
+            decorator,
+        } = &self.node(id).kind
+        else {
+            return TokenStream::new();
+        };
+        let span = crate::lower::first_span(expr);
+        let context = crate::file_source::respan(self.tree.context.clone(), span);
+        let tr = if *decorator {
+            quote_spanned!(span=> ::bt::Decorator)
+        } else {
+            quote_spanned!(span=> ::bt::Control)
+        };
+        let method = format_ident!("{}", method, span = span);
+        quote_spanned!(span=> <#ty as #tr<#context>>::#method)
+    }
+
+    /// The `Kids` trait of node `id`, as the tree implements it.
+    fn kids_trait(&self, id: usize) -> TokenStream {
+        let ty = &self.tree.context;
+        let n = Literal::usize_unsuffixed(id);
+        quote!(__bt::Kids::<#ty, #n>)
+    }
+
+    /// CUSTOM-1: the value is taken out of the tree for its tick, so that
+    /// the handle can lend the tree to the children; CUSTOM-2: a node that
+    /// completes leaves no child running.
+    pub(super) fn custom_tick(&self, id: usize) -> TokenStream {
+        let (f, ctx) = (self.field(id), self.ctx());
+        let tick = self.custom_call(id, "tick");
+        let n = Literal::usize_unsuffixed(id);
+        let kids = self.kids_trait(id);
+        let settle = (self.children_gate(id).to_string() != "false").then(|| {
+            quote! {
+                if __bt_s != __BtRunning {
+                    #kids::halt_kids(self, #ctx, __bt_obs);
+                }
+            }
+        });
+        quote! {{
+            let mut __bt_n = __bt::NodeSlot::take(&mut self.#f);
+            let __bt_s = #tick(&mut __bt_n, #ctx, &mut __bt::Handle::<_, _, #n>::new(self, __bt_obs, __bt_wake));
+            __bt::NodeSlot::put(&mut self.#f, __bt_n, __bt_s);
+            #settle
+            __bt_s
+        }}
+    }
+
+    /// CUSTOM-3: the running children are halted, then the node's own hook.
+    pub(super) fn halt_custom(&self, id: usize) -> TokenStream {
+        let (f, ctx) = (self.field(id), self.ctx());
+        let on_halted = self.custom_call(id, "on_halted");
+        let kids = self.kids_trait(id);
+        quote! {
+            #kids::halt_kids(self, #ctx, __bt_obs);
+            #on_halted(__bt::NodeSlot::halt(&mut self.#f), #ctx);
+        }
+    }
+
+    /// CUSTOM-4: the tree's `halt` halts the custom nodes that were idle
+    /// too, as BehaviorTree.CPP's `haltTree` does: what each records before
+    /// the halt, and what runs after it.
+    pub(in crate::emit) fn halt_idle_customs(&self) -> (TokenStream, TokenStream) {
+        let ctx = self.ctx();
+        let (mut before, mut after) = (TokenStream::new(), TokenStream::new());
+        for node in self.tree.customs() {
+            let f = self.field(node.id);
+            let idle = format_ident!("__bt_idle_{}", node.id);
+            let on_halted = self.custom_call(node.id, "on_halted");
+            before.extend(quote!(let #idle = !self.#f.running();));
+            after.extend(quote! {
+                if #idle {
+                    #on_halted(__bt::NodeSlot::halt(&mut self.#f), #ctx);
+                }
+            });
+        }
+        (before, after)
+    }
+
+    /// The `Kids` impl of every custom node: ticking, halting and asking
+    /// about child `i` is a `match` on `i` over the children's own code.
+    pub(in crate::emit) fn kids_impls(&self) -> TokenStream {
+        self.tree
+            .customs()
+            .map(|node| self.kids_impl(node.id))
+            .collect()
+    }
+
+    fn kids_impl(&self, id: usize) -> TokenStream {
+        let tree = self.tree;
+        let (name, ctx, ty) = (&tree.name, self.ctx(), &tree.context);
+        let g = &tree.generics;
+        let (impl_params, own, impl_where) = (g.impl_params(), g.own_params(), g.impl_where());
+        let children = &self.node(id).children;
+        let (len, n) = (
+            Literal::usize_unsuffixed(children.len()),
+            Literal::usize_unsuffixed(id),
+        );
+        let label = type_name(&self.node(id).kind).unwrap_or_default();
+        let mask = self.field_of(id, KIDS_RUNNING);
+        let m = self.kids_mask(id);
+        let get = Self::get_slot(&mask, &m);
+        let ticks = children.iter().enumerate().map(|(i, &c)| {
+            let i = Literal::usize_unsuffixed(i);
+            let code = self.tick(c);
+            quote!(#i => #code,)
+        });
+        let record = Self::set_slot(
+            &mask,
+            &m,
+            quote!(if __bt_s == __BtRunning {
+                __bt_m | __bt_bit
+            } else {
+                __bt_m & !__bt_bit
+            }),
+        );
+        let runs: Vec<(usize, usize)> = children
+            .iter()
+            .copied()
+            .enumerate()
+            .filter(|&(_, c)| self.node(c).runs != Runs::Never)
+            .collect();
+        let halt_arms = runs.iter().map(|&(i, c)| {
+            let i = Literal::usize_unsuffixed(i);
+            let halt = self.halt_child(c);
+            quote!(#i => { #halt })
+        });
+        let halt_all = runs.iter().map(|&(i, c)| {
+            let bit = Literal::usize_unsuffixed(i);
+            let halt = self.halt_child(c);
+            quote!(if __bt_m >> #bit & 1 != 0 { #halt })
+        });
+        let clear = Self::set_slot(&mask, &m, quote!(__bt_m & !__bt_bit));
+        let clear_all = Self::set_slot(&mask, &m, quote!(0));
+        let allowed = crate::emit::allowed_lints();
+        quote! {
+            #[allow(unused_variables, unused_mut, unused_assignments, unreachable_code)]
+            #allowed
+            impl #impl_params __bt::Kids<#ty, #n> for #name #own #impl_where {
+                const LEN: usize = #len;
+                const NAME: &'static str = #label;
+
+                #[inline]
+                fn tick_kid<O: ::bt::Observer>(
+                    &mut self,
+                    __bt_i: usize,
+                    #ctx: &mut #ty,
+                    __bt_obs: &mut O,
+                    __bt_wake: &mut bool,
+                ) -> ::bt::Status {
+                    let __bt_s = match __bt_i {
+                        #(#ticks)*
+                        _ => ::core::unreachable!(),
+                    };
+                    let (__bt_m, __bt_bit): (#m, #m) = (#get, 1 << __bt_i);
+                    #record
+                    __bt_s
+                }
+
+                #[inline]
+                fn halt_kid<O: ::bt::Observer>(&mut self, __bt_i: usize, #ctx: &mut #ty, __bt_obs: &mut O) {
+                    let (__bt_m, __bt_bit): (#m, #m) = (#get, 1 << __bt_i);
+                    if __bt_m & __bt_bit != 0 {
+                        #clear
+                        match __bt_i {
+                            #(#halt_arms)*
+                            _ => {}
+                        }
+                    }
+                }
+
+                #[inline]
+                fn halt_kids<O: ::bt::Observer>(&mut self, #ctx: &mut #ty, __bt_obs: &mut O) {
+                    let __bt_m: #m = #get;
+                    if __bt_m != 0 {
+                        #clear_all
+                        #(#halt_all)*
+                    }
+                }
+
+                #[inline]
+                fn kid_running(&self, __bt_i: usize) -> bool {
+                    let __bt_m: #m = #get;
+                    __bt_m >> __bt_i & 1 != 0
+                }
+            }
+        }
+    }
+}
