@@ -95,6 +95,12 @@ pub fn method_for(id: &str) -> Option<String> {
     rust_ident(id)
 }
 
+/// The Rust type a custom node's ID names: the ID itself, which must be an
+/// identifier and not a keyword (`RecoveryNode`).
+pub fn type_for(id: &str) -> Option<String> {
+    (is_ident(id) && !is_keyword(id)).then(|| id.to_owned())
+}
+
 /// The leaf ID a Rust method name stands for: the inverse of [`method_for`].
 pub fn id_for(method: &str) -> String {
     let m = unraw(method);

@@ -390,3 +390,156 @@ mod exported_npc {
         assert_eq!(labelled, ["calm down"]);
     }
 }
+
+/// Custom controls and decorators from the model: the `.bt` builds them
+/// with `Type::new(ports)`, which the generated `NewType` traits declare and
+/// the types here implement.
+mod custom_nodes {
+    use super::*;
+    use bt::{Child, Children, Control, Decorator};
+    include!("generated/custom_nodes.rs");
+    bt::bt_file!("tests/generated/custom_nodes.bt");
+
+    /// Ticks its children in turn, one a tick.
+    pub struct Turns {
+        next: usize,
+    }
+
+    impl NewTurns for Turns {
+        fn new() -> Self {
+            Turns { next: 0 }
+        }
+    }
+
+    impl Control<Blackboard> for Turns {
+        fn tick<K: Children<Blackboard>>(&mut self, b: &mut Blackboard, kids: &mut K) -> Status {
+            let status = kids.tick(self.next, b);
+            if status != Status::Running {
+                self.next = (self.next + 1) % kids.len();
+            }
+            status
+        }
+    }
+
+    /// Keeps the rate it was built with.
+    pub struct Throttle {
+        hz: f64,
+    }
+
+    impl NewThrottle for Throttle {
+        fn new(hz: f64) -> Self {
+            Throttle { hz }
+        }
+    }
+
+    impl Decorator<Blackboard> for Throttle {
+        fn tick<K: Child<Blackboard>>(&mut self, b: &mut Blackboard, child: &mut K) -> Status {
+            log(format!("throttle {}", self.hz));
+            child.tick(b)
+        }
+    }
+
+    /// Its first child, then on failure its second and the first again, up
+    /// to `number_of_retries` times (nav2's `RecoveryNode`, simplified).
+    pub struct Retrying {
+        retries: i64,
+    }
+
+    impl NewRetrying for Retrying {
+        fn new(number_of_retries: i64) -> Self {
+            Retrying {
+                retries: number_of_retries,
+            }
+        }
+    }
+
+    impl Control<Blackboard> for Retrying {
+        fn tick<K: Children<Blackboard>>(&mut self, b: &mut Blackboard, kids: &mut K) -> Status {
+            for _ in 0..=self.retries {
+                match kids.tick(0, b) {
+                    Status::Failure => {
+                        kids.tick(1, b);
+                    }
+                    other => return other,
+                }
+            }
+            Status::Failure
+        }
+    }
+
+    /// Reads its target through the accessor it was given, and writes
+    /// whether its child reached it.
+    pub struct Follow {
+        target: Input<Pose2D>,
+        distance: f64,
+        reached: Output<bool>,
+    }
+
+    impl NewFollow for Follow {
+        fn new(target: Input<Pose2D>, distance: f64, reached: Output<bool>) -> Self {
+            Follow {
+                target,
+                distance,
+                reached,
+            }
+        }
+    }
+
+    impl Decorator<Blackboard> for Follow {
+        fn tick<K: Child<Blackboard>>(&mut self, b: &mut Blackboard, child: &mut K) -> Status {
+            let target = (self.target)(b);
+            log(format!(
+                "follow {};{} within {}",
+                target.x, target.y, self.distance
+            ));
+            let status = child.tick(b);
+            *(self.reached)(b) = status == Status::Success;
+            status
+        }
+    }
+
+    impl Leaves for Blackboard {
+        fn scan(&mut self, range: Output<f64>) -> Status {
+            *range(self) = 7.5;
+            log("scan");
+            Status::Success
+        }
+        fn move_to(&mut self, goal: Pose2D, speed: Option<f64>) -> Status {
+            log(format!("move to {};{} at {speed:?}", goal.x, goal.y));
+            if speed.is_some() {
+                Status::Failure
+            } else {
+                Status::Success
+            }
+        }
+        fn clear_costmap(&mut self) -> Status {
+            log("clear");
+            Status::Success
+        }
+    }
+
+    #[test]
+    fn custom_nodes_get_their_ports_and_run_their_children() {
+        take_log();
+        let mut b = Blackboard {
+            goal: Pose2D::from("1;2"),
+            range: 0.0,
+            reached: false,
+        };
+        let mut tree = Patrol::new();
+        assert_eq!(tree.tick(&mut b), Status::Success);
+        assert_eq!(take_log(), ["throttle 2.5", "scan"]);
+        assert_eq!(b.range, 7.5);
+        // The retries: the first child fails each time, the second clears.
+        assert_eq!(tree.tick(&mut b), Status::Failure);
+        let mut expected = Vec::new();
+        for _ in 0..4 {
+            expected.extend(["move to 1;2 at Some(0.5)", "clear"]);
+        }
+        assert_eq!(take_log(), expected);
+        assert_eq!(tree.tick(&mut b), Status::Success);
+        assert_eq!(take_log(), ["follow 1;2 within 1.5", "move to 1;2 at None"]);
+        assert!(b.reached);
+        assert_eq!(Patrol::NODES[0].type_name, Some("Turns"));
+    }
+}

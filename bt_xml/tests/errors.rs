@@ -192,11 +192,20 @@ fn ports_are_checked_against_the_model() {
         6,
         "`Say` has no port `msg` in <TreeNodesModel>",
     );
-    one(
-        &tree("<Sequence><Say/></Sequence>"),
-        3,
-        11,
-        "`Say` needs port `message`",
+    // A port neither set nor defaulted is empty in BT.CPP: here `None`.
+    let unset = import(&tree("<Sequence><Say/><Say message=\"hi\"/></Sequence>")).unwrap();
+    assert!(
+        unset.bt.contains("ctx.say(/* message */ None)")
+            && unset.bt.contains("ctx.say(/* message: _ */ Some(\"hi\"))"),
+        "{}",
+        unset.bt
+    );
+    assert!(
+        unset
+            .rust
+            .contains("fn say(&mut self, message: Option<&str>)"),
+        "{}",
+        unset.rust
     );
     one(
         &tree("<Think text=\"hi\"/>"),
@@ -242,11 +251,42 @@ fn nodes_without_a_dsl_equivalent() {
         1,
         "<Script code=\"key := value\"/>",
     );
+    let custom = import(&tree("<MyControl><AlwaysSuccess/></MyControl>")).unwrap();
+    assert!(
+        custom.bt.contains("control(MyControl::new()) {"),
+        "{}",
+        custom.bt
+    );
+    assert!(
+        custom
+            .rust
+            .contains("pub trait NewMyControl: bt::Control<Blackboard> + Sized"),
+        "{}",
+        custom.rust
+    );
     one(
-        &tree("<MyControl><AlwaysSuccess/></MyControl>"),
+        &tree("<MyControl/>"),
         3,
         1,
-        "custom control or decorator",
+        "`MyControl` is a control node and needs at least one child",
+    );
+    let decorator = |body: &str| {
+        doc(
+            &format!("<BehaviorTree ID=\"A\">\n{body}\n</BehaviorTree>"),
+            "<Decorator ID=\"Rate\"><input_port name=\"hz\" type=\"double\"/></Decorator>",
+        )
+    };
+    one(
+        &decorator("<Rate hz=\"1\"><AlwaysSuccess/>\n<AlwaysFailure/></Rate>"),
+        4,
+        1,
+        "`Rate` is a decorator and takes exactly one child, found 2",
+    );
+    one(
+        &decorator("<Rate hz=\"fast\"><AlwaysSuccess/></Rate>"),
+        3,
+        7,
+        "`hz=\"fast\"` of `Rate` is not a valid `f64`",
     );
     one(
         &tree("<LoopInt queue=\"1;2\"><AlwaysSuccess/></LoopInt>"),
@@ -483,10 +523,20 @@ fn hook_decorators_become_hooks_again() {
     // Without the comment export writes, it is a custom decorator, as any other.
     let xml =
         hooked("<Walk/>", "OnHaltedStop", "", "").replace("<!-- #[on_halted(npc.stop())] -->", "");
-    one(&xml, 4, 1, "custom control or decorator");
+    let custom = import(&xml).unwrap();
+    assert!(
+        custom.bt.contains("decorator(OnHaltedStop::new())"),
+        "{}",
+        custom.bt
+    );
     // A comment naming another hook than the ID does not make one either.
     let xml = hooked("<Walk/>", "OnSuccessStop", "", "");
-    one(&xml, 4, 1, "custom control or decorator");
+    let custom = import(&xml).unwrap();
+    assert!(
+        custom.bt.contains("decorator(OnSuccessStop::new())"),
+        "{}",
+        custom.bt
+    );
 }
 
 #[test]

@@ -390,3 +390,35 @@ fn leaves_modelled_in_another_document_take_its_types() {
     let empty = bt_xml::Models::read("<root BTCPP_format=\"4\"/>").expect_err("no models");
     assert!(empty[0].message.contains("TreeNodesModel"), "{empty:?}");
 }
+
+/// nav2's models write C++ defaults: `numeric_limits<double>::infinity()`
+/// and an empty string as `""`. They import as Rust's constants and export
+/// as what `std::stod` reads back.
+#[test]
+fn cpp_defaults_import_as_rust_constants() {
+    let xml = r#"<root BTCPP_format="4">
+  <BehaviorTree ID="A">
+    <Truncate/>
+  </BehaviorTree>
+  <TreeNodesModel>
+    <Action ID="Truncate">
+      <input_port name="reach" type="double" default="numeric_limits&lt;double&gt;::infinity()"/>
+      <input_port name="layer" type="string" default="&quot;&quot;"/>
+    </Action>
+  </TreeNodesModel>
+</root>"#;
+    let imported = bt_xml::import(xml).unwrap();
+    assert!(
+        imported
+            .bt
+            .contains("ctx.truncate(/* reach: double */ f64::INFINITY, /* layer: string */ \"\")"),
+        "{}",
+        imported.bt
+    );
+    let parsed = bt_grammar::parse(&imported.bt);
+    let exported = bt_xml::export(&parsed.file, &imported.bt).unwrap();
+    assert!(
+        exported.contains(r#"<Truncate reach="inf" layer=""/>"#),
+        "{exported}"
+    );
+}

@@ -15,6 +15,8 @@ pub enum Arg {
     Out(String),
     /// Any other Rust, kept as text in an untyped port.
     Rust(String),
+    /// `None` for an optional port: no attribute.
+    Unset,
 }
 
 /// A `/* name: inout type */` comment before an argument.
@@ -105,6 +107,44 @@ pub fn argument(code: &[Token], text: &str, binding: &str) -> Arg {
     }
     let field = |t: &[&Tok]| context_field(t, binding);
     match toks.as_slice() {
+        // An optional port, as import writes it.
+        [n] if ident(n, "None") => return Arg::Unset,
+        [s, Tok::Open('('), .., Tok::Close(')')]
+            if ident(s, "Some") && super::args::group_end(&code[1..]) == Some(code.len() - 2) =>
+        {
+            let inner = &code[2..code.len() - 1];
+            if let (Some(first), Some(last)) = (inner.first(), inner.last()) {
+                let offset = code[0].start;
+                let inner_text = &text[first.start - offset..last.end - offset];
+                return argument(inner, inner_text, binding);
+            }
+        }
+        // `|b| &b.key`: a custom node's input read through an accessor.
+        [
+            Tok::Punct("|"),
+            Tok::Ident(x),
+            Tok::Punct("|"),
+            Tok::Punct("&"),
+            Tok::Ident(y),
+            Tok::Punct("."),
+            Tok::Ident(k),
+        ] if x == y => {
+            return Arg::Key(unraw(k).to_owned());
+        }
+        // `|_| &1.5`: a constant through an accessor.
+        [
+            Tok::Punct("|"),
+            u,
+            Tok::Punct("|"),
+            Tok::Punct("&"),
+            rest @ ..,
+        ] if ident(u, "_") => {
+            let offset = code[0].start;
+            let first = code[4].start - offset;
+            if let Some(lit) = literal(rest, &text[first..]) {
+                return lit;
+            }
+        }
         [
             Tok::Punct("|"),
             Tok::Ident(x),
@@ -146,6 +186,17 @@ fn literal(toks: &[&Tok], text: &str) -> Option<Arg> {
         [Tok::Punct("-"), Tok::Float(f)] => Arg::Literal(format!("-{f}"), Some("double")),
         [b] if ident(b, "true") || ident(b, "false") => Arg::Literal(text.to_owned(), Some("bool")),
         [Tok::Str(s)] => Arg::Literal(s.clone(), Some("std::string")),
+        // `f64::INFINITY` and its kin, as `std::stod` reads them back.
+        [f, Tok::Punct("::"), Tok::Ident(c)] if ident(f, "f64") => {
+            let v = match c.as_str() {
+                "INFINITY" => "inf".to_owned(),
+                "NEG_INFINITY" => "-inf".to_owned(),
+                "MAX" => format!("{:e}", f64::MAX),
+                "MIN" => format!("{:e}", f64::MIN),
+                _ => return None,
+            };
+            Arg::Literal(v, Some("double"))
+        }
         // `::core::time::Duration::from_millis(500)`, as import writes a
         // chrono port: the count, in the constructor's unit.
         [

@@ -30,6 +30,10 @@ pub enum EntryKind {
     Action,
     /// `<Decorator>`: a Rust hook around the node it hooks.
     Hook(bt_grammar::HookKind),
+    /// `<Control>`: a custom control node, `control(..)`.
+    Control,
+    /// `<Decorator>`: a custom decorator, `decorator(..)`.
+    Decorator,
 }
 
 impl LeafKind {
@@ -183,6 +187,86 @@ impl Registry {
         })
     }
 
+    /// The node for a custom node whose expression is `text`: the type it
+    /// builds names it, and `Type::new(..)`'s arguments are its ports.
+    pub fn custom(
+        &mut self,
+        decorator: bool,
+        text: &str,
+        binding: &str,
+        rename: &dyn Fn(&str) -> String,
+    ) -> Result<LeafNode, String> {
+        let kind = if decorator {
+            EntryKind::Decorator
+        } else {
+            EntryKind::Control
+        };
+        let tokens = lex::lex(text);
+        let code = lex::code(&tokens);
+        let Some(ty) = task_name(&code) else {
+            return Err("cannot tell the node's type".into());
+        };
+        // `Type::new(..)` (or `path::Type::new(..)`): the call's arguments.
+        let open = code.iter().position(|t| t.tok == Tok::Open('('));
+        let call = open.filter(|&o| {
+            o >= 3
+                && matches!(&code[o - 1].tok, Tok::Ident(m) if m == "new")
+                && code[o - 2].tok == Tok::Punct("::")
+                && group_end(&code[o..]) == Some(code.len() - 1 - o)
+        });
+        let origin = format!("{kind:?}:{ty}");
+        let i = self.entry(&ty, &origin, kind, Vec::new());
+        let Some(open) = call else {
+            // `Type`, `Type { .. }`, `Type::default()`: no ports, and the
+            // Rust kept in a comment, unless it is the type alone.
+            let exact = code.len() == 1;
+            return Ok(LeafNode {
+                tag: self.entries[i].id.clone(),
+                attrs: Vec::new(),
+                exact,
+            });
+        };
+        let args = match args_between(
+            text,
+            &tokens,
+            code[open].end,
+            code[code.len() - 1].start,
+            binding,
+        )? {
+            Some(args) => args,
+            None => return Err("an argument of `new` has no code".into()),
+        };
+        let entry = &mut self.entries[i];
+        let fresh = entry.ports.is_empty() && !args.is_empty();
+        if !fresh && entry.ports.len() != args.len() {
+            return Err(format!(
+                "`{ty}::new` is called with {} arguments here and {} elsewhere",
+                args.len(),
+                entry.ports.len()
+            ));
+        }
+        let method = format!("{ty}::new");
+        let called = Called {
+            method: &method,
+            fresh,
+            rename,
+        };
+        let mut attrs = Vec::new();
+        let mut exact = true;
+        for (n, (meta, arg)) in args.into_iter().enumerate() {
+            exact &= !matches!(arg, Arg::Rust(_));
+            let attr = called.port(entry, n, meta, &arg)?;
+            if !matches!(arg, Arg::Unset) {
+                attrs.push(attr);
+            }
+        }
+        Ok(LeafNode {
+            tag: entry.id.clone(),
+            attrs,
+            exact,
+        })
+    }
+
     /// The entry for `origin`, made with ID `base` (or `base2`, ...) if new;
     /// a hook's ID starts with the hook's name.
     fn entry(&mut self, base: &str, origin: &str, kind: EntryKind, ports: Vec<PortModel>) -> usize {
@@ -244,7 +328,10 @@ impl Registry {
         let mut exact = true;
         for (n, (meta, arg)) in args.into_iter().enumerate() {
             exact &= !matches!(arg, Arg::Rust(_));
-            attrs.push(call.port(entry, n, meta, &arg)?);
+            let attr = call.port(entry, n, meta, &arg)?;
+            if !matches!(arg, Arg::Unset) {
+                attrs.push(attr);
+            }
         }
         Ok(Some(LeafNode {
             tag: entry.id.clone(),
@@ -294,8 +381,25 @@ fn call_args(
     code: &[Token],
     binding: &str,
 ) -> Result<Option<Args>, String> {
+    args_between(
+        text,
+        tokens,
+        code[3].end,
+        code[code.len() - 1].start,
+        binding,
+    )
+}
+
+/// The arguments between offsets `start` and `end` of `text`, as
+/// [`call_args`] gives them.
+fn args_between(
+    text: &str,
+    tokens: &[Token],
+    start: usize,
+    end: usize,
+    binding: &str,
+) -> Result<Option<Args>, String> {
     // From `tokens`, not `code`: the port comments are among them.
-    let (start, end) = (code[3].end, code[code.len() - 1].start);
     let inner: Vec<Token> = tokens
         .iter()
         .filter(|t| t.start >= start && t.end <= end)
@@ -353,8 +457,12 @@ impl Called<'_> {
             Arg::Key(k) => (format!("{{{}}}", rename(k)), Dir::In, None),
             Arg::Out(k) => (format!("{{{}}}", rename(k)), Dir::Out, None),
             Arg::Rust(t) => (t.clone(), Dir::In, None),
+            Arg::Unset => (String::new(), Dir::In, None),
         };
         let dir = match (&meta, dir) {
+            // An unset port says nothing of its direction.
+            _ if matches!(arg, Arg::Unset) && !self.fresh => entry.ports[n].dir,
+            (Some(m), _) if matches!(arg, Arg::Unset) && m.inout => Dir::InOut,
             (Some(m), Dir::Out) if m.inout => Dir::InOut,
             (_, d) => d,
         };

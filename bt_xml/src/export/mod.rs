@@ -236,7 +236,8 @@ fn model(registry: &Registry, trees: &[String], declared: &[Declared]) -> Elemen
         let mut e = Element::new(match entry.kind {
             EntryKind::Condition => "Condition",
             EntryKind::Action => "Action",
-            EntryKind::Hook(_) => "Decorator",
+            EntryKind::Hook(_) | EntryKind::Decorator => "Decorator",
+            EntryKind::Control => "Control",
         });
         if let EntryKind::Hook(k) = entry.kind {
             let when = match k {
@@ -356,7 +357,11 @@ fn visit<'a>(node: &'a Node, f: &mut dyn FnMut(&'a Node)) {
 fn fragments(n: &Node) -> Vec<bt_grammar::Span> {
     let mut out: Vec<bt_grammar::Span> = n.hooks.iter().map(|h| h.expr.inner).collect();
     match &n.kind {
-        NodeKind::Condition(f) | NodeKind::Action(f) | NodeKind::Task(f) => out.push(f.inner),
+        NodeKind::Condition(f)
+        | NodeKind::Action(f)
+        | NodeKind::Task(f)
+        | NodeKind::CustomControl(f, _)
+        | NodeKind::CustomDecorator(f, _) => out.push(f.inner),
         NodeKind::Switch { expr, .. } => out.push(expr.inner),
         _ => {}
     }

@@ -47,14 +47,14 @@ impl Exporter<'_> {
             }
             NodeKind::Switch { expr, arms } => self.switch(node, expr.inner, arms),
             NodeKind::CustomControl(f, children) => {
-                let mut e = self.custom(f.inner)?;
+                let mut e = self.custom(false, f.inner)?;
                 self.children(children).map(|c| {
                     e.children = c;
                     e
                 })
             }
             NodeKind::CustomDecorator(f, child) => {
-                let mut e = self.custom(f.inner)?;
+                let mut e = self.custom(true, f.inner)?;
                 self.node(child).map(|c| {
                     e.children = vec![c];
                     e
@@ -68,10 +68,30 @@ impl Exporter<'_> {
         }
     }
 
-    /// A custom node's element: not yet written.
-    fn custom(&mut self, inner: bt_grammar::Span) -> Option<Element> {
-        self.error(inner.start, "custom nodes do not export yet".to_owned());
-        None
+    /// A custom node's element, named after its type, its constructor's
+    /// arguments as ports; the Rust in a comment where they do not say it all.
+    fn custom(&mut self, decorator: bool, inner: bt_grammar::Span) -> Option<Element> {
+        let text = slice(self.text, inner);
+        let binding = self.binding.clone();
+        let (to_local, used) = (&self.to_local[self.tree], &self.used);
+        let rename = |f: &str| {
+            used.set(true);
+            to_local.get(f).cloned().unwrap_or_else(|| f.to_owned())
+        };
+        match self.registry.custom(decorator, text, &binding, &rename) {
+            Ok(node) => {
+                let mut e = Element::new(node.tag);
+                e.attrs.extend(node.attrs);
+                if !node.exact {
+                    e.comments.push(lex::tidy(text));
+                }
+                Some(e)
+            }
+            Err(why) => {
+                self.error(inner.start, format!("`{}`: {why}", lex::tidy(text)));
+                None
+            }
+        }
     }
 
     fn children(&mut self, children: &[Node]) -> Option<Vec<Element>> {

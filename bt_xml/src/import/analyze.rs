@@ -19,6 +19,12 @@ pub struct Analysis {
     pub keys: BTreeMap<String, Ty>,
     /// Every port's type.
     pub ports: HashMap<(String, String), Ty>,
+    /// The ports, by `(ID, port)`, that some node leaves unset with no
+    /// default: their Rust arguments are `Option`s.
+    pub optional: std::collections::HashSet<(String, String)>,
+    /// The input ports of custom nodes that some node gives a key: their
+    /// constructors take an accessor (`Input<T>`) for every node.
+    pub keyed: std::collections::HashSet<(String, String)>,
 }
 
 impl Analysis {
@@ -91,7 +97,38 @@ pub fn analyze(
         return None;
     }
     let (keys, ports) = infer(trees, used, decls, &maps, &fields, errors)?;
-    Some(Analysis { maps, keys, ports })
+    let mut optional = std::collections::HashSet::new();
+    let mut keyed = std::collections::HashSet::new();
+    for t in trees.iter() {
+        let Some(root) = &t.root else { continue };
+        visit(root, &mut |n| {
+            let calls = n.hooks.iter().filter_map(|h| match &h.body {
+                HookBody::Call { id, ports } => Some((id, ports)),
+                HookBody::Script(_) => None,
+            });
+            let own = match &n.kind {
+                Kind::Leaf { id, ports } | Kind::Custom { id, ports, .. } => Some((id, ports)),
+                _ => None,
+            };
+            if let Kind::Custom { id, ports, .. } = &n.kind {
+                for p in ports.iter().filter(|p| matches!(p.value, Value::Key(_))) {
+                    keyed.insert((id.clone(), p.name.clone()));
+                }
+            }
+            for (id, ports) in calls.chain(own) {
+                for p in ports.iter().filter(|p| p.value == Value::Unset) {
+                    optional.insert((id.clone(), p.name.clone()));
+                }
+            }
+        });
+    }
+    Some(Analysis {
+        maps,
+        keys,
+        ports,
+        optional,
+        keyed,
+    })
 }
 
 /// Puts leaves' and hook decorators' ports in their model's order, filling
@@ -105,6 +142,17 @@ fn complete(node: &mut Node, decls: &BTreeMap<String, LeafDecl>, errors: &mut Er
     }
     match &mut node.kind {
         Kind::Leaf { id, ports } => complete_ports(id, ports, pos, decls, errors),
+        Kind::Custom {
+            id,
+            ports,
+            children,
+            ..
+        } => {
+            complete_ports(id, ports, pos, decls, errors);
+            for c in children {
+                complete(c, decls, errors);
+            }
+        }
         Kind::Branch { children, .. } | Kind::Switch { children, .. } => {
             for c in children {
                 complete(c, decls, errors);
@@ -130,15 +178,23 @@ fn complete_ports(
         let arg = match ports.iter().find(|a| a.name == p.name) {
             Some(a) => a.clone(),
             None => match &p.default {
+                // nav2's models write an empty default as C++ does.
+                Some(d) if d.trim() == "\"\"" => PortArg {
+                    name: p.name.clone(),
+                    value: Value::Literal(String::new()),
+                    pos,
+                },
                 Some(d) => PortArg {
                     name: p.name.clone(),
                     value: Value::parse(d, &p.name),
                     pos,
                 },
-                None => {
-                    errors.push(pos, format!("`{id}` needs port `{}`: it is not set here and <TreeNodesModel> gives no default", p.name));
-                    continue;
-                }
+                // BT.CPP leaves such a port empty, for the node to notice.
+                None => PortArg {
+                    name: p.name.clone(),
+                    value: Value::Unset,
+                    pos,
+                },
             },
         };
         if p.dir != Dir::In && matches!(arg.value, Value::Literal(_)) {
@@ -170,7 +226,7 @@ fn collect(
         }
     }
     match &node.kind {
-        Kind::Leaf { ports, .. } => add_port_keys(keys, ports),
+        Kind::Leaf { ports, .. } | Kind::Custom { ports, .. } => add_port_keys(keys, ports),
         Kind::Script { stmts, pos, .. } => add_script_keys(keys, stmts, *pos),
         Kind::Switch { key, .. } => add_key(keys, key, node.pos),
         Kind::Subtree {
@@ -355,7 +411,9 @@ fn bind_and_hint(
                 }
             }
             match &n.kind {
-                Kind::Leaf { id, ports } => bind(types, errors, maps, i, id, ports),
+                Kind::Leaf { id, ports } | Kind::Custom { id, ports, .. } => {
+                    bind(types, errors, maps, i, id, ports)
+                }
                 Kind::Script {
                     condition,
                     stmts,

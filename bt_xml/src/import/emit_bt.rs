@@ -154,6 +154,22 @@ impl<'a> Emitter<'a> {
                 children,
             } => self.switch(node, key, cases, children, depth),
             Kind::Leaf { id, ports } => self.leaf(node, id, ports),
+            Kind::Custom {
+                id,
+                decorator,
+                ports,
+                children,
+            } => {
+                let kw = if *decorator { "decorator" } else { "control" };
+                let args = self.args(node.pos, id, ports, Use::Built);
+                let ty = crate::names::type_for(id).unwrap_or_else(|| {
+                    self.errors
+                        .push(node.pos, format!("ID `{id}` cannot name a Rust type"));
+                    id.clone()
+                });
+                let head = format!("{kw}({ty}::new({}))", args.join(", "));
+                self.block(&head, children.iter().map(|c| (None, c)), depth)
+            }
             Kind::Script {
                 condition,
                 stmts,
@@ -301,9 +317,32 @@ impl<'a> Emitter<'a> {
             return None;
         };
         let by_ref = decl.is_condition() && !decl.writes();
+        let args = self.args(
+            pos,
+            id,
+            ports,
+            if by_ref { Use::ByRef } else { Use::Ticked },
+        );
+        Some(format!("{}.{method}({})", self.binding, args.join(", ")))
+    }
+
+    /// The arguments for `ports` of `id`, each after its port's comment.
+    fn args(&mut self, pos: Pos, id: &str, ports: &[PortArg], how: Use) -> Vec<String> {
+        let Some(decl) = self.decls.get(id) else {
+            return Vec::new();
+        };
         let mut args = Vec::new();
         for (p, a) in decl.ports.iter().zip(ports) {
-            let value = self.argument(id, p, a, by_ref);
+            let value = self.argument(id, p, a, how);
+            let optional = self
+                .analysis
+                .optional
+                .contains(&(id.to_owned(), p.name.clone()));
+            let value = match (&a.value, optional) {
+                (Value::Unset, _) => "None".to_owned(),
+                (_, true) => format!("Some({value})"),
+                (_, false) => value,
+            };
             let literal = matches!(a.value, Value::Literal(_));
             let comment = port_comment(p, literal);
             if !comment_safe(&comment[2..comment.len() - 2]) {
@@ -314,13 +353,25 @@ impl<'a> Emitter<'a> {
             }
             args.push(format!("{comment} {value}"));
         }
-        Some(format!("{}.{method}({})", self.binding, args.join(", ")))
+        args
     }
 
-    fn argument(&mut self, id: &str, p: &PortDecl, a: &PortArg, by_ref: bool) -> String {
+    fn port_type(&self, id: &str, p: &PortDecl) -> Ty {
+        self.analysis
+            .ports
+            .get(&(id.to_owned(), p.name.clone()))
+            .cloned()
+            .unwrap_or(Ty::Str)
+    }
+
+    fn argument(&mut self, id: &str, p: &PortDecl, a: &PortArg, how: Use) -> String {
         let b = &self.binding;
+        let by_ref = how == Use::ByRef;
         match &a.value {
+            Value::Unset => String::new(),
             Value::Key(k) if p.dir != Dir::In => format!("|b| &mut b.{}", self.key(k).0),
+            // Built before any tick, a custom node reads keys through an accessor.
+            Value::Key(k) if how == Use::Built => format!("|b| &b.{}", self.key(k).0),
             Value::Key(k) => {
                 let (f, ty) = self.key(k);
                 match ty {
@@ -328,6 +379,24 @@ impl<'a> Emitter<'a> {
                     Ty::Str if by_ref => format!("&{b}.{f}"),
                     Ty::Str => format!("&{b}.{f}.clone()"),
                     _ => format!("{b}.{f}.clone()"),
+                }
+            }
+            Value::Literal(v)
+                if how == Use::Built
+                    && self
+                        .analysis
+                        .keyed
+                        .contains(&(id.to_owned(), p.name.clone())) =>
+            {
+                let ty = self.port_type(id, p);
+                let lit = literal(v, &ty).filter(|_| ty.is_copy());
+                match lit {
+                    // A constant borrowed for ever: `|_| &1.5`.
+                    Some(lit) => format!("|_| &{lit}"),
+                    None => {
+                        self.errors.push(a.pos, format!("`{}=\"{v}\"` of `{id}` is a literal, but other `{id}` nodes give the port a key: a custom node's port of {} takes one or the other", p.name, ty.describe()));
+                        "Default::default()".into()
+                    }
                 }
             }
             Value::Literal(v) => {
@@ -351,6 +420,17 @@ impl<'a> Emitter<'a> {
             }
         }
     }
+}
+
+/// Where a port's argument is evaluated.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Use {
+    /// On each tick, by a leaf that only reads (a condition): keys by reference.
+    ByRef,
+    /// On each tick, by a leaf.
+    Ticked,
+    /// Once, when a custom node is built: keys through accessors.
+    Built,
 }
 
 /// `/* name */`, `/* name: type */`, `/* name: inout type */`: the port's
@@ -396,12 +476,42 @@ fn literal(v: &str, ty: &Ty) -> Option<String> {
     Some(match ty {
         Ty::Int => t.parse::<i64>().ok()?.to_string(),
         Ty::UInt => t.parse::<u64>().ok()?.to_string(),
-        Ty::Double => rustify::rust_float(t)?,
+        Ty::Double => rustify::rust_float(t).or_else(|| float_constant(t))?,
         Ty::Bool => parse_bool(t)?.to_string(),
         Ty::Str => rust_string(v),
         Ty::Duration(ctor) => format!("::core::time::Duration::{ctor}({})", t.parse::<u64>().ok()?),
         Ty::User(_) => format!("{}.into()", rust_string(v)),
+        // BT.CPP's `convertFromString` of a vector: values split at `;`.
+        Ty::List(t) => {
+            let items: Option<Vec<String>> = v
+                .split(';')
+                .filter(|i| !i.trim().is_empty())
+                .map(|i| literal(i, t))
+                .collect();
+            format!("vec![{}]", items?.join(", "))
+        }
     })
+}
+
+/// A C++ floating-point constant as models write defaults (nav2 writes
+/// `numeric_limits<double>::infinity()`), or what `std::stod` reads as one:
+/// the `f64` constant.
+fn float_constant(t: &str) -> Option<String> {
+    let (minus, t) = t.strip_prefix('-').map_or((false, t), |r| (true, r.trim()));
+    let t = t.strip_prefix("std::").unwrap_or(t);
+    let limit = ["double", "float"].iter().find_map(|f| {
+        t.strip_prefix(&format!("numeric_limits<{f}>::"))
+            .and_then(|r| r.strip_suffix("()"))
+    });
+    let name = match (limit, t.to_ascii_lowercase().as_str()) {
+        (Some("infinity"), _) | (None, "inf" | "infinity") if minus => "NEG_INFINITY",
+        (Some("infinity"), _) | (None, "inf" | "infinity") => "INFINITY",
+        (Some("max"), _) if minus => "MIN",
+        (Some("max"), _) => "MAX",
+        (Some("lowest"), _) => "MIN",
+        _ => return None,
+    };
+    Some(format!("f64::{name}"))
 }
 
 /// The binding of an exported header `<..>(BINDING: TYPE) where ..`: the

@@ -13,11 +13,12 @@ pub fn rust(
     opts: &ImportOptions,
     decls: &BTreeMap<String, LeafDecl>,
     used: &[String],
+    customs: &[String],
     analysis: &Analysis,
     timed: bool,
 ) -> String {
     let (ctx, leaves) = (&opts.context, &opts.trait_name);
-    let users = user_types(analysis);
+    let users = user_types(analysis, decls, &[used, customs].concat());
     let mut out = header(ctx, leaves, timed, &users);
     out.push('\n');
     struct_def(&mut out, ctx, analysis, users.is_empty());
@@ -25,9 +26,19 @@ pub fn rust(
         .iter()
         .filter_map(|id| decls.get(id))
         .any(LeafDecl::writes);
+    let outputs = outputs
+        || customs
+            .iter()
+            .filter_map(|id| decls.get(id))
+            .any(LeafDecl::writes);
     if outputs {
         out.push_str(&format!(
             "\n/// Where a leaf writes an output port: a field of the context.\npub type Output<T> = fn(&mut {ctx}) -> &mut T;\n"
+        ));
+    }
+    if analysis.keyed.iter().any(|(id, _)| customs.contains(id)) {
+        out.push_str(&format!(
+            "\n/// Where a custom node reads an input port given a key: a field of the context.\npub type Input<T> = fn(&{ctx}) -> &T;\n"
         ));
     }
     out.push_str("\n/// The conditions and actions of the trees.\n");
@@ -42,6 +53,55 @@ pub fn rust(
     }
     let body: String = methods.into_iter().map(|(m, _)| m).collect();
     item(&mut out, &format!("pub trait {leaves}"), &body);
+    for id in customs {
+        if let Some(d) = decls.get(id) {
+            out.push('\n');
+            out.push_str(&constructor(id, d, ctx, analysis));
+        }
+    }
+    out
+}
+
+/// The trait that builds custom node `id` from its ports: the `.bt` calls
+/// `Id::new(..)`, which the user's type named `Id` provides by implementing it.
+fn constructor(id: &str, d: &LeafDecl, ctx: &str, analysis: &Analysis) -> String {
+    let (what, tr) = if d.is_hook() {
+        ("Decorator", "bt::Decorator")
+    } else {
+        ("Control node", "bt::Control")
+    };
+    let mut out = format!(
+        "/// {what} `{id}`, built once with the tree: implement this for your type,\n\
+         /// named `{id}` where the trees are compiled.\n"
+    );
+    let described: Vec<String> = d
+        .ports
+        .iter()
+        .filter_map(|p| {
+            Some(format!(
+                "/// - `{}`: {}\n",
+                p.name,
+                p.description.as_deref()?.replace('\n', " ")
+            ))
+        })
+        .collect();
+    if !described.is_empty() {
+        out.push_str("///\n");
+        out.extend(described);
+    }
+    let (params, odd) = params_of(id, d, analysis, true);
+    if odd {
+        out.push_str("#[allow(non_snake_case)]\n");
+    }
+    let body = format!(
+        "    /// The node, from its ports as the XML gives them.\n    fn new({}) -> Self;\n",
+        params.join(", ")
+    );
+    item(
+        &mut out,
+        &format!("pub trait New{id}: {tr}<{ctx}> + Sized"),
+        &body,
+    );
     out
 }
 
@@ -67,16 +127,27 @@ fn header(ctx: &str, leaves: &str, timed: bool, users: &BTreeSet<String>) -> Str
     out
 }
 
-/// The user's types that keys and ports have, which the text cannot define.
-fn user_types(analysis: &Analysis) -> BTreeSet<String> {
+/// The user's types that keys and the used nodes' ports have, which the
+/// text cannot define.
+fn user_types(
+    analysis: &Analysis,
+    decls: &BTreeMap<String, LeafDecl>,
+    used: &[String],
+) -> BTreeSet<String> {
+    let ports = used.iter().flat_map(|id| {
+        let ports = decls
+            .get(id)
+            .map(|d| d.ports.as_slice())
+            .unwrap_or_default();
+        ports
+            .iter()
+            .filter_map(|p| analysis.ports.get(&(id.clone(), p.name.clone())))
+    });
     analysis
         .keys
         .values()
-        .chain(analysis.ports.values())
-        .filter_map(|t| match t {
-            Ty::User(u) => Some(u.clone()),
-            _ => None,
-        })
+        .chain(ports)
+        .filter_map(|t| t.user().map(str::to_owned))
         .collect()
 }
 
@@ -127,6 +198,35 @@ fn struct_def(out: &mut String, ctx: &str, analysis: &Analysis, derive: bool) {
     item(out, &format!("pub struct {ctx}"), &fields);
 }
 
+/// The parameters for `d`'s ports (a custom node's input keys as
+/// `Input`s), and whether a name is not snake_case.
+fn params_of(id: &str, d: &LeafDecl, analysis: &Analysis, built: bool) -> (Vec<String>, bool) {
+    let mut params = Vec::new();
+    let mut seen = BTreeSet::new();
+    let mut odd = false;
+    for (i, p) in d.ports.iter().enumerate() {
+        let pname = match rust_ident(&p.name) {
+            Some(n) if seen.insert(n.clone()) => n,
+            _ => format!("arg{i}"),
+        };
+        odd |= !is_snake(unraw(&pname));
+        let port = (id.to_owned(), p.name.clone());
+        let ty = analysis.ports.get(&port).cloned().unwrap_or(Ty::Str);
+        let t = match p.dir {
+            Dir::In if built && analysis.keyed.contains(&port) => format!("Input<{}>", ty.field()),
+            Dir::In => ty.param(),
+            Dir::Out | Dir::InOut => format!("Output<{}>", ty.field()),
+        };
+        let t = if analysis.optional.contains(&port) {
+            format!("Option<{t}>")
+        } else {
+            t
+        };
+        params.push(format!("{pname}: {t}"));
+    }
+    (params, odd)
+}
+
 /// A method's declaration, and whether it has names that are not snake_case.
 fn method(id: &str, d: &LeafDecl, analysis: &Analysis) -> (String, bool) {
     let name = d.method(id).unwrap_or_else(|| id.to_owned());
@@ -158,25 +258,9 @@ fn method(id: &str, d: &LeafDecl, analysis: &Analysis) -> (String, bool) {
         "&mut self"
     };
     let mut params = vec![receiver.to_owned()];
-    let mut seen = BTreeSet::new();
-    let mut odd = !is_snake(unraw(&name));
-    for (i, p) in d.ports.iter().enumerate() {
-        let pname = match rust_ident(&p.name) {
-            Some(n) if seen.insert(n.clone()) => n,
-            _ => format!("arg{i}"),
-        };
-        odd |= !is_snake(unraw(&pname));
-        let ty = analysis
-            .ports
-            .get(&(id.to_owned(), p.name.clone()))
-            .cloned()
-            .unwrap_or(Ty::Str);
-        let t = match p.dir {
-            Dir::In => ty.param(),
-            Dir::Out | Dir::InOut => format!("Output<{}>", ty.field()),
-        };
-        params.push(format!("{pname}: {t}"));
-    }
+    let (ports, odd_port) = params_of(id, d, analysis, false);
+    params.extend(ports);
+    let odd = odd_port || !is_snake(unraw(&name));
     let ret = if d.is_hook() {
         ""
     } else if d.is_condition() {

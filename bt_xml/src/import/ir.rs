@@ -88,6 +88,18 @@ pub enum Kind {
         /// The port attributes as written, in order.
         ports: Vec<PortArg>,
     },
+    /// A custom `<Control>` or `<Decorator>` its model declares: the DSL's
+    /// `control(..)` / `decorator(..)` over a type the user writes.
+    Custom {
+        /// Its ID, which names the type.
+        id: String,
+        /// Whether the model declares it a `<Decorator>`.
+        decorator: bool,
+        /// The port attributes as written, in order (the model's, once analysed).
+        ports: Vec<PortArg>,
+        /// The children.
+        children: Vec<Node>,
+    },
     /// `Script` or `ScriptCondition`.
     Script {
         /// Whether it is `ScriptCondition`.
@@ -130,6 +142,9 @@ pub enum Value {
     Literal(String),
     /// `{key}`: a blackboard key, local to the tree.
     Key(String),
+    /// Not set, and the model gives no default: BT.CPP leaves the port
+    /// empty, and the Rust gets `None` for it.
+    Unset,
 }
 
 impl Value {
@@ -148,7 +163,9 @@ impl Node {
     /// The node's children, including switch arms.
     pub fn children(&self) -> &[Node] {
         match &self.kind {
-            Kind::Branch { children, .. } | Kind::Switch { children, .. } => children,
+            Kind::Branch { children, .. }
+            | Kind::Switch { children, .. }
+            | Kind::Custom { children, .. } => children,
             _ => &[],
         }
     }

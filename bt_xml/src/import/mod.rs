@@ -242,7 +242,7 @@ fn emit(
     decls: &BTreeMap<String, model::LeafDecl>,
     mut errors: Errors,
 ) -> Result<Imported, Vec<XmlError>> {
-    let (used, timed) = used_leaves(&trees);
+    let (used, customs, timed) = used_leaves(&trees);
     let Some(analysis) = analyze::analyze(&mut trees, &used, decls, &mut errors) else {
         return errors.finish(Imported::default());
     };
@@ -255,7 +255,7 @@ fn emit(
         emitter.tree(i, t);
     }
     let bt = std::mem::take(&mut emitter.out);
-    let rust = emit_rust::rust(opts, decls, &used, &analysis, timed);
+    let rust = emit_rust::rust(opts, decls, &used, &customs, &analysis, timed);
     errors.finish(Imported { bt, rust })
 }
 
@@ -305,10 +305,11 @@ fn is_timed(head: &str) -> bool {
     })
 }
 
-/// The leaf and hook IDs the trees use, in first-use order, and whether any
-/// node is timed.
-fn used_leaves(trees: &[ir::Tree]) -> (Vec<String>, bool) {
+/// The leaf and hook IDs the trees use, then the custom nodes' IDs, each in
+/// first-use order, and whether any node is timed.
+fn used_leaves(trees: &[ir::Tree]) -> (Vec<String>, Vec<String>, bool) {
     let mut used = Vec::new();
+    let mut customs = Vec::new();
     let mut timed = false;
     let mut stack: Vec<&ir::Node> = trees.iter().filter_map(|t| t.root.as_ref()).rev().collect();
     while let Some(n) = stack.pop() {
@@ -321,6 +322,7 @@ fn used_leaves(trees: &[ir::Tree]) -> (Vec<String>, bool) {
         }
         match &n.kind {
             ir::Kind::Leaf { id, .. } if !used.contains(id) => used.push(id.clone()),
+            ir::Kind::Custom { id, .. } if !customs.contains(id) => customs.push(id.clone()),
             ir::Kind::Branch { head, .. } | ir::Kind::Builtin(head) if is_timed(head) => {
                 timed = true
             }
@@ -328,5 +330,5 @@ fn used_leaves(trees: &[ir::Tree]) -> (Vec<String>, bool) {
         }
         stack.extend(n.children().iter().rev());
     }
-    (used, timed)
+    (used, customs, timed)
 }

@@ -176,6 +176,8 @@ impl<'a> Reader<'a> {
             self.subtree(e, id)
         } else if let Some(b) = builtins::builtin(id) {
             self.builtin(e, id, b, &kids, depth)
+        } else if let Some(decorator) = self.custom_category(id) {
+            self.custom(e, id, decorator, &kids, depth)
         } else {
             self.leaf(e, id, tag, &kids)
         }?;

@@ -24,6 +24,9 @@ pub enum Ty {
     Duration(&'static str),
     /// A type the user defines, named by the last segment of the C++ type.
     User(String),
+    /// `Vec<T>`, for `std::vector<T>`: BT.CPP writes its literals as
+    /// values separated by `;`.
+    List(Box<Ty>),
 }
 
 impl Ty {
@@ -32,16 +35,20 @@ impl Ty {
     pub fn from_cpp(text: &str) -> Option<Ty> {
         let t = text.trim();
         Some(match t {
+            // ROS message fields name their integers `int32`, `uint16`, ...
             "int" | "long" | "long long" | "short" | "int8_t" | "int16_t" | "int32_t"
-            | "int64_t" | "std::int32_t" | "std::int64_t" | "long int" => Ty::Int,
+            | "int64_t" | "std::int32_t" | "std::int64_t" | "long int" | "int8" | "int16"
+            | "int32" | "int64" => Ty::Int,
             "unsigned" | "unsigned int" | "unsigned long" | "unsigned long long"
             | "unsigned short" | "uint8_t" | "uint16_t" | "uint32_t" | "uint64_t" | "size_t"
-            | "std::size_t" | "std::uint32_t" | "std::uint64_t" | "unsigned long int" => Ty::UInt,
-            "double" | "float" => Ty::Double,
+            | "std::size_t" | "std::uint32_t" | "std::uint64_t" | "unsigned long int" | "uint8"
+            | "uint16" | "uint32" | "uint64" => Ty::UInt,
+            "double" | "float" | "float32" | "float64" => Ty::Double,
             "bool" => Ty::Bool,
             "std::string" | "string" | "std::string_view" | "BT::StringView" => Ty::Str,
             _ if t.contains("basic_string<char") => Ty::Str,
             _ if chrono(t).is_some() => Ty::Duration(chrono(t)?),
+            _ if vector(t).is_some() => Ty::List(Box::new(Ty::from_cpp(vector(t)?)?)),
             _ => {
                 let last = t.rsplit("::").next()?;
                 let path_ok = t.split("::").all(crate::names::is_ident);
@@ -63,6 +70,16 @@ impl Ty {
             Ty::Str => "String".into(),
             Ty::Duration(..) => "::core::time::Duration".into(),
             Ty::User(t) => t.clone(),
+            Ty::List(t) => format!("Vec<{}>", t.field()),
+        }
+    }
+
+    /// The user's type this type names, if any (`PoseStamped` for a list of them).
+    pub fn user(&self) -> Option<&str> {
+        match self {
+            Ty::User(u) => Some(u),
+            Ty::List(t) => t.user(),
+            _ => None,
         }
     }
 
@@ -94,6 +111,12 @@ impl Ty {
             other => format!("`{}`", other.field()),
         }
     }
+}
+
+/// The element type of `std::vector<T>` (nav2 writes `vector<T>`).
+fn vector(t: &str) -> Option<&str> {
+    let t = t.strip_prefix("std::").unwrap_or(t);
+    t.strip_prefix("vector<")?.strip_suffix('>').map(str::trim)
 }
 
 /// `std::chrono::milliseconds` and its kin (nav2 writes `chrono::..`):

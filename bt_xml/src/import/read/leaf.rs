@@ -34,10 +34,6 @@ impl Reader<'_> {
         }
         let declared = self.decls.get(id).map(|d| d.category);
         match declared {
-            Some(Category::Custom | Category::Decorator) => {
-                self.error(pos, format!("`{id}` is a custom control or decorator; the DSL has only BT.CPP's built-in ones"));
-                None
-            }
             Some(Category::SubTree) => {
                 self.error(
                     pos,
@@ -57,6 +53,62 @@ impl Reader<'_> {
             }
             _ => Some(()),
         }
+    }
+
+    /// Whether `id` is a custom node its model declares: `Some(true)` for a
+    /// `<Decorator>`, `Some(false)` for a `<Control>`.
+    pub(super) fn custom_category(&self, id: &str) -> Option<bool> {
+        match self.decls.get(id)?.category {
+            Category::Custom => Some(false),
+            Category::Decorator => Some(true),
+            _ => None,
+        }
+    }
+
+    /// A custom control or decorator: its ports as a leaf's, its children
+    /// as many as its category allows (a control takes at most 128, as the
+    /// code generator keeps a bit per child).
+    pub(super) fn custom(
+        &mut self,
+        e: X<'_, '_>,
+        id: &str,
+        decorator: bool,
+        kids: &[X<'_, '_>],
+        depth: usize,
+    ) -> Option<Kind> {
+        let ports = self.port_args(e, id);
+        let n = kids.len();
+        let wrong = match (decorator, n) {
+            (true, 1) | (false, 1..=128) => None,
+            (true, _) => Some((
+                1,
+                format!("`{id}` is a decorator and takes exactly one child, found {n}"),
+            )),
+            (false, 0) => Some((
+                0,
+                format!("`{id}` is a control node and needs at least one child"),
+            )),
+            (false, _) => Some((
+                128,
+                format!("`{id}` has {n} children; a custom control node takes at most 128"),
+            )),
+        };
+        if let Some((allowed, message)) = wrong {
+            let at = kids.get(allowed).map_or(self.at(e), |k| self.at(*k));
+            self.error(at, message);
+            return None;
+        }
+        let before = self.errors.len();
+        let children: Vec<Node> = kids
+            .iter()
+            .filter_map(|k| self.node(*k, depth + 1))
+            .collect();
+        (self.errors.len() == before).then(|| Kind::Custom {
+            id: id.to_owned(),
+            decorator,
+            ports,
+            children,
+        })
     }
 
     /// Checks that an explicit `<Condition>` or `<Action>` is what the leaf
@@ -257,7 +309,7 @@ impl Reader<'_> {
             }
             match Value::parse(v, n) {
                 Value::Key(k) => remaps.push((n.to_owned(), k)),
-                Value::Literal(_) => self.error(at, format!("`{n}=\"{v}\"` passes a value to the subtree's port `{n}`; the DSL's subtrees share the context, so only keys can be remapped (set `{n}` with a Script instead)")),
+                Value::Literal(_) | Value::Unset => self.error(at, format!("`{n}=\"{v}\"` passes a value to the subtree's port `{n}`; the DSL's subtrees share the context, so only keys can be remapped (set `{n}` with a Script instead)")),
             }
         }
         if attrs.iter().any(|a| a.contains("*/")) {

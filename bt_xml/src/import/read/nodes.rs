@@ -134,7 +134,7 @@ impl Reader<'_> {
                 );
                 None
             }
-            None => {
+            None | Some(Value::Unset) => {
                 self.error(
                     self.at(e),
                     format!("`{id}` needs `variable`, the blackboard key it switches on"),
