@@ -13,6 +13,9 @@ pub struct XmlError {
     pub column: u32,
     /// What is wrong, naming the element or node and what was expected.
     pub message: String,
+    /// The file the line and column are in, for an import of files
+    /// ([`import_file`](fn@crate::import_file)); `None` for the text given.
+    pub file: Option<std::path::PathBuf>,
 }
 
 impl XmlError {
@@ -22,12 +25,16 @@ impl XmlError {
             line: pos.line,
             column: pos.column,
             message: message.into(),
+            file: None,
         }
     }
 }
 
 impl fmt::Display for XmlError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if let Some(file) = &self.file {
+            write!(f, "{}:", file.display())?;
+        }
         write!(f, "{}:{}: {}", self.line, self.column, self.message)
     }
 }
@@ -116,6 +123,13 @@ impl Errors {
         self.0.push(XmlError::at(pos, message));
     }
 
+    /// Puts the errors from the `from`th on in `file`.
+    pub fn in_file(&mut self, from: usize, file: Option<&std::path::Path>) {
+        for e in &mut self.0[from..] {
+            e.file = file.map(std::path::Path::to_path_buf);
+        }
+    }
+
     /// How many errors so far.
     pub fn len(&self) -> usize {
         self.0.len()
@@ -126,7 +140,8 @@ impl Errors {
         if self.0.is_empty() {
             Ok(value)
         } else {
-            self.0.sort_by_key(|e| (e.line, e.column));
+            self.0
+                .sort_by(|a, b| (&a.file, a.line, a.column).cmp(&(&b.file, b.line, b.column)));
             self.0.dedup();
             Err(self.0)
         }

@@ -115,7 +115,7 @@
 //! node), wrong child counts, missing ports, scripts outside the subset, a
 //! `Parallel` threshold of 0 (which the DSL refuses), and the nodes the DSL
 //! lacks (`Precondition`, `SetBlackboard`, the `Loop*` and queue nodes,
-//! custom controls and decorators, `<include>`).
+//! and `<include>` when the text is given rather than its file).
 //!
 //! # Export
 //!
@@ -289,6 +289,18 @@ pub fn import_with_models(
     options: &ImportOptions,
 ) -> Result<Imported, Vec<XmlError>> {
     import::import(xml, models, options)
+}
+
+/// [`import_with_models`] of the file at `path`, with the files its
+/// `<include path=".."/>` elements name, each resolved relative to the file
+/// that includes it (BehaviorTree.CPP's rule); the included documents'
+/// trees and models join the main one's. Every error names its file.
+pub fn import_file(
+    path: &std::path::Path,
+    models: &Models,
+    options: &ImportOptions,
+) -> Result<Imported, Vec<XmlError>> {
+    import::import_file(path, models, options)
 }
 
 /// What an export may choose.

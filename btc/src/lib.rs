@@ -67,6 +67,17 @@ pub fn import_with_models(
         .map_err(|errors| Errors(errors.iter().map(|e| format!("{path}:{e}")).collect()))
 }
 
+/// [`import_with_models`] of the file at `path`, with the files its
+/// `<include path=".."/>` elements name (relative to the including file).
+/// Errors are `file:line:col: message`, in the file they are in.
+pub fn import_file(
+    path: &std::path::Path,
+    models: &bt_xml::Models,
+) -> Result<bt_xml::Imported, Errors> {
+    bt_xml::import_file(path, models, &bt_xml::ImportOptions::default())
+        .map_err(|errors| Errors(errors.iter().map(ToString::to_string).collect()))
+}
+
 /// The node models of a document of models, its errors named by `path`.
 pub fn models(xml: &str, path: &str) -> Result<bt_xml::Models, Errors> {
     bt_xml::Models::read(xml)

@@ -58,7 +58,8 @@ enum Command {
     /// Convert BehaviorTree.CPP v4 XML to a .bt file and the Rust its leaves
     /// need (a context struct and a trait with one method per leaf ID).
     Import {
-        /// The XML file.
+        /// The XML file; the files its <include path=".."/> elements name
+        /// are read too, relative to it.
         file: PathBuf,
         /// Where to write the .bt file (standard output without it).
         #[arg(long)]
@@ -195,12 +196,11 @@ fn run(command: Command) -> Result<ExitCode, Failure> {
             rust,
             models,
         } => {
-            let shown = file.display().to_string();
             let mut all = bt_xml::Models::default();
             for path in &models {
                 all.extend(btc::models(&read(path)?, &path.display().to_string())?);
             }
-            let imported = btc::import_with_models(&read(&file)?, &shown, &all)?;
+            let imported = btc::import_file(&file, &all)?;
             match &bt {
                 Some(path) => write(path, &imported.bt)?,
                 None => print!("{}", imported.bt),

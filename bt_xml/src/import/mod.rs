@@ -49,53 +49,191 @@ pub fn read_models(xml: &str) -> Result<BTreeMap<String, LeafDecl>, Vec<XmlError
 }
 
 /// Imports `xml` with the names of `opts`, the leaves it does not model
-/// taken from `models`.
+/// taken from `models`. An `<include>` is an error: it needs a file's
+/// location, which [`import_file`] has.
 pub fn import(
     xml: &str,
     models: &crate::Models,
     opts: &ImportOptions,
 ) -> Result<Imported, Vec<XmlError>> {
+    let sources = [Source {
+        path: None,
+        text: xml.to_owned(),
+    }];
+    import_sources(&sources, false, models, opts)
+}
+
+/// Imports the file at `path` and the files its `<include path=".."/>`
+/// elements name, each relative to the file that includes it, as
+/// BehaviorTree.CPP resolves them; every error names its file.
+pub fn import_file(
+    path: &std::path::Path,
+    models: &crate::Models,
+    opts: &ImportOptions,
+) -> Result<Imported, Vec<XmlError>> {
     let mut errors = Errors::default();
-    check_options(opts, &mut errors);
-    let Some(doc) = parse(xml, &mut errors) else {
-        return errors.finish(Imported::default());
-    };
-    let pos = positions(&doc);
-    let root = doc.root_element();
-    if root.tag_name().name() != "root" {
-        errors.push(
-            pos(root.range().start),
-            format!(
-                "expected <root BTCPP_format=\"4\">, found <{}>",
-                root.tag_name().name()
-            ),
-        );
+    let sources = load(path, &mut errors);
+    if errors.len() > 0 {
         return errors.finish(Imported::default());
     }
-    let main_attr = root_attributes(root, &pos, &mut errors);
-    let mut parts = root_children(root, &pos, &mut errors);
+    import_sources(&sources, true, models, opts)
+}
+
+/// One document to import.
+struct Source {
+    /// Its file, when imported from files.
+    path: Option<std::path::PathBuf>,
+    text: String,
+}
+
+/// The most files one import reads through `<include>`.
+const MAX_FILES: usize = 256;
+
+/// The file at `path` and every file its includes reach, in the order
+/// they are first included; a file included twice is read once.
+fn load(path: &std::path::Path, errors: &mut Errors) -> Vec<Source> {
+    let mut out: Vec<Source> = Vec::new();
+    let mut seen = BTreeSet::new();
+    // Each file to read, with the include that names it: (file index, offset).
+    let mut queue = std::collections::VecDeque::from([(path.to_path_buf(), None)]);
+    while let Some((file, from)) = queue.pop_front() {
+        let key = std::fs::canonicalize(&file).unwrap_or_else(|_| file.clone());
+        if !seen.insert(key) {
+            continue;
+        }
+        let fail = |errors: &mut Errors, message: String| {
+            let (pos, at) = match from {
+                Some((i, offset)) => {
+                    let s: &Source = &out[i];
+                    (Pos::of(&s.text, offset), s.path.as_deref())
+                }
+                None => (Pos::default(), Some(file.as_path())),
+            };
+            let before = errors.len();
+            errors.push(pos, message);
+            errors.in_file(before, at);
+        };
+        if out.len() == MAX_FILES {
+            fail(errors, format!("more than {MAX_FILES} files are included"));
+            break;
+        }
+        let text = match std::fs::read_to_string(&file) {
+            Ok(t) => t,
+            Err(e) => {
+                fail(errors, format!("cannot read `{}`: {e}", file.display()));
+                continue;
+            }
+        };
+        let before = errors.len();
+        if let Some(doc) = parse(&text, errors) {
+            let dir = file.parent().unwrap_or(std::path::Path::new(""));
+            let pos = positions(&doc);
+            for inc in doc
+                .root_element()
+                .children()
+                .filter(|c| c.has_tag_name("include"))
+            {
+                let at = pos(inc.range().start);
+                if inc.attribute("ros_pkg").is_some() {
+                    errors.push(at, "<include ros_pkg=\"..\"> needs ROS to find the package; give a `path` relative to this file instead");
+                    continue;
+                }
+                match inc.attribute("path") {
+                    Some(p) => queue.push_back((dir.join(p), Some((out.len(), inc.range().start)))),
+                    None => errors.push(at, "<include> needs a `path`"),
+                }
+            }
+        }
+        errors.in_file(before, Some(&file));
+        out.push(Source {
+            path: Some(file),
+            text,
+        });
+    }
+    out
+}
+
+/// Imports the documents of `sources`, the first the main one; `files`
+/// says whether their includes were read (else an `<include>` is an error).
+fn import_sources(
+    sources: &[Source],
+    files: bool,
+    models: &crate::Models,
+    opts: &ImportOptions,
+) -> Result<Imported, Vec<XmlError>> {
+    let mut errors = Errors::default();
+    check_options(opts, &mut errors);
+    let mut docs = Vec::new();
+    for s in sources {
+        let before = errors.len();
+        let doc = parse(&s.text, &mut errors);
+        errors.in_file(before, s.path.as_deref());
+        docs.extend(doc.map(|d| (s.path.as_deref(), d)));
+    }
+    if docs.len() < sources.len() {
+        return errors.finish(Imported::default());
+    }
+    let mut parts = RootParts {
+        decls: BTreeMap::new(),
+        trees: Vec::new(),
+        ids: BTreeSet::new(),
+    };
+    let mut main_attr = None;
+    for (i, (path, doc)) in docs.iter().enumerate() {
+        let before = errors.len();
+        let pos = positions(doc);
+        let root = doc.root_element();
+        if root.tag_name().name() != "root" {
+            errors.push(
+                pos(root.range().start),
+                format!(
+                    "expected <root BTCPP_format=\"4\">, found <{}>",
+                    root.tag_name().name()
+                ),
+            );
+        } else {
+            // An included document's `main_tree_to_execute` is not the import's.
+            let main = root_attributes(root, &pos, &mut errors);
+            if i == 0 {
+                main_attr = main;
+            }
+            parts.read(i, root, &pos, files, &mut errors);
+        }
+        errors.in_file(before, *path);
+    }
+    if errors.len() > 0 {
+        return errors.finish(Imported::default());
+    }
     for (id, decl) in models.decls() {
         parts
             .decls
             .entry(id.clone())
             .or_insert_with(|| decl.clone());
     }
-    if parts.trees.is_empty() && errors.len() == 0 {
+    if parts.trees.is_empty() {
+        let before = errors.len();
         errors.push(
-            pos(root.range().start),
+            positions(&docs[0].1)(docs[0].1.root_element().range().start),
             "the document has no <BehaviorTree>",
         );
+        errors.in_file(before, docs[0].0);
     }
-    let mut reader = read::Reader::new(&doc, parts.decls, parts.ids, errors);
-    let mut trees: Vec<ir::Tree> = parts
-        .trees
-        .into_iter()
-        .map(|(e, id, d)| reader.tree(e, id, d))
-        .collect();
+    let mut reader = read::Reader::new(&docs[0].1, parts.decls, parts.ids, errors);
+    let mut trees: Vec<ir::Tree> = Vec::new();
+    for (i, (path, doc)) in docs.iter().enumerate() {
+        reader.move_to(doc);
+        let before = reader.errors.len();
+        for (_, e, id, d) in parts.trees.iter().filter(|t| t.0 == i) {
+            trees.push(reader.tree(*e, id.clone(), d.clone()));
+        }
+        reader.errors.in_file(before, *path);
+    }
     let read::Reader {
         decls, mut errors, ..
     } = reader;
+    let before = errors.len();
     main_first(&mut trees, main_attr, &mut errors);
+    errors.in_file(before, docs[0].0);
     if errors.len() > 0 {
         return errors.finish(Imported::default());
     }
@@ -148,57 +286,66 @@ fn parse<'x>(xml: &'x str, errors: &mut Errors) -> Option<Document<'x>> {
 struct RootParts<'a, 'input> {
     /// The leaves of `<TreeNodesModel>`.
     decls: BTreeMap<String, model::LeafDecl>,
-    /// Each `<BehaviorTree>` with its ID and the doc comments before it.
-    trees: Vec<(X<'a, 'input>, String, Vec<String>)>,
+    /// Each `<BehaviorTree>` with its document's index, its ID and the doc
+    /// comments before it.
+    trees: Vec<(usize, X<'a, 'input>, String, Vec<String>)>,
     /// The trees' IDs.
     ids: BTreeSet<String>,
 }
 
-/// Reads `<root>`'s children: the trees (still unread) and the model.
-fn root_children<'a, 'input>(
-    root: X<'a, 'input>,
-    pos: &dyn Fn(usize) -> Pos,
-    errors: &mut Errors,
-) -> RootParts<'a, 'input> {
-    let mut parts = RootParts {
-        decls: BTreeMap::new(),
-        trees: Vec::new(),
-        ids: BTreeSet::new(),
-    };
-    // The comments right before a tree document it; a blank line or any
-    // other element in between cuts them off.
-    let mut docs = Vec::new();
-    for child in root.children() {
-        if child.is_comment() {
-            let text = child.text().unwrap_or("");
-            docs.extend(text.trim().lines().map(|l| format!(" {}", l.trim())));
-            continue;
-        }
-        if child.is_text() {
-            if child.text().is_some_and(|t| t.matches('\n').count() > 1) {
-                docs.clear();
+impl<'a, 'input> RootParts<'a, 'input> {
+    /// Reads the `<root>` of document `doc`: its trees (still unread) and
+    /// its model. `<include>`s were read already when `files`.
+    fn read(
+        &mut self,
+        doc: usize,
+        root: X<'a, 'input>,
+        pos: &dyn Fn(usize) -> Pos,
+        files: bool,
+        errors: &mut Errors,
+    ) {
+        // The comments right before a tree document it; a blank line or any
+        // other element in between cuts them off.
+        let mut docs = Vec::new();
+        for child in root.children() {
+            if child.is_comment() {
+                let text = child.text().unwrap_or("");
+                docs.extend(text.trim().lines().map(|l| format!(" {}", l.trim())));
+                continue;
             }
-            continue;
-        }
-        if !child.is_element() {
-            continue;
-        }
-        let at = pos(child.range().start);
-        match child.tag_name().name() {
-            "BehaviorTree" => parts.tree(child, at, std::mem::take(&mut docs), errors),
-            "TreeNodesModel" => model::read(child, pos, &mut parts.decls, errors),
-            "include" => errors.push(at, "<include> has no DSL equivalent: put the included trees in this document"),
+            if child.is_text() {
+                if child.text().is_some_and(|t| t.matches('\n').count() > 1) {
+                    docs.clear();
+                }
+                continue;
+            }
+            if !child.is_element() {
+                continue;
+            }
+            let at = pos(child.range().start);
+            match child.tag_name().name() {
+            "BehaviorTree" => self.tree(doc, child, at, std::mem::take(&mut docs), errors),
+            "TreeNodesModel" => model::read(child, pos, &mut self.decls, errors),
+            "include" if files => {}
+            "include" => errors.push(at, "<include> needs the file's location: import the file itself (`btc import FILE`, `bt_xml::import_file`)"),
             other => errors.push(at, format!("unknown element <{other}> in <root>; expected <BehaviorTree> or <TreeNodesModel>")),
         }
-        docs.clear();
+            docs.clear();
+        }
     }
-    parts
 }
 
 impl<'a, 'input> RootParts<'a, 'input> {
     /// Records a `<BehaviorTree>`, whose ID names a DSL tree: a Rust
     /// identifier, unique in the document.
-    fn tree(&mut self, e: X<'a, 'input>, at: Pos, docs: Vec<String>, errors: &mut Errors) {
+    fn tree(
+        &mut self,
+        doc: usize,
+        e: X<'a, 'input>,
+        at: Pos,
+        docs: Vec<String>,
+        errors: &mut Errors,
+    ) {
         match e.attribute("ID") {
             Some(id) if !crate::names::is_ident(id) || crate::names::is_keyword(id) => {
                 errors.push(
@@ -211,7 +358,7 @@ impl<'a, 'input> RootParts<'a, 'input> {
             Some(id) if !self.ids.insert(id.to_owned()) => {
                 errors.push(at, format!("two trees have the ID `{id}`"));
             }
-            Some(id) => self.trees.push((e, id.to_owned(), docs)),
+            Some(id) => self.trees.push((doc, e, id.to_owned(), docs)),
             None => errors.push(at, "<BehaviorTree> needs an `ID`"),
         }
     }

@@ -59,6 +59,11 @@ impl<'a> Reader<'a> {
         }
     }
 
+    /// Goes on reading in `doc`, another document of the same import.
+    pub fn move_to(&mut self, doc: &Document<'a>) {
+        self.lines = Lines::new(doc.input_text());
+    }
+
     /// The position of byte `offset`.
     pub fn pos(&self, offset: usize) -> Pos {
         self.lines.pos(offset)
