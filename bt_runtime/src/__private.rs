@@ -624,7 +624,8 @@ pub fn subtree<T: crate::Tree<C>, C: ?Sized, O: Observer>(
     }
 }
 
-/// A custom node's value stored in the tree, with whether it is running.
+/// A custom node's value stored in the tree, with whether it is running
+/// and whether it is active (BehaviorTree.CPP: its status is not idle).
 ///
 /// The value is taken out while the node ticks, so that its `tick` can hold
 /// it and the tree (through the children handle) at once without `unsafe`;
@@ -634,6 +635,7 @@ pub fn subtree<T: crate::Tree<C>, C: ?Sized, O: Observer>(
 pub struct NodeSlot<T> {
     node: Option<T>,
     running: bool,
+    active: bool,
 }
 
 impl<T> NodeSlot<T> {
@@ -642,6 +644,7 @@ impl<T> NodeSlot<T> {
         NodeSlot {
             node: Some(node),
             running: false,
+            active: false,
         }
     }
 
@@ -650,6 +653,13 @@ impl<T> NodeSlot<T> {
     #[inline]
     pub const fn running(&self) -> bool {
         self.running
+    }
+
+    /// Whether the node has been ticked since it was last halted or reset:
+    /// its next tick continues an activation rather than starting one.
+    #[inline]
+    pub const fn active(&self) -> bool {
+        self.active
     }
 
     /// The node, out of the tree for its tick.
@@ -661,21 +671,32 @@ impl<T> NodeSlot<T> {
         }
     }
 
-    /// The node back after its tick, which returned `status`.
+    /// The node back after its tick, which returned `status`; a completed
+    /// node stays active only where `keep` (its parent, a custom node,
+    /// resets it through the handle).
     #[inline]
-    pub fn put(&mut self, node: T, status: Status) {
+    pub fn put(&mut self, node: T, status: Status, keep: bool) {
         self.node = Some(node);
         self.running = matches!(status, Status::Running);
+        self.active = self.running || keep;
     }
 
     /// The node, to halt it; it is idle afterwards.
     #[inline]
     pub fn halt(&mut self) -> &mut T {
         self.running = false;
+        self.active = false;
         match &mut self.node {
             Some(node) => node,
             None => poisoned(),
         }
+    }
+
+    /// A completed node made idle, without a halt (BehaviorTree.CPP's
+    /// `resetStatus`): its next tick starts an activation.
+    #[inline]
+    pub fn reset(&mut self) {
+        self.active = false;
     }
 }
 

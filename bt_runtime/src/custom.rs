@@ -1,5 +1,5 @@
 //! The user's own control nodes and decorators (semantics CUSTOM-1 to
-//! CUSTOM-4): `control(EXPR) { .. }` and `decorator(EXPR) { .. }`.
+//! CUSTOM-5): `control(EXPR) { .. }` and `decorator(EXPR) { .. }`.
 //!
 //! The node's value is built once by `EXPR` and stored inline in the tree,
 //! as a [`Task`](crate::Task) is. Each tick the tree calls the node's `tick`
@@ -18,12 +18,19 @@ use crate::Status;
     label = "`control(...)` needs a value whose type implements `bt::Control<{C}>`"
 )]
 pub trait Control<C: ?Sized> {
+    /// Called before `tick` when the node starts an activation
+    /// (BehaviorTree.CPP: ticked while its status is idle), as a task's
+    /// `on_start` is (CUSTOM-5). Initialise here what an activation uses.
+    fn on_start(&mut self, ctx: &mut C) {
+        let _ = ctx;
+    }
+
     /// Ticks the node: tick, halt and ask about its children through
     /// `children`, and return the node's status.
     ///
-    /// A child still running when the node returns anything but `Running`
-    /// is halted by the tree (CUSTOM-2), so a completed node never leaves
-    /// running work behind.
+    /// When the node returns anything but `Running`, the tree halts the
+    /// children still running and resets the others (CUSTOM-2), so a
+    /// completed node never leaves running work behind.
     fn tick<K: Children<C>>(&mut self, ctx: &mut C, children: &mut K) -> Status;
 
     /// The node is halted, after its running children were (CUSTOM-3):
@@ -44,9 +51,15 @@ pub trait Control<C: ?Sized> {
     label = "`decorator(...)` needs a value whose type implements `bt::Decorator<{C}>`"
 )]
 pub trait Decorator<C: ?Sized> {
+    /// Called before `tick` when the node starts an activation: as
+    /// [`Control::on_start`].
+    fn on_start(&mut self, ctx: &mut C) {
+        let _ = ctx;
+    }
+
     /// Ticks the node: tick or halt its child through `child`, and return
-    /// the node's status. A child still running when the node returns
-    /// anything but `Running` is halted by the tree (CUSTOM-2).
+    /// the node's status. When it returns anything but `Running`, the tree
+    /// halts the child if it is still running (CUSTOM-2).
     fn tick<K: Child<C>>(&mut self, ctx: &mut C, child: &mut K) -> Status;
 
     /// The node is halted, after its child if that was running: as
@@ -73,11 +86,13 @@ pub trait Children<C: ?Sized> {
     /// Ticks child `i` and returns its status.
     fn tick(&mut self, i: usize, ctx: &mut C) -> Status;
 
-    /// Halts child `i` if it is running (BehaviorTree.CPP's `haltChild`).
+    /// Halts child `i` if it is running, and resets it either way
+    /// (BehaviorTree.CPP's `haltChild`): a custom node there starts a new
+    /// activation when next ticked (CUSTOM-5).
     fn halt(&mut self, i: usize, ctx: &mut C);
 
-    /// Halts every running child, in order (BehaviorTree.CPP's
-    /// `haltChildren`).
+    /// Halts every running child, in order, and resets every child
+    /// (BehaviorTree.CPP's `haltChildren`).
     fn halt_all(&mut self, ctx: &mut C);
 
     /// Whether child `i` returned `Running` when last ticked and has not
@@ -90,7 +105,7 @@ pub trait Child<C: ?Sized> {
     /// Ticks the child and returns its status.
     fn tick(&mut self, ctx: &mut C) -> Status;
 
-    /// Halts the child if it is running.
+    /// Halts the child if it is running, and resets it either way.
     fn halt(&mut self, ctx: &mut C);
 
     /// Whether the child returned `Running` when last ticked and has not

@@ -371,3 +371,78 @@ fn custom_1_children_may_yield_and_be_subtrees() {
     calls!(s, ["halt inner", "program halted"]);
     s.assert_plans_used();
 }
+
+/// A decorator that logs its activations and passes its child's status.
+pub struct Counted {
+    name: &'static str,
+}
+
+impl Decorator<Script> for Counted {
+    fn on_start(&mut self, s: &mut Script) {
+        s.note(&format!("start {}", self.name));
+    }
+
+    fn tick<K: Child<Script>>(&mut self, s: &mut Script, child: &mut K) -> Status {
+        child.tick(s)
+    }
+}
+
+bt! {
+    tree UnderBuiltIn(s: Script) {
+        sequence {
+            decorator(Counted { name: "x" }) { action(s.run("x")) }
+            action(s.run("after"))
+        }
+    }
+
+    tree UnderCustom(s: Script) {
+        control(Program::new(&[
+            &[Tick(0), Return(Status::Running)],
+            &[Tick(0), Return(Status::Running)],
+            &[Halt(0), Tick(0), Return(Status::Running)],
+            &[Tick(0), Return(Status::Success)],
+            &[Tick(0), Return(Status::Success)],
+        ])) {
+            decorator(Counted { name: "x" }) { action(s.run("x")) }
+        }
+    }
+}
+
+// CUSTOM-5: under a built-in parent, a custom node that completed starts a
+// new activation on its next tick; while it runs, it continues one.
+#[test]
+fn custom_5_a_built_in_parent_resets_a_completed_custom_node() {
+    let (mut t, mut s) = (UnderBuiltIn::new(), Script::new());
+    s.plan("x", &[R, S, S]).plan("after", &[R, S, R]);
+    assert_eq!(t.tick(&mut s), R);
+    calls!(s, ["start x", "x"]);
+    assert_eq!(t.tick(&mut s), R);
+    calls!(s, ["x", "after"]);
+    assert_eq!(t.tick(&mut s), S);
+    calls!(s, ["after"]);
+    assert_eq!(t.tick(&mut s), R);
+    calls!(s, ["start x", "x", "after"]);
+    s.assert_plans_used();
+}
+
+// CUSTOM-5: under a custom parent, a completed child stays active until the
+// parent resets it through the handle, or completes (CUSTOM-2).
+#[test]
+fn custom_5_a_custom_parent_resets_its_children_itself() {
+    let (mut t, mut s) = (UnderCustom::new(), Script::new());
+    s.plan("x", &[S, S, S, S, S]);
+    assert_eq!(t.tick(&mut s), R);
+    calls!(s, ["start x", "x", "0=Success"]);
+    // Ticked again without a reset: the activation goes on.
+    assert_eq!(t.tick(&mut s), R);
+    calls!(s, ["x", "0=Success"]);
+    // `halt(0)` of a completed child resets it.
+    assert_eq!(t.tick(&mut s), R);
+    calls!(s, ["start x", "x", "0=Success"]);
+    // The parent completes: its children are reset with it.
+    assert_eq!(t.tick(&mut s), S);
+    calls!(s, ["x", "0=Success"]);
+    assert_eq!(t.tick(&mut s), S);
+    calls!(s, ["start x", "x", "0=Success"]);
+    s.assert_plans_used();
+}

@@ -1,5 +1,5 @@
 //! The user's own nodes, `control(EXPR)` and `decorator(EXPR)` (CUSTOM-1
-//! to CUSTOM-4): the value stored inline, the mask of its running children,
+//! to CUSTOM-5): the value stored inline, the mask of its running children,
 //! its tick through a children handle, and the `Kids` impl that handle
 //! reaches the children through (a `match` on the index per method).
 
@@ -32,6 +32,16 @@ impl Emitter<'_> {
             self.children_gate(id),
         );
         vec![slot, mask]
+    }
+
+    /// The children of node `id` that are custom nodes, with their indices.
+    fn custom_children(&self, id: usize) -> impl Iterator<Item = (usize, usize)> + '_ {
+        self.node(id)
+            .children
+            .iter()
+            .copied()
+            .enumerate()
+            .filter(|&(_, c)| matches!(self.node(c).kind, Kind::Custom { .. }))
     }
 
     fn kids_mask(&self, id: usize) -> TokenStream {
@@ -76,17 +86,29 @@ impl Emitter<'_> {
         let tick = self.custom_call(id, "tick");
         let n = Literal::usize_unsuffixed(id);
         let kids = self.kids_trait(id);
-        let settle = (self.children_gate(id).to_string() != "false").then(|| {
+        let resets = self.custom_children(id).next().is_some();
+        let settle = (resets || self.children_gate(id).to_string() != "false").then(|| {
             quote! {
                 if __bt_s != __BtRunning {
                     #kids::halt_kids(self, #ctx, __bt_obs);
                 }
             }
         });
+        let on_start = self.custom_call(id, "on_start");
+        // CUSTOM-5: under a built-in parent, a completed node is reset (the
+        // parent moves on or resets it before it is ticked again); under a
+        // custom one it stays active until that node resets it.
+        let keep = self
+            .node(id)
+            .parent
+            .is_some_and(|p| matches!(self.node(p).kind, Kind::Custom { .. }));
         quote! {{
             let mut __bt_n = __bt::NodeSlot::take(&mut self.#f);
+            if !__bt::NodeSlot::active(&self.#f) {
+                #on_start(&mut __bt_n, #ctx);
+            }
             let __bt_s = #tick(&mut __bt_n, #ctx, &mut __bt::Handle::<_, _, #n>::new(self, __bt_obs, __bt_wake));
-            __bt::NodeSlot::put(&mut self.#f, __bt_n, __bt_s);
+            __bt::NodeSlot::put(&mut self.#f, __bt_n, __bt_s, #keep);
             #settle
             __bt_s
         }}
@@ -113,7 +135,7 @@ impl Emitter<'_> {
             let f = self.field(node.id);
             let idle = format_ident!("__bt_idle_{}", node.id);
             let on_halted = self.custom_call(node.id, "on_halted");
-            before.extend(quote!(let #idle = !self.#f.running();));
+            before.extend(quote!(let #idle = !__bt::NodeSlot::running(&self.#f);));
             after.extend(quote! {
                 if #idle {
                     #on_halted(__bt::NodeSlot::halt(&mut self.#f), #ctx);
@@ -178,6 +200,15 @@ impl Emitter<'_> {
         });
         let clear = Self::set_slot(&mask, &m, quote!(__bt_m & !__bt_bit));
         let clear_all = Self::set_slot(&mask, &m, quote!(0));
+        // A completed custom child is reset: its next tick starts afresh.
+        let reset_arms = self.custom_children(id).map(|(i, c)| {
+            let (i, f) = (Literal::usize_unsuffixed(i), self.field(c));
+            quote!(#i => __bt::NodeSlot::reset(&mut self.#f),)
+        });
+        let reset_all = self.custom_children(id).map(|(_, c)| {
+            let f = self.field(c);
+            quote!(__bt::NodeSlot::reset(&mut self.#f);)
+        });
         let allowed = crate::emit::allowed_lints();
         quote! {
             #[allow(unused_variables, unused_mut, unused_assignments, unreachable_code)]
@@ -212,6 +243,11 @@ impl Emitter<'_> {
                             #(#halt_arms)*
                             _ => {}
                         }
+                    } else {
+                        match __bt_i {
+                            #(#reset_arms)*
+                            _ => {}
+                        }
                     }
                 }
 
@@ -222,6 +258,7 @@ impl Emitter<'_> {
                         #clear_all
                         #(#halt_all)*
                     }
+                    #(#reset_all)*
                 }
 
                 #[inline]
