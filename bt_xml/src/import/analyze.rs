@@ -19,11 +19,12 @@ pub struct Analysis {
     pub keys: BTreeMap<String, Ty>,
     /// Every port's type.
     pub ports: HashMap<(String, String), Ty>,
-    /// The ports, by `(ID, port)`, that some node leaves unset with no
-    /// default: their Rust arguments are `Option`s.
+    /// The ports, by `(ID, port)`, whose Rust arguments are `Option`s: a
+    /// leaf's that some node leaves unset with no default, and a custom
+    /// node's without a default.
     pub optional: std::collections::HashSet<(String, String)>,
-    /// The input ports of custom nodes that some node gives a key: their
-    /// constructors take an accessor (`Input<T>`) for every node.
+    /// The input ports of custom nodes whose type is the user's: their
+    /// constructors take an accessor (`Input<T>`) that reads a key.
     pub keyed: std::collections::HashSet<(String, String)>,
 }
 
@@ -110,9 +111,22 @@ pub fn analyze(
                 Kind::Leaf { id, ports } | Kind::Custom { id, ports, .. } => Some((id, ports)),
                 _ => None,
             };
-            if let Kind::Custom { id, ports, .. } = &n.kind {
-                for p in ports.iter().filter(|p| matches!(p.value, Value::Key(_))) {
-                    keyed.insert((id.clone(), p.name.clone()));
+            // A custom node's constructor has one signature wherever the
+            // model is used: it follows the model alone. A port without a
+            // default is an `Option`; an input of a type of the user's is
+            // read through an accessor, any other input is a value.
+            if let Kind::Custom { id, .. } = &n.kind
+                && let Some(d) = decls.get(id)
+            {
+                for p in &d.ports {
+                    let port = (id.clone(), p.name.clone());
+                    if p.default.is_none() {
+                        optional.insert(port.clone());
+                    }
+                    let ty = ports.get(&port);
+                    if p.dir == Dir::In && ty.is_some_and(|t| t.user().is_some()) {
+                        keyed.insert(port);
+                    }
                 }
             }
             for (id, ports) in calls.chain(own) {

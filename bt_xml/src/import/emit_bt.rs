@@ -356,6 +356,13 @@ impl<'a> Emitter<'a> {
         args
     }
 
+    /// Whether custom node `id` reads port `p` through an accessor.
+    fn keyed(&self, id: &str, p: &PortDecl) -> bool {
+        self.analysis
+            .keyed
+            .contains(&(id.to_owned(), p.name.clone()))
+    }
+
     fn port_type(&self, id: &str, p: &PortDecl) -> Ty {
         self.analysis
             .ports
@@ -370,8 +377,16 @@ impl<'a> Emitter<'a> {
         match &a.value {
             Value::Unset => String::new(),
             Value::Key(k) if p.dir != Dir::In => format!("|b| &mut b.{}", self.key(k).0),
-            // Built before any tick, a custom node reads keys through an accessor.
-            Value::Key(k) if how == Use::Built => format!("|b| &b.{}", self.key(k).0),
+            // Built before any tick, a custom node reads keys through an
+            // accessor, for the ports whose type is the user's.
+            Value::Key(k) if how == Use::Built && self.keyed(id, p) => {
+                format!("|b| &b.{}", self.key(k).0)
+            }
+            Value::Key(k) if how == Use::Built => {
+                let ty = self.port_type(id, p);
+                self.errors.push(a.pos, format!("`{}=\"{{{k}}}\"` of `{id}` reads a key, but a custom node's port of {} is a value given when the tree is built: give a literal", p.name, ty.describe()));
+                "Default::default()".into()
+            }
             Value::Key(k) => {
                 let (f, ty) = self.key(k);
                 match ty {
@@ -381,23 +396,10 @@ impl<'a> Emitter<'a> {
                     _ => format!("{b}.{f}.clone()"),
                 }
             }
-            Value::Literal(v)
-                if how == Use::Built
-                    && self
-                        .analysis
-                        .keyed
-                        .contains(&(id.to_owned(), p.name.clone())) =>
-            {
+            Value::Literal(v) if how == Use::Built && self.keyed(id, p) => {
                 let ty = self.port_type(id, p);
-                let lit = literal(v, &ty).filter(|_| ty.is_copy());
-                match lit {
-                    // A constant borrowed for ever: `|_| &1.5`.
-                    Some(lit) => format!("|_| &{lit}"),
-                    None => {
-                        self.errors.push(a.pos, format!("`{}=\"{v}\"` of `{id}` is a literal, but other `{id}` nodes give the port a key: a custom node's port of {} takes one or the other", p.name, ty.describe()));
-                        "Default::default()".into()
-                    }
-                }
+                self.errors.push(a.pos, format!("`{}=\"{v}\"` of `{id}` is a literal, but the node reads its port of {} from a key, as in `{}=\"{{key}}\"`", p.name, ty.describe(), p.name));
+                "Default::default()".into()
             }
             Value::Literal(v) => {
                 let ty = self
