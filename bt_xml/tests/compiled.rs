@@ -468,15 +468,20 @@ mod custom_nodes {
     }
 
     /// Reads its target through the accessor it was given, and writes
-    /// whether its child reached it.
+    /// whether its child reached it; the ports without a default are
+    /// optional, as in BT.CPP.
     pub struct Follow {
-        target: Input<Pose2D>,
+        target: Option<Input<Pose2D>>,
         distance: f64,
-        reached: Output<bool>,
+        reached: Option<Output<bool>>,
     }
 
     impl NewFollow for Follow {
-        fn new(target: Input<Pose2D>, distance: f64, reached: Output<bool>) -> Self {
+        fn new(
+            target: Option<Input<Pose2D>>,
+            distance: f64,
+            reached: Option<Output<bool>>,
+        ) -> Self {
             Follow {
                 target,
                 distance,
@@ -487,13 +492,17 @@ mod custom_nodes {
 
     impl Decorator<Blackboard> for Follow {
         fn tick<K: Child<Blackboard>>(&mut self, b: &mut Blackboard, child: &mut K) -> Status {
-            let target = (self.target)(b);
+            let Some(target) = self.target.map(|t| t(b).clone()) else {
+                return Status::Failure;
+            };
             log(format!(
                 "follow {};{} within {}",
                 target.x, target.y, self.distance
             ));
             let status = child.tick(b);
-            *(self.reached)(b) = status == Status::Success;
+            if let Some(reached) = self.reached {
+                *reached(b) = status == Status::Success;
+            }
             status
         }
     }

@@ -27,10 +27,15 @@ pub struct Meta {
     pub inout: bool,
     /// `None` when the comment gives no type, `Some(None)` for `_` (untyped).
     pub ty: Option<Option<String>>,
+    /// The model's default, after ` = ` (custom nodes' ports).
+    pub default: Option<String>,
 }
 
 pub fn meta(comment: &str) -> Option<Meta> {
-    let c = comment.trim();
+    let (c, default) = match comment.split_once(" = ") {
+        Some((c, d)) => (c.trim(), Some(d.trim().to_owned())),
+        None => (comment.trim(), None),
+    };
     let (name, rest) = match c.split_once(':') {
         Some((n, r)) => (n.trim(), Some(r.trim())),
         None => (c, None),
@@ -57,6 +62,7 @@ pub fn meta(comment: &str) -> Option<Meta> {
         name: name.to_owned(),
         inout,
         ty,
+        default,
     })
 }
 

@@ -79,6 +79,8 @@ pub struct PortModel {
     pub stated: Option<Option<String>>,
     /// The type a literal argument implies.
     pub implied: Option<&'static str>,
+    /// The default a comment gave.
+    pub default: Option<String>,
 }
 
 impl PortModel {
@@ -486,6 +488,7 @@ impl Called<'_> {
                 dir,
                 stated: None,
                 implied: None,
+                default: meta.as_ref().and_then(|m| m.default.clone()),
             });
         }
         let port = &mut entry.ports[n];

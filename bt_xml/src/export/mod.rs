@@ -260,6 +260,9 @@ fn model(registry: &Registry, trees: &[String], declared: &[Declared]) -> Elemen
             if let Some(t) = p.ty() {
                 port.attr("type", t);
             }
+            if let Some(d) = &p.default {
+                port.attr("default", d.clone());
+            }
             e.children.push(port);
         }
         m.children.push(e);

@@ -344,7 +344,17 @@ impl<'a> Emitter<'a> {
                 (_, false) => value,
             };
             let literal = matches!(a.value, Value::Literal(_));
-            let comment = port_comment(p, literal);
+            let mut comment = port_comment(p, literal);
+            // A custom node's defaults shape its constructor; export writes
+            // them back to the model from the comment.
+            if how == Use::Built
+                && let Some(d) = &p.default
+                && comment_safe(d)
+                && !d.contains('=')
+            {
+                comment.truncate(comment.len() - 3);
+                comment.push_str(&format!(" = {} */", d.trim()));
+            }
             if !comment_safe(&comment[2..comment.len() - 2]) {
                 self.errors.push(
                     pos,

@@ -58,5 +58,5 @@ pub trait NewRetrying: bt::Control<Blackboard> + Sized {
 /// named `Follow` where the trees are compiled.
 pub trait NewFollow: bt::Decorator<Blackboard> + Sized {
     /// The node, from its ports as the XML gives them.
-    fn new(target: Input<Pose2D>, distance: f64, reached: Output<bool>) -> Self;
+    fn new(target: Option<Input<Pose2D>>, distance: f64, reached: Option<Output<bool>>) -> Self;
 }

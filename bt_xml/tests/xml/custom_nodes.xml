@@ -22,11 +22,11 @@
             <input_port name="number_of_retries" type="int" default="1">Attempts of the first child</input_port>
         </Control>
         <Decorator ID="Throttle">
-            <input_port name="hz" type="double">Ticks per second</input_port>
+            <input_port name="hz" type="double" default="1.0">Ticks per second</input_port>
         </Decorator>
         <Decorator ID="Follow">
             <input_port name="target" type="Pose2D"/>
-            <input_port name="distance" type="double"/>
+            <input_port name="distance" type="double" default="1.0"/>
             <output_port name="reached" type="bool"/>
         </Decorator>
         <Action ID="Scan">
