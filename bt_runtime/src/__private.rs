@@ -634,17 +634,23 @@ pub fn subtree<T: crate::Tree<C>, C: ?Sized, O: Observer>(
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct NodeSlot<T> {
     node: Option<T>,
-    running: bool,
-    active: bool,
+    /// [`IDLE`], [`RUNNING`] or [`DONE`]: one byte, written once a tick.
+    state: u8,
 }
+
+/// Not active: the next tick starts an activation.
+const IDLE: u8 = 0;
+/// Returned `Running` on its last tick.
+const RUNNING: u8 = 1;
+/// Completed, and not reset yet by its parent (a custom node).
+const DONE: u8 = 2;
 
 impl<T> NodeSlot<T> {
     /// An idle node.
     pub const fn new(node: T) -> Self {
         NodeSlot {
             node: Some(node),
-            running: false,
-            active: false,
+            state: IDLE,
         }
     }
 
@@ -652,14 +658,14 @@ impl<T> NodeSlot<T> {
     /// been halted since.
     #[inline]
     pub const fn running(&self) -> bool {
-        self.running
+        self.state == RUNNING
     }
 
     /// Whether the node has been ticked since it was last halted or reset:
     /// its next tick continues an activation rather than starting one.
     #[inline]
     pub const fn active(&self) -> bool {
-        self.active
+        self.state != IDLE
     }
 
     /// The node, out of the tree for its tick.
@@ -677,15 +683,17 @@ impl<T> NodeSlot<T> {
     #[inline]
     pub fn put(&mut self, node: T, status: Status, keep: bool) {
         self.node = Some(node);
-        self.running = matches!(status, Status::Running);
-        self.active = self.running || keep;
+        self.state = match status {
+            Status::Running => RUNNING,
+            _ if keep => DONE,
+            _ => IDLE,
+        };
     }
 
     /// The node, to halt it; it is idle afterwards.
     #[inline]
     pub fn halt(&mut self) -> &mut T {
-        self.running = false;
-        self.active = false;
+        self.state = IDLE;
         match &mut self.node {
             Some(node) => node,
             None => poisoned(),
@@ -696,7 +704,7 @@ impl<T> NodeSlot<T> {
     /// `resetStatus`): its next tick starts an activation.
     #[inline]
     pub fn reset(&mut self) {
-        self.active = false;
+        self.state = IDLE;
     }
 }
 

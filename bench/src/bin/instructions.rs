@@ -23,6 +23,7 @@ const IMPLEMENTATIONS: &[&str] = &[
     "seed/if-then",
     "seed/bt",
     "seed/bt-observed",
+    "seed/bt-custom",
     "seed/box-dyn",
     "seed/bonsai",
     "seed/behaviortree-rs",
@@ -64,6 +65,13 @@ fn main() {
             let mut t = seed::Explorer::new();
             run(&seed::inputs(), n, |mut a| {
                 t.tick_with(&mut a, &mut Nothing);
+                black_box(a.decision);
+            })
+        }
+        "seed/bt-custom" => {
+            let mut t = seed::ExplorerCustom::new();
+            run(&seed::inputs(), n, |mut a| {
+                t.tick(&mut a);
                 black_box(a.decision);
             })
         }

@@ -6,15 +6,17 @@ use super::{game, seed, vacuum};
 #[test]
 fn seed_implementations_agree() {
     let mut tree = seed::Explorer::new();
+    let mut custom = seed::ExplorerCustom::new();
     let boxed = seed::boxed::build();
     for input in seed::inputs() {
-        let (mut a, mut b, mut c) = (input, input, input);
+        let (mut a, mut b, mut c, mut d) = (input, input, input, input);
         seed::if_then(&mut a);
         assert_eq!(tree.tick(&mut b), bt::Status::Success);
         assert!(boxed.run(&mut c));
+        assert_eq!(custom.tick(&mut d), bt::Status::Success);
         assert_eq!(
-            (a.decision, a.decision),
-            (b.decision, c.decision),
+            (a.decision, a.decision, a.decision),
+            (b.decision, c.decision, d.decision),
             "{input:?}"
         );
     }

@@ -97,6 +97,66 @@ bt! {
     }
 }
 
+/// A sequence written as a custom node, as a user would write one, for
+/// children that never run (the seed's): ticks them in order until one
+/// does not succeed.
+pub struct UserSequence;
+
+impl<C: ?Sized> bt::Control<C> for UserSequence {
+    #[inline]
+    fn tick<K: bt::Children<C>>(&mut self, ctx: &mut C, children: &mut K) -> Status {
+        for i in 0..children.len() {
+            match children.tick(i, ctx) {
+                Status::Success => {}
+                other => return other,
+            }
+        }
+        Status::Success
+    }
+}
+
+/// A fallback written as a custom node: ticks children in order until one
+/// does not fail.
+pub struct UserFallback;
+
+impl<C: ?Sized> bt::Control<C> for UserFallback {
+    #[inline]
+    fn tick<K: bt::Children<C>>(&mut self, ctx: &mut C, children: &mut K) -> Status {
+        for i in 0..children.len() {
+            match children.tick(i, ctx) {
+                Status::Failure => {}
+                other => return other,
+            }
+        }
+        Status::Failure
+    }
+}
+
+bt! {
+    /// The seed's tree with its sequences and fallbacks as custom nodes:
+    /// what a custom node costs against a built-in one.
+    pub tree ExplorerCustom(agent: Agent) {
+        control(UserFallback) {
+            control(UserSequence) {
+                condition(agent.unknown_area_detected)
+                control(UserFallback) {
+                    control(UserSequence) {
+                        condition(agent.teammate_nearby)
+                        condition(agent.model_confidence > 0.7)
+                        action(agent.decide(Decision::CollaborativeDetailed))
+                    }
+                    control(UserSequence) {
+                        condition(agent.teammate_nearby)
+                        action(agent.decide(Decision::CollaborativeRiskReduction))
+                    }
+                    action(agent.decide(Decision::Solo))
+                }
+            }
+            action(agent.decide(Decision::Patrol))
+        }
+    }
+}
+
 /// The seed's Python node classes, ported: `run` returns success as a bool.
 pub mod boxed {
     use super::{Agent, Decision};
