@@ -81,6 +81,19 @@
 //! | `_failureIf`, `_successIf`, `_skipIf`, `_while` | `#[failure_if(..)]`, `#[success_if(..)]`, `#[skip_if(..)]`, `#[while_(..)]` |
 //! | `_onSuccess`, `_onFailure`, `_post`, `_onHalted` | `#[on_success(..)]`, `#[on_failure(..)]`, `#[post(..)]`, `#[on_halted(..)]` |
 //! | `<!-- #[on_halted(..)] --><OnHaltedStop>child</OnHaltedStop>`, a `<Decorator>` of the model | `#[on_halted(ctx.stop())] child`, and `fn stop(&mut self)` |
+//! | any other `<Control ID="RecoveryNode">` / `<Decorator ID="RateController">` of the model | `control(RecoveryNode::new(..)) { .. }`, `decorator(RateController::new(..)) { .. }`, and `pub trait NewRecoveryNode: bt::Control<Blackboard> + Sized { fn new(..) -> Self; }` |
+//! | `<include path="sub/trees.xml"/>` ([`import_file`] only) | the included file's trees and models, as if they were in the document |
+//!
+//! A port the model gives no default, left unset by a node, is empty in
+//! BT.CPP: the argument is `None` and the method takes an `Option` (the
+//! others of that port are `Some(..)`). A custom node's constructor follows
+//! the model alone, so that one implementation of a node serves every tree
+//! of a family: its ports in the model's order, each port without a default
+//! an `Option`, an input of a type of the user's an accessor `Input<T>`
+//! (`fn(&Blackboard) -> &T`, given as `|b| &b.goal` and read when the node
+//! ticks), an output an `Output<T>`, any other input a value given when
+//! the tree is built (a key there is an error). The port comments carry the
+//! model's defaults (`/* hz: double = 10.0 */`), which export writes back.
 //!
 //! Scripts map when they use keys (`door_open` or `{door_open}`), literals
 //! (`3`, `0.5`, `'text'`, `true`), `!`, `-`, `+ - * /`, comparisons, `&&`,
@@ -112,10 +125,11 @@
 //! malformed XML, unknown nodes (an ID that is neither built in nor in
 //! `<TreeNodesModel>` is taken as an action when it has no children, as
 //! BT.CPP's registered leaves are; with children it is an unknown control
-//! node), wrong child counts, missing ports, scripts outside the subset, a
-//! `Parallel` threshold of 0 (which the DSL refuses), and the nodes the DSL
-//! lacks (`Precondition`, `SetBlackboard`, the `Loop*` and queue nodes,
-//! and `<include>` when the text is given rather than its file).
+//! node), wrong child counts, unknown ports, scripts outside the subset, a
+//! `Parallel` threshold of 0 (which the DSL refuses), the nodes the DSL
+//! lacks (`Precondition`, `SetBlackboard`, the `Loop*` and queue nodes),
+//! `<include ros_pkg>`, and `<include>` when the text is given rather than
+//! its file.
 //!
 //! # Export
 //!
