@@ -49,11 +49,15 @@ impl Ty {
             _ if t.contains("basic_string<char") => Ty::Str,
             _ if chrono(t).is_some() => Ty::Duration(chrono(t)?),
             _ if vector(t).is_some() => Ty::List(Box::new(Ty::from_cpp(vector(t)?)?)),
+            // A pointer's or smart pointer's target: Rust keeps the value.
+            _ if pointee(t).is_some() => Ty::from_cpp(pointee(t)?)?,
             _ => {
                 let last = t.rsplit("::").next()?;
                 let path_ok = t.split("::").all(crate::names::is_ident);
                 if !path_ok || crate::names::is_keyword(last) {
-                    return None;
+                    // Any other template still names a type, for the user
+                    // to define: `std::map<std::string, double>` → `MapStringDouble`.
+                    return template_name(t).map(Ty::User);
                 }
                 Ty::User(last.to_owned())
             }
@@ -113,10 +117,42 @@ impl Ty {
     }
 }
 
+/// What `std::shared_ptr<T>`, `std::unique_ptr<T>`, `T*` and `const T&`
+/// point to.
+fn pointee(t: &str) -> Option<&str> {
+    let t = t.strip_prefix("const ").unwrap_or(t).trim();
+    if let Some(inner) = t.strip_suffix('*').or_else(|| t.strip_suffix('&')) {
+        return Some(inner.trim().strip_prefix("const ").unwrap_or(inner.trim()));
+    }
+    let t = t.strip_prefix("std::").unwrap_or(t);
+    ["shared_ptr<", "unique_ptr<"]
+        .iter()
+        .find_map(|p| t.strip_prefix(p))?
+        .strip_suffix('>')
+        .map(str::trim)
+}
+
+/// A type name made of a template's names, CamelCase, the namespaces
+/// dropped: `std::map<std::string, double>` → `MapStringDouble`.
+fn template_name(t: &str) -> Option<String> {
+    let mut out = String::new();
+    for word in t.split(|c: char| !(c.is_ascii_alphanumeric() || c == '_' || c == ':')) {
+        let Some(last) = word.rsplit("::").next().filter(|w| !w.is_empty()) else {
+            continue;
+        };
+        out.push_str(&crate::names::camel(last));
+    }
+    (crate::names::is_ident(&out) && !out.is_empty()).then_some(out)
+}
+
 /// The element type of `std::vector<T>` (nav2 writes `vector<T>`).
 fn vector(t: &str) -> Option<&str> {
     let t = t.strip_prefix("std::").unwrap_or(t);
-    t.strip_prefix("vector<")?.strip_suffix('>').map(str::trim)
+    ["vector<", "deque<", "list<"]
+        .iter()
+        .find_map(|p| t.strip_prefix(p))?
+        .strip_suffix('>')
+        .map(str::trim)
 }
 
 /// `std::chrono::milliseconds` and its kin (nav2 writes `chrono::..`):
@@ -252,5 +288,34 @@ impl Types {
         let i = self.var(v);
         let r = self.find(i);
         self.ty[r].as_ref().map_or(Ty::Str, |(t, _, _)| t.clone())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Ty;
+
+    #[test]
+    fn cpp_types_name_rust_types() {
+        let user = |t: &str| Ty::User(t.into());
+        let list = |t: Ty| Ty::List(Box::new(t));
+        let cases = [
+            ("uint16", Ty::UInt),
+            ("float32", Ty::Double),
+            ("geometry_msgs::msg::PoseStamped", user("PoseStamped")),
+            (
+                "vector<geometry_msgs::msg::PoseStamped>",
+                list(user("PoseStamped")),
+            ),
+            ("std::deque<int>", list(Ty::Int)),
+            ("std::shared_ptr<nav_msgs::msg::Path>", user("Path")),
+            ("const nav_msgs::msg::Path&", user("Path")),
+            ("std::map<std::string, double>", user("MapStringDouble")),
+        ];
+        for (cpp, rust) in cases {
+            assert_eq!(Ty::from_cpp(cpp), Some(rust), "{cpp}");
+        }
+        assert_eq!(list(user("PoseStamped")).field(), "Vec<PoseStamped>");
+        assert_eq!(list(user("PoseStamped")).user(), Some("PoseStamped"));
     }
 }
