@@ -51,6 +51,14 @@ pub fn rust(
     if methods.iter().any(|(_, odd)| *odd) {
         out.push_str("#[allow(non_snake_case)]\n");
     }
+    // BT.CPP nodes have as many ports as they like (nav2's up to eleven).
+    if used
+        .iter()
+        .filter_map(|id| decls.get(id))
+        .any(|d| d.ports.len() > 6)
+    {
+        out.push_str("#[allow(clippy::too_many_arguments)]\n");
+    }
     let body: String = methods.into_iter().map(|(m, _)| m).collect();
     item(&mut out, &format!("pub trait {leaves}"), &body);
     for id in customs {
@@ -92,6 +100,9 @@ fn constructor(id: &str, d: &LeafDecl, ctx: &str, analysis: &Analysis) -> String
     let (params, odd) = params_of(id, d, analysis, true);
     if odd {
         out.push_str("#[allow(non_snake_case)]\n");
+    }
+    if params.len() > 7 {
+        out.push_str("#[allow(clippy::too_many_arguments)]\n");
     }
     let body = format!(
         "    /// The node, from its ports as the XML gives them.\n    fn new({}) -> Self;\n",

@@ -193,10 +193,14 @@ impl Emitter<'_> {
             let halt = self.halt_child(c);
             quote!(#i => { #halt })
         });
+        let bit_of = |i: usize| {
+            let bit = proc_macro2::Literal::u128_unsuffixed(1u128 << i);
+            quote!(#bit)
+        };
         let halt_all = runs.iter().map(|&(i, c)| {
-            let bit = Literal::usize_unsuffixed(i);
+            let bit = bit_of(i);
             let halt = self.halt_child(c);
-            quote!(if __bt_m >> #bit & 1 != 0 { #halt })
+            quote!(if __bt_m & #bit != 0 { #halt })
         });
         let clear = Self::set_slot(&mask, &m, quote!(__bt_m & !__bt_bit));
         let clear_all = Self::set_slot(&mask, &m, quote!(0));
@@ -205,6 +209,11 @@ impl Emitter<'_> {
             let (i, f) = (Literal::usize_unsuffixed(i), self.field(c));
             quote!(#i => __bt::NodeSlot::reset(&mut self.#f),)
         });
+        let arms = |arms: Vec<TokenStream>| {
+            (!arms.is_empty()).then(|| quote!(match __bt_i { #(#arms)* _ => {} }))
+        };
+        let halt_one = arms(halt_arms.collect());
+        let reset_one = arms(reset_arms.collect()).map(|m| quote!(else { #m }));
         let reset_all = self.custom_children(id).map(|(_, c)| {
             let f = self.field(c);
             quote!(__bt::NodeSlot::reset(&mut self.#f);)
@@ -239,16 +248,8 @@ impl Emitter<'_> {
                     let (__bt_m, __bt_bit): (#m, #m) = (#get, 1 << __bt_i);
                     if __bt_m & __bt_bit != 0 {
                         #clear
-                        match __bt_i {
-                            #(#halt_arms)*
-                            _ => {}
-                        }
-                    } else {
-                        match __bt_i {
-                            #(#reset_arms)*
-                            _ => {}
-                        }
-                    }
+                        #halt_one
+                    } #reset_one
                 }
 
                 #[inline]
