@@ -189,3 +189,55 @@ fn transition_logger_lines() {
     );
     assert_eq!(both.0.node(2).halts, 1);
 }
+
+bt! {
+    tree Custom(s: Script) {
+        reactive_sequence {
+            condition(s.check("ok"))
+            control(crate::custom::Program::new(&[
+                &[crate::custom::Op::Tick(1), crate::custom::Op::Tick(0), crate::custom::Op::Return(R)],
+            ])) {
+                action(s.run("a"))
+                action(s.run("b"))
+            }
+        }
+    }
+}
+
+// CUSTOM-1 and CUSTOM-3 as events: a custom node is entered and reports
+// its result like a built-in one, its children in the order it ticks them;
+// a halt reaches its running children, in order, then the node.
+#[test]
+fn custom_nodes_report_their_events() {
+    let (mut t, mut s, mut ev) = (Custom::new(), Script::new(), Events::default());
+    s.plan("ok", &[S, F]).plan("a", &[R]).plan("b", &[R]);
+    t.tick_with(&mut s, &mut ev);
+    assert_eq!(
+        ev.take(),
+        [
+            "enter 0",
+            "enter 1",
+            "result 1 S",
+            "enter 2",
+            "enter 4",
+            "result 4 R",
+            "enter 3",
+            "result 3 R",
+            "result 2 R",
+            "result 0 R"
+        ]
+    );
+    t.tick_with(&mut s, &mut ev);
+    assert_eq!(
+        ev.take(),
+        [
+            "enter 0",
+            "enter 1",
+            "result 1 F",
+            "halt 3",
+            "halt 4",
+            "halt 2",
+            "result 0 F"
+        ]
+    );
+}
