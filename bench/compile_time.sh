@@ -14,7 +14,7 @@ cd "$(dirname "$0")/.."
 root=$(pwd)
 work=target/compile_time
 mkdir -p "$work/src"
-cargo build -q --release -p btc
+cargo build -q --release -p bt-compiled-cli
 lines=$(target/release/btc expand bench/trees/generated.bt | wc -l)
 nodes=$(grep -cE '^\s*(sequence|fallback|reactive_sequence|reactive_fallback|sequence_with_memory|parallel|parallel_all|if_then_else|while_do_else|inverter|force_success|force_failure|retry|run_once|condition|action)\b' bench/trees/generated.bt)
 cp bench/trees/generated.bt "$work/generated.bt"

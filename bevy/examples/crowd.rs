@@ -2,7 +2,7 @@
 //! its own components every frame: once one entity after another, once with
 //! Bevy's parallel iteration. Prints entities ticked per second for each.
 //!
-//!     cargo run --release -p bt_bevy --example crowd [-- ENTITIES FRAMES]
+//!     cargo run --release -p bt-compiled-bevy --example crowd [-- ENTITIES FRAMES]
 
 use bevy_ecs::prelude::*;
 use bevy_ecs::world::EntityMut;

@@ -24,6 +24,8 @@ mod source_map;
 
 pub use source_map::{Source, SourceMap};
 
+pub mod crate_path;
+
 use proc_macro2::TokenStream;
 
 /// Expands the body of a `bt! { ... }` invocation into Rust items.

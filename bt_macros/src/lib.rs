@@ -1,20 +1,75 @@
 //! The `bt!` and `bt_file!` procedural macros. All the work is in
 //! `bt_codegen`; this crate only forwards, as proc-macro crates cannot be
-//! tested as libraries.
+//! tested as libraries, and finds the facade crate however the user's
+//! manifest names it.
 
 use proc_macro::TokenStream;
+use proc_macro2::{Span, TokenStream as Tokens, TokenTree};
+
+/// The facade's package name, which the user's manifest may rename.
+const FACADE: &str = "bt-compiled";
 
 /// Compiles behavior trees written in the DSL into structs with a `tick`
 /// method. See the `bt` crate's documentation for the syntax.
+///
+/// Generated code names the crate `::bt`, or what the user's manifest
+/// renamed it to; `#![crate = PATH]` first in the block names it outright,
+/// for a re-export: `bt! { #![crate = ::my_lib::bt] tree .. }`.
 #[proc_macro]
 pub fn bt(input: TokenStream) -> TokenStream {
-    bt_codegen::expand(input.into()).into()
+    match bt_codegen::crate_path::take_option(input.into()) {
+        Ok((path, rest)) => finish(bt_codegen::expand(rest), path),
+        Err(e) => e.to_compile_error().into(),
+    }
 }
 
 /// Compiles the trees of a `.bt` file, its path relative to the crate's
-/// manifest directory: `bt_file!("trees/agent.bt")`.
+/// manifest directory: `bt_file!("trees/agent.bt")`, or
+/// `bt_file!("trees/agent.bt", crate = ::my_lib::bt)` to name the crate.
 #[proc_macro]
 pub fn bt_file(input: TokenStream) -> TokenStream {
     let dir = std::env::var_os("CARGO_MANIFEST_DIR").unwrap_or_default();
-    bt_codegen::expand_file(input.into(), std::path::Path::new(&dir)).into()
+    let tokens: Vec<TokenTree> = Tokens::from(input).into_iter().collect();
+    let (file, path) = match tokens
+        .iter()
+        .position(|t| matches!(t, TokenTree::Punct(p) if p.as_char() == ','))
+    {
+        Some(comma) => {
+            let rest: Tokens = tokens[comma + 1..].iter().cloned().collect();
+            let span = tokens[comma].span();
+            match bt_codegen::crate_path::crate_arg(rest, span) {
+                Ok(path) => (tokens[..comma].iter().cloned().collect(), Some(path)),
+                Err(e) => return e.to_compile_error().into(),
+            }
+        }
+        None => (tokens.into_iter().collect(), None),
+    };
+    finish(
+        bt_codegen::expand_file(file, std::path::Path::new(&dir)),
+        path,
+    )
+}
+
+/// The output with the facade named as the user's crate names it.
+fn finish(out: Tokens, path: Option<Tokens>) -> TokenStream {
+    match path.or_else(renamed) {
+        Some(path) => bt_codegen::crate_path::rewrite(out, &path).into(),
+        None => out.into(),
+    }
+}
+
+/// `::name` when the user's manifest depends on the facade under another
+/// name than `bt`. A dependency under the package's own name is the
+/// library's name, `bt`, which proc-macro-crate cannot know: it gives the
+/// package's name then.
+fn renamed() -> Option<Tokens> {
+    use proc_macro_crate::{FoundCrate, crate_name};
+    let unrenamed = FACADE.replace('-', "_");
+    match crate_name(FACADE) {
+        Ok(FoundCrate::Name(name)) if name != "bt" && name != unrenamed => {
+            let ident = proc_macro2::Ident::new(&name, Span::call_site());
+            Some(quote::quote!(::#ident))
+        }
+        _ => None,
+    }
 }
