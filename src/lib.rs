@@ -91,6 +91,7 @@
 //! `Serialize` and `Deserialize` of every tree's state where its tasks and
 //! subtrees have them.
 #![no_std]
+#![cfg_attr(docsrs, feature(doc_cfg))]
 
 pub use bt_macros::{bt, bt_file};
 

@@ -11,11 +11,14 @@
 //! assert_eq!(Status::Running.wire_code(), 1);
 //! ```
 #![no_std]
+// docs.rs (nightly, `--cfg docsrs`) marks what needs a feature.
+#![cfg_attr(docsrs, feature(doc_cfg))]
 
 #[cfg(feature = "std")]
 extern crate std;
 
 #[cfg(feature = "std")]
+#[cfg_attr(docsrs, doc(cfg(feature = "std")))]
 pub mod btlog;
 
 mod action;
