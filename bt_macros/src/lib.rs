@@ -10,11 +10,42 @@ use proc_macro2::{Span, TokenStream as Tokens, TokenTree};
 const FACADE: &str = "bt-compiled";
 
 /// Compiles behavior trees written in the DSL into structs with a `tick`
-/// method. See the `bt` crate's documentation for the syntax.
+/// method.
 ///
-/// Generated code names the crate `::bt`, or what the user's manifest
-/// renamed it to; `#![crate = PATH]` first in the block names it outright,
-/// for a re-export: `bt! { #![crate = ::my_lib::bt] tree .. }`.
+/// ```text
+/// bt! {
+///     #![crate = PATH]                       // optional: where `bt` is
+///     /// docs                               // the struct's docs
+///     VIS tree NAME<GENERICS>(BINDING: CONTEXT) where .. {
+///         NODE
+///     }
+///     ..                                     // more trees
+/// }
+///
+/// NODE  = ATTRIBUTE* ("LABEL":)? BODY
+/// BODY  = sequence { NODE.. }   | sequence_with_memory { NODE.. }
+///       | reactive_sequence { NODE.. }
+///       | fallback { NODE.. }   | selector { NODE.. } | reactive_fallback { NODE.. }
+///       | parallel(success = N, failure = N) { NODE.. } | parallel_all(max_failures = N) { NODE.. }
+///       | if_then_else { NODE NODE NODE? } | while_do_else { NODE NODE NODE? }
+///       | switch(EXPR) { PATTERN => NODE .. }
+///       | inverter { NODE } | force_success { NODE } | force_failure { NODE }
+///       | repeat(N | forever) { NODE } | retry(N | forever) { NODE }
+///       | keep_running_until_failure { NODE } | run_once(then_skip = BOOL)? { NODE }
+///       | delay(DURATION) { NODE } | timeout(DURATION) { NODE }
+///       | control(EXPR) { NODE.. } | decorator(EXPR) { NODE }
+///       | condition(EXPR) | action(EXPR) | task(EXPR)
+///       | always_success | always_failure | sleep(DURATION)
+///       | subtree(PATH) | subtree(PATH, PLACE)
+/// ATTRIBUTE = #[failure_if(EXPR)] | #[success_if(EXPR)] | #[skip_if(EXPR)] | #[while_(EXPR)]
+///           | #[on_success(EXPR)] | #[on_failure(EXPR)] | #[post(EXPR)] | #[on_halted(EXPR)]
+/// DURATION  = 250ms | 2s | 1min
+/// ```
+///
+/// The `bt` crate's documentation explains each node, with examples, and
+/// the API each tree gets. Generated code names the crate `::bt`, or what
+/// the user's manifest renamed it to; `#![crate = PATH]` names it outright,
+/// for a crate that re-exports it: `bt! { #![crate = ::my_lib::bt] tree .. }`.
 #[proc_macro]
 pub fn bt(input: TokenStream) -> TokenStream {
     match bt_codegen::crate_path::take_option(input.into()) {
@@ -26,6 +57,10 @@ pub fn bt(input: TokenStream) -> TokenStream {
 /// Compiles the trees of a `.bt` file, its path relative to the crate's
 /// manifest directory: `bt_file!("trees/agent.bt")`, or
 /// `bt_file!("trees/agent.bt", crate = ::my_lib::bt)` to name the crate.
+///
+/// The file holds what a [`bt!`] block holds, with `///` doc comments and
+/// `//` comments; errors name the file, line and column and show the line,
+/// and cargo rebuilds the crate when the file changes.
 #[proc_macro]
 pub fn bt_file(input: TokenStream) -> TokenStream {
     let dir = std::env::var_os("CARGO_MANIFEST_DIR").unwrap_or_default();
