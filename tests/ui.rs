@@ -12,5 +12,6 @@ fn ui() {
     t.compile_fail("tests/ui/generics/*.rs");
     t.compile_fail("tests/ui/cascade/*.rs");
     t.compile_fail("tests/ui/rust/*.rs");
+    t.compile_fail("tests/ui/lints/*.rs");
     t.pass("tests/ui/pass/*.rs");
 }

@@ -31,7 +31,10 @@ const DECORATORS: &[&str] = &[
 /// (`g.work(i)`, which may keep running); ten children per control node.
 pub fn tree_text(name: &str, nodes: usize) -> String {
     let mut rng = Rng::new(nodes as u64 ^ 0xb7);
-    let mut out = format!("pub tree {name}(g: Gen) {{\n  sequence {{\n");
+    // Random shapes put children after ones that always end their parent
+    // (a `force_success` in a fallback): the lint is right, and silenced.
+    let mut out =
+        format!("#[allow(unreachable_child)]\npub tree {name}(g: Gen) {{\n  sequence {{\n");
     let mut budget = nodes.saturating_sub(2);
     while budget > 0 {
         node(&mut rng, &mut budget, 2, &mut out);

@@ -19,6 +19,7 @@ mod emit;
 mod file_source;
 mod generics;
 mod limits;
+mod lints;
 mod lower;
 mod source_map;
 
@@ -46,9 +47,20 @@ pub fn expand(input: TokenStream) -> TokenStream {
 /// file, line and column and show the line; the output includes the file
 /// with `include_str!`, so cargo rebuilds when it changes.
 pub fn expand_file(input: TokenStream, manifest_dir: &std::path::Path) -> TokenStream {
+    expand_file_allowing(input, manifest_dir, &[])
+}
+
+/// [`expand_file`] with the lints `allowed` silenced in every tree of the
+/// file: `bt_file!("f.bt", allow(never_returns))`, for a file (an import)
+/// that cannot say it itself.
+pub fn expand_file_allowing(
+    input: TokenStream,
+    manifest_dir: &std::path::Path,
+    allowed: &[String],
+) -> TokenStream {
     match file_source::FileSource::open(input, manifest_dir) {
         Ok(file) => {
-            let mut out = generate(&file, None).into_tokens();
+            let mut out = generate_allowing(&file, None, allowed).into_tokens();
             out.extend(file.track());
             out
         }
@@ -80,6 +92,17 @@ pub fn expand_checked(text: &str, path: &str) -> Result<TokenStream, Vec<String>
 /// the macro itself checks; Rust type errors need rustc.
 pub fn check_text(text: &str, path: &str) -> Vec<String> {
     generate(&file_source::FileSource::from_text(path, text), None).messages()
+}
+
+/// The names of the lints, for the macros' `allow(..)`.
+pub fn lint_names() -> impl Iterator<Item = &'static str> {
+    bt_grammar::LINTS.iter().map(|l| l.name)
+}
+
+/// The lints' warnings for a `.bt` file's `text`, each formatted as
+/// [`check_text`] formats errors.
+pub fn warnings_text(text: &str, path: &str) -> Vec<String> {
+    generate(&file_source::FileSource::from_text(path, text), None).warnings
 }
 
 /// One node of a tree described without compiling it: what `btc render`
@@ -169,6 +192,8 @@ fn splice(
 struct Generated {
     items: TokenStream,
     errors: Vec<syn::Error>,
+    /// The lints' warnings, as `btc check` prints them.
+    warnings: Vec<String>,
     trees: Vec<lower::Tree>,
 }
 
@@ -190,6 +215,15 @@ impl Generated {
 /// Parses, lowers and emits every tree of `source`; `tokens` are the macro's
 /// input, scanned for tree headers when the text does not parse at all.
 fn generate(source: &dyn Source, tokens: Option<&TokenStream>) -> Generated {
+    generate_allowing(source, tokens, &[])
+}
+
+/// [`generate`], the lints `allowed` silenced in every tree.
+fn generate_allowing(
+    source: &dyn Source,
+    tokens: Option<&TokenStream>,
+    allowed: &[String],
+) -> Generated {
     let parsed = bt_grammar::parse(source.text());
     let mut errors: Vec<syn::Error> = parsed
         .errors
@@ -204,6 +238,7 @@ fn generate(source: &dyn Source, tokens: Option<&TokenStream>) -> Generated {
             .unwrap_or_default()
     };
     let mut names = std::collections::HashSet::new();
+    let mut warnings = Vec::new();
     for tree in &parsed.file.trees {
         // A second tree of one name is an error already; emitting it too
         // would add rustc's "defined multiple times".
@@ -218,6 +253,18 @@ fn generate(source: &dyn Source, tokens: Option<&TokenStream>) -> Generated {
             Some(Ok(t)) => {
                 out.extend(emit::tree(&t));
                 trees.push(t);
+                for f in lints::check(tree, allowed) {
+                    let message = format!(
+                        "bt::{}: {} (`#[allow({})]` on the node or the tree silences it)",
+                        f.lint.name, f.message, f.lint.name
+                    );
+                    if f.lint.deny {
+                        errors.push(source.error(f.span, &message));
+                    } else {
+                        out.extend(warning(source, &f, &message));
+                        warnings.push(source.error(f.span, &message).to_string());
+                    }
+                }
             }
             Some(Err(e)) => {
                 errors.extend(e);
@@ -236,7 +283,24 @@ fn generate(source: &dyn Source, tokens: Option<&TokenStream>) -> Generated {
     Generated {
         items: out,
         errors,
+        warnings,
         trees,
+    }
+}
+
+/// A lint's warning as rustc shows one on stable: the use, at the node, of
+/// a deprecated constant named after the lint, its note the message.
+fn warning(source: &dyn Source, f: &lints::Finding, message: &str) -> TokenStream {
+    let span = source.span_at(f.span.start);
+    let note = source.error(f.span, message).to_string();
+    let name = proc_macro2::Ident::new(f.lint.name, span);
+    quote::quote_spanned! {span=>
+        const _: () = {
+            #[deprecated(note = #note)]
+            #[allow(non_upper_case_globals)]
+            const #name: () = ();
+            #name
+        };
     }
 }
 

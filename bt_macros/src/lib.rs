@@ -56,7 +56,9 @@ pub fn bt(input: TokenStream) -> TokenStream {
 
 /// Compiles the trees of a `.bt` file, its path relative to the crate's
 /// manifest directory: `bt_file!("trees/agent.bt")`, or
-/// `bt_file!("trees/agent.bt", crate = ::my_lib::bt)` to name the crate.
+/// `bt_file!("trees/agent.bt", crate = ::my_lib::bt)` to name the crate, and
+/// `bt_file!("imported.bt", allow(never_returns))` to silence lints in a
+/// file that cannot say `#[allow(..)]` itself (one `btc import` writes).
 ///
 /// The file holds what a [`bt!`] block holds, with `///` doc comments and
 /// `//` comments; errors name the file, line and column and show the line,
@@ -65,24 +67,50 @@ pub fn bt(input: TokenStream) -> TokenStream {
 pub fn bt_file(input: TokenStream) -> TokenStream {
     let dir = std::env::var_os("CARGO_MANIFEST_DIR").unwrap_or_default();
     let tokens: Vec<TokenTree> = Tokens::from(input).into_iter().collect();
-    let (file, path) = match tokens
-        .iter()
-        .position(|t| matches!(t, TokenTree::Punct(p) if p.as_char() == ','))
-    {
-        Some(comma) => {
-            let rest: Tokens = tokens[comma + 1..].iter().cloned().collect();
-            let span = tokens[comma].span();
-            match bt_codegen::crate_path::crate_arg(rest, span) {
-                Ok(path) => (tokens[..comma].iter().cloned().collect(), Some(path)),
-                Err(e) => return e.to_compile_error().into(),
+    // The path, then options separated by commas.
+    let mut parts = tokens.split(|t| matches!(t, TokenTree::Punct(p) if p.as_char() == ','));
+    let file: Tokens = parts.next().unwrap_or_default().iter().cloned().collect();
+    let (mut path, mut allowed) = (None, Vec::new());
+    for part in parts.filter(|p| !p.is_empty()) {
+        match part {
+            [TokenTree::Ident(a), TokenTree::Group(g)] if a == "allow" => {
+                for lint in g.stream() {
+                    match lint {
+                        TokenTree::Ident(name) if bt_grammar_lint(&name.to_string()) => {
+                            allowed.push(name.to_string())
+                        }
+                        TokenTree::Punct(p) if p.as_char() == ',' => {}
+                        other => {
+                            return syn_error(
+                                other.span(),
+                                "expected the name of a lint, as in `allow(unreachable_child)`",
+                            );
+                        }
+                    }
+                }
+            }
+            _ => {
+                let rest: Tokens = part.iter().cloned().collect();
+                match bt_codegen::crate_path::crate_arg(rest, part[0].span()) {
+                    Ok(p) => path = Some(p),
+                    Err(e) => return e.to_compile_error().into(),
+                }
             }
         }
-        None => (tokens.into_iter().collect(), None),
-    };
+    }
     finish(
-        bt_codegen::expand_file(file, std::path::Path::new(&dir)),
+        bt_codegen::expand_file_allowing(file, std::path::Path::new(&dir), &allowed),
         path,
     )
+}
+
+fn bt_grammar_lint(name: &str) -> bool {
+    bt_codegen::lint_names().any(|l| l == name)
+}
+
+fn syn_error(span: Span, message: &str) -> TokenStream {
+    let lit = proc_macro2::Literal::string(message);
+    quote::quote_spanned!(span=> ::core::compile_error!(#lit);).into()
 }
 
 /// The output with the facade named as the user's crate names it.

@@ -246,7 +246,11 @@ mod every_node {
     use super::*;
     use std::time::Duration;
     include!("generated/every_node.rs");
-    bt::bt_file!("tests/generated/every_node.bt");
+    // Every node BT.CPP has, in trees whose oddities the lints find.
+    bt::bt_file!(
+        "tests/generated/every_node.bt",
+        allow(unmeetable_threshold, unreachable_child, never_returns)
+    );
 
     thread_local! {
         static NOW: std::cell::Cell<Duration> = const { std::cell::Cell::new(Duration::ZERO) };

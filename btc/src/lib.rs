@@ -36,6 +36,12 @@ pub fn check(text: &str, path: &str) -> Result<(), Errors> {
     }
 }
 
+/// The lints' warnings for the file `text`, shown as `path`: each as
+/// rustc prints one (file:line:col, the line, a caret).
+pub fn warnings(text: &str, path: &str) -> Vec<String> {
+    bt_codegen::warnings_text(text, path)
+}
+
 /// The file in its canonical layout.
 pub fn format(text: &str, path: &str) -> Result<String, Errors> {
     bt_grammar::format(text).map_err(|_| Errors(bt_codegen::check_text(text, path)))

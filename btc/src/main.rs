@@ -21,10 +21,14 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Report every error in a .bt file as rustc does (file:line:col and the line).
+    /// Report every error in a .bt file as rustc does (file:line:col and the
+    /// line), and the lints' warnings.
     Check {
         /// The .bt file.
         file: PathBuf,
+        /// Exit 1 when there are warnings, as with errors.
+        #[arg(long)]
+        deny_warnings: bool,
     },
     /// Rewrite a .bt file in the canonical layout (four spaces, one node a line).
     Fmt {
@@ -148,9 +152,21 @@ fn known_tree(text: &str, shown: &str, name: &str) -> Result<(), Failure> {
 
 fn run(command: Command) -> Result<ExitCode, Failure> {
     match command {
-        Command::Check { file } => {
+        Command::Check {
+            file,
+            deny_warnings,
+        } => {
             let shown = file.display().to_string();
-            btc::check(&read(&file)?, &shown)?;
+            let text = read(&file)?;
+            btc::check(&text, &shown)?;
+            let warnings = btc::warnings(&text, &shown);
+            for w in &warnings {
+                eprintln!("warning: {w}");
+            }
+            if deny_warnings && !warnings.is_empty() {
+                eprintln!("{shown}: {} warnings, denied", warnings.len());
+                return Ok(ExitCode::from(1));
+            }
             eprintln!("{shown}: no errors");
         }
         Command::Fmt {

@@ -58,6 +58,8 @@ pub struct Tree {
     /// The where clause, `where` included (`where B: Clone`); `None` for a
     /// tree without.
     pub where_clause: Option<Span>,
+    /// The lints `#[allow(..)]` before the tree silences in all of it.
+    pub allows: Vec<Allow>,
     /// The root node; `None` when the body had errors (reported separately).
     pub root: Option<Node>,
     /// The whole tree definition.
@@ -80,6 +82,8 @@ pub struct Node {
     pub label: Option<Label>,
     /// Attributes such as `#[on_halted(EXPR)]`.
     pub hooks: Vec<Hook>,
+    /// The lints `#[allow(..)]` silences on this node and below it.
+    pub allows: Vec<Allow>,
     /// What the node does.
     pub kind: NodeKind,
     /// The node's keyword.
@@ -104,6 +108,15 @@ pub struct Fragment {
     pub inner: Span,
     /// The fragment with its parentheses, where it has them.
     pub outer: Span,
+}
+
+/// A lint named by `#[allow(..)]`.
+#[derive(Clone, PartialEq, Eq, Debug)]
+pub struct Allow {
+    /// The lint's name.
+    pub name: String,
+    /// The attribute.
+    pub span: Span,
 }
 
 /// A hook attribute on a node (semantics section 7).

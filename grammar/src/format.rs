@@ -167,6 +167,11 @@ impl Formatter<'_> {
     fn tree(&mut self, tree: &Tree) {
         self.own_lines_before(tree.span.start, 0);
         self.docs(tree);
+        for (span, attribute) in allow_attributes(&tree.allows) {
+            self.own_lines_before(span.start, 0);
+            self.line(0, &attribute);
+            self.trailing(span.end);
+        }
         let head_start = match tree.vis {
             Some(v) => v.start,
             None => self.text[..tree.name.span.start]
@@ -250,6 +255,16 @@ impl Formatter<'_> {
         // In a `switch` arm the hooks follow the pattern on its line: above
         // it, they would be read as part of the pattern.
         let mut head = prefix.to_owned();
+        for (span, attribute) in allow_attributes(&node.allows) {
+            if prefix.is_empty() {
+                self.own_lines_before(span.start, depth);
+                self.line(depth, &attribute);
+                self.trailing(span.end);
+            } else {
+                head.push_str(&attribute);
+                head.push(' ');
+            }
+        }
         for hook in &node.hooks {
             let expr = self.inline(hook.expr.inner.start, hook.expr.inner.end, depth);
             let attribute = format!("#[{}({expr})]", hook.kind.name());
@@ -309,12 +324,28 @@ fn first_inside(node: &Node) -> Option<usize> {
     }
 }
 
-/// Where a node's text starts: its first hook, its label or its keyword.
+/// Each `#[allow(..)]` of `allows` once, with the lints it named.
+fn allow_attributes(allows: &[crate::Allow]) -> Vec<(crate::Span, String)> {
+    let mut out: Vec<(crate::Span, Vec<&str>)> = Vec::new();
+    for a in allows {
+        match out.last_mut() {
+            Some((span, names)) if *span == a.span => names.push(&a.name),
+            _ => out.push((a.span, vec![&a.name])),
+        }
+    }
+    out.into_iter()
+        .map(|(span, names)| (span, format!("#[allow({})]", names.join(", "))))
+        .collect()
+}
+
+/// Where a node's text starts: its first attribute, its label or its keyword.
 fn node_start(node: &Node) -> usize {
+    let first_allow = node.allows.first().map(|a| a.span.start);
     let start = node
         .hooks
         .first()
         .map_or(node.span.start, |h| h.span.start.min(node.span.start));
+    let start = first_allow.map_or(start, |a| a.min(start));
     node.label
         .as_ref()
         .map_or(start, |l| l.span.start.min(start))
@@ -423,6 +454,14 @@ mod tests {
     fn switch_arms_and_docs() {
         let text = "/// Docs.\ntree S(c: C) { switch(c.m) { M::A => always_success M::B | M::C => sequence { always_failure } } }";
         let expected = "/// Docs.\ntree S(c: C) {\n    switch(c.m) {\n        M::A => always_success\n        M::B | M::C => sequence {\n            always_failure\n        }\n    }\n}\n";
+        assert_eq!(format(text).unwrap(), expected);
+        assert_eq!(format(expected).unwrap(), expected);
+    }
+
+    #[test]
+    fn allow_attributes_are_kept() {
+        let text = "#[allow(unmeetable_threshold)] tree A(w: W) { #[allow(unreachable_child, inert_halt)] fallback { always_success } }";
+        let expected = "#[allow(unmeetable_threshold)]\ntree A(w: W) {\n    #[allow(unreachable_child, inert_halt)]\n    fallback {\n        always_success\n    }\n}\n";
         assert_eq!(format(text).unwrap(), expected);
         assert_eq!(format(expected).unwrap(), expected);
     }

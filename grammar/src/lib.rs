@@ -18,12 +18,14 @@
 mod ast;
 mod error;
 mod format;
+mod lints;
 mod parser;
 mod validate;
 
 pub use ast::*;
 pub use error::Error;
 pub use format::format;
+pub use lints::{LINTS, Lint, lint};
 pub use validate::suggest;
 
 /// What parsing produced: the trees that could be read, and every error.

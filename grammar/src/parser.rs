@@ -41,6 +41,8 @@ pub(crate) struct RawTree {
     pub where_clause: Option<Span>,
     pub body: Vec<RawNode>,
     pub body_span: Span,
+    /// `#[allow(..)]` before the tree.
+    pub hooks: Vec<RawHook>,
     pub span: Span,
 }
 
@@ -60,6 +62,8 @@ pub(crate) struct RawNode {
 pub(crate) struct RawHook {
     pub name: Ident,
     pub expr: Option<Fragment>,
+    /// The expression's text: the lint names of `#[allow(..)]`.
+    pub text: String,
     pub span: Span,
 }
 
@@ -151,10 +155,12 @@ fn raw_tree(pair: Pair<'_, Rule>) -> RawTree {
     let mut context = Span::default();
     let (mut generics, mut where_clause) = (None, None);
     let mut body = Vec::new();
+    let mut hooks = Vec::new();
     let mut body_start = None;
     for p in pair.into_inner() {
         match p.as_rule() {
             Rule::doc_attr | Rule::doc_comment => docs.push(doc(p)),
+            Rule::hook => hooks.push(raw_hook(p)),
             Rule::visibility => vis = Some(span(&p)),
             Rule::tree_name => name = Some(ident(p)),
             Rule::binding => binding = Some(ident(p)),
@@ -180,6 +186,7 @@ fn raw_tree(pair: Pair<'_, Rule>) -> RawTree {
         where_clause,
         body,
         body_span,
+        hooks,
         span: whole,
     }
 }
@@ -347,10 +354,18 @@ fn raw_hook(pair: Pair<'_, Rule>) -> RawHook {
     let s = tight(&pair);
     let mut inner = pair.into_inner();
     let name = ident(inner.next().required("a hook has a name"));
-    let expr = inner.next().map(fragment);
+    let group = inner.next();
+    let text = group.as_ref().map_or("", |g| g.as_str());
+    let text = text
+        .strip_prefix('(')
+        .and_then(|t| t.strip_suffix(')'))
+        .unwrap_or(text)
+        .to_owned();
+    let expr = group.map(fragment);
     RawHook {
         name,
         expr,
+        text,
         span: s,
     }
 }

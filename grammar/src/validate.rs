@@ -40,8 +40,19 @@ fn validate_tree(raw: RawTree, errors: &mut Vec<Error>) -> Tree {
         where_clause,
         body,
         body_span,
+        hooks,
         span,
     } = raw;
+    let (others, allows) = split_allows(&hooks, errors);
+    for h in others {
+        errors.push(Error::new(
+            h.name.span,
+            format!(
+                "`#[{}]` goes on a node; a tree takes only `#[allow(..)]`",
+                h.name.text
+            ),
+        ));
+    }
     let root = small.and_then(|()| single_root(body, body_span, &name.text, errors));
     Tree {
         docs,
@@ -51,6 +62,7 @@ fn validate_tree(raw: RawTree, errors: &mut Vec<Error>) -> Tree {
         context,
         generics,
         where_clause,
+        allows,
         root: root.filter(|_| errors.len() == before),
         span,
     }
@@ -153,7 +165,9 @@ fn validate_node(raw: RawNode, errors: &mut Vec<Error>) -> Option<Node> {
             ),
         );
     }
-    let hooks = validate_hooks(&raw.hooks, errors);
+    let (hooks, allows) = split_allows(&raw.hooks, errors);
+    let hooks: Vec<RawHook> = hooks.into_iter().cloned().collect();
+    let hooks = validate_hooks(&hooks, errors);
     let keyword = raw.keyword.clone();
     let (label, span) = (raw.label.clone(), raw.span);
     let kind = node_kind(raw, errors);
@@ -161,6 +175,7 @@ fn validate_node(raw: RawNode, errors: &mut Vec<Error>) -> Option<Node> {
     (errors.len() == before).then_some(Node {
         label,
         hooks,
+        allows,
         kind,
         keyword: keyword.span,
         span,
@@ -244,6 +259,50 @@ pub fn suggest<'a>(word: &str, candidates: &[&'a str]) -> Option<&'a str> {
         .filter(|(score, _)| *score > 0.8)
         .max_by(|a, b| a.0.total_cmp(&b.0))
         .map(|(_, c)| c)
+}
+
+/// `#[allow(LINT, ..)]` out of the attributes: the lints it names, each
+/// checked; the other attributes as they were.
+fn split_allows<'r>(
+    raw: &'r [RawHook],
+    errors: &mut Vec<Error>,
+) -> (Vec<&'r RawHook>, Vec<crate::Allow>) {
+    let mut allows = Vec::new();
+    let mut others = Vec::new();
+    for h in raw {
+        if h.name.text != "allow" {
+            others.push(h);
+            continue;
+        }
+        let names: Vec<&str> = h
+            .text
+            .split(',')
+            .map(str::trim)
+            .filter(|n| !n.is_empty())
+            .collect();
+        if names.is_empty() {
+            errors.push(Error::new(
+                h.span,
+                "`#[allow(..)]` needs the lints it allows, as in `#[allow(unreachable_child)]`",
+            ));
+        }
+        for name in names {
+            if crate::lint(name).is_some() {
+                allows.push(crate::Allow {
+                    name: name.to_owned(),
+                    span: h.span,
+                });
+                continue;
+            }
+            let all: Vec<&str> = crate::LINTS.iter().map(|l| l.name).collect();
+            let e = Error::new(h.span, format!("unknown lint `{name}`"));
+            errors.push(match suggest(name, &all) {
+                Some(best) => e.with_help(format!("did you mean `{best}`?")),
+                None => e.with_help(format!("the lints are: {}", all.join(", "))),
+            });
+        }
+    }
+    (others, allows)
 }
 
 fn validate_hooks(raw: &[RawHook], errors: &mut Vec<Error>) -> Vec<Hook> {

@@ -39,6 +39,8 @@ bt! {
             action(s.run("a"))
         }
     }
+    // The semantics this checks is the lint's point: the action is never ticked.
+    #[allow(unreachable_child)]
     tree AlwaysFSeq(s: Script) {
         sequence {
             always_failure
