@@ -26,7 +26,7 @@ edition = "2024"
 publish = false
 
 [dependencies]
-bt = { path = "$root" }
+bt = { package = "bt-compiled", path = "$root" }
 
 [workspace]
 TOML
