@@ -28,6 +28,11 @@ impl Results {
     fn without(self, other: Results) -> Results {
         Results(self.0 & !other.0)
     }
+
+    /// What this set and `other` have in common.
+    fn and(self, other: Results) -> Results {
+        Results(self.0 & other.0)
+    }
 }
 
 /// One lint's finding.
@@ -129,7 +134,7 @@ fn kind_results(
             } => thresholds(node, kids, *success, *failure, allowed, out),
             Control::ParallelAll { .. } => {
                 let any = kids.iter().fold(X::NONE, |a, k| a.or(*k));
-                X::S.or(X::F).or(any.and_running())
+                X::S.or(X::F).or(any.and(Results::R))
             }
             Control::IfThenElse | Control::WhileDoElse => {
                 let cond = kids[0];
@@ -152,17 +157,6 @@ fn kind_results(
     }
 }
 
-impl Results {
-    /// `R` if this set has it.
-    fn and_running(self) -> Results {
-        if self.has(Results::R) {
-            Results::R
-        } else {
-            Results::NONE
-        }
-    }
-}
-
 /// A sequence (`go` = S) or fallback (`go` = F): each child reached only if
 /// every child before it can let the node go on.
 fn chain(
@@ -174,7 +168,6 @@ fn chain(
     out: &mut Vec<Finding>,
 ) -> Results {
     use Results as X;
-    let stop = if go == X::S { X::F } else { X::S };
     let mut r = X::NONE;
     for (i, k) in kids.iter().enumerate() {
         r = r.or(k.without(go).without(X::K));
@@ -196,18 +189,11 @@ fn chain(
             return r;
         }
     }
-    let _ = stop;
     let r = r.or(go);
     if kids.iter().all(|k| k.has(X::K)) {
         r.or(X::K)
     } else {
         r
-    }
-}
-
-impl Results {
-    fn and_stop(self, stop: Results) -> Results {
-        if self.has(stop) { stop } else { Results::NONE }
     }
 }
 
@@ -224,7 +210,7 @@ fn thresholds(
     use Results as X;
     let can = |x: Results| kids.iter().filter(|k| k.has(x)).count();
     let (succeed, fail) = (can(X::S), can(X::F));
-    let mut r = kids.iter().fold(X::NONE, |a, k| a.or(k.and_running()));
+    let mut r = kids.iter().fold(X::NONE, |a, k| a.or(k.and(Results::R)));
     for (name, threshold, count, outcome) in [
         ("success", success, succeed, "succeed"),
         ("failure", failure, fail, "fail"),
@@ -301,12 +287,12 @@ fn decorator(
             let stop = if again == X::S { X::F } else { X::S };
             child
                 .without(again)
-                .and_stop(stop)
+                .and(stop)
                 .or(X::R)
-                .or(child.and_running())
+                .or(child.and(Results::R))
         }
         Decorator::Repeat(_) | Decorator::Retry(_) => child.or(X::R),
-        Decorator::KeepRunningUntilFailure => X::R.or(child.and_stop(X::F)),
+        Decorator::KeepRunningUntilFailure => X::R.or(child.and(X::F)),
         Decorator::RunOnce { .. } => child.or(X::K),
         Decorator::Delay(_) => child.or(X::R),
         Decorator::Timeout(_) => {

@@ -26,6 +26,17 @@ fn drive(tree: &mut Navigate, robot: &mut Robot, limit: usize) -> (bt::Status, u
     (R, limit)
 }
 
+/// The navigation's general recoveries the robot ran, in order: the log
+/// without plans, blocked follows and the controller's own recovery.
+fn general_recoveries(robot: &Robot) -> Vec<&str> {
+    robot
+        .log
+        .iter()
+        .map(String::as_str)
+        .filter(|l| !l.starts_with("plan") && *l != "blocked" && *l != "clear local costmap")
+        .collect()
+}
+
 fn plans(robot: &Robot) -> Vec<&str> {
     robot
         .log
@@ -75,12 +86,7 @@ fn round_robin_cycles_the_recoveries_on_successive_failures() {
     let (mut tree, mut robot) = (Navigate::new(), Robot::new(1.0, 0.5));
     robot.blocked = 6;
     assert_eq!(drive(&mut tree, &mut robot, 100), (S, 2));
-    let recoveries: Vec<&str> = robot
-        .log
-        .iter()
-        .map(String::as_str)
-        .filter(|l| !l.starts_with("plan") && *l != "blocked" && *l != "clear local costmap")
-        .collect();
+    let recoveries = general_recoveries(&robot);
     // Six blocked follows: two per round (the follow and its retry), so
     // three rounds of the navigation's recovery, each the next one.
     assert_eq!(recoveries, ["clear both costmaps", "spin", "wait"]);
@@ -93,12 +99,7 @@ fn the_navigation_fails_once_its_retries_are_spent() {
     let (mut tree, mut robot) = (Navigate::new(), Robot::new(1.0, 0.5));
     robot.blocked = u32::MAX;
     assert_eq!(drive(&mut tree, &mut robot, 100), (F, 1));
-    let recoveries: Vec<&str> = robot
-        .log
-        .iter()
-        .map(String::as_str)
-        .filter(|l| !l.starts_with("plan") && *l != "blocked" && *l != "clear local costmap")
-        .collect();
+    let recoveries = general_recoveries(&robot);
     assert_eq!(
         recoveries,
         [

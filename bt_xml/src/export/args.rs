@@ -137,20 +137,6 @@ pub fn argument(code: &[Token], text: &str, binding: &str) -> Arg {
         ] if x == y => {
             return Arg::Key(unraw(k).to_owned());
         }
-        // `|_| &1.5`: a constant through an accessor.
-        [
-            Tok::Punct("|"),
-            u,
-            Tok::Punct("|"),
-            Tok::Punct("&"),
-            rest @ ..,
-        ] if ident(u, "_") => {
-            let offset = code[0].start;
-            let first = code[4].start - offset;
-            if let Some(lit) = literal(rest, &text[first..]) {
-                return lit;
-            }
-        }
         [
             Tok::Punct("|"),
             Tok::Ident(x),

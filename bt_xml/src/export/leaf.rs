@@ -238,18 +238,30 @@ impl Registry {
             Some(args) => args,
             None => return Err("an argument of `new` has no code".into()),
         };
+        self.ported(i, &format!("{ty}::new"), args, rename)
+    }
+
+    /// The node of entry `i` called as `method` with `args`: each argument a
+    /// port of the entry (made by the first call, checked by the others),
+    /// an unset one written as no attribute.
+    fn ported(
+        &mut self,
+        i: usize,
+        method: &str,
+        args: Args,
+        rename: &dyn Fn(&str) -> String,
+    ) -> Result<LeafNode, String> {
         let entry = &mut self.entries[i];
         let fresh = entry.ports.is_empty() && !args.is_empty();
         if !fresh && entry.ports.len() != args.len() {
             return Err(format!(
-                "`{ty}::new` is called with {} arguments here and {} elsewhere",
+                "`{method}` is called with {} arguments here and {} elsewhere",
                 args.len(),
                 entry.ports.len()
             ));
         }
-        let method = format!("{ty}::new");
-        let called = Called {
-            method: &method,
+        let call = Called {
+            method,
             fresh,
             rename,
         };
@@ -257,7 +269,7 @@ impl Registry {
         let mut exact = true;
         for (n, (meta, arg)) in args.into_iter().enumerate() {
             exact &= !matches!(arg, Arg::Rust(_));
-            let attr = called.port(entry, n, meta, &arg)?;
+            let attr = call.port(entry, n, meta, &arg)?;
             if !matches!(arg, Arg::Unset) {
                 attrs.push(attr);
             }
@@ -312,34 +324,7 @@ impl Registry {
         };
         let origin = format!("method:{}", unraw(&method));
         let i = self.entry(&id_for(&method), &origin, kind.entry(), Vec::new());
-        let entry = &mut self.entries[i];
-        let fresh = entry.ports.is_empty() && !args.is_empty();
-        if !fresh && entry.ports.len() != args.len() {
-            return Err(format!(
-                "`{method}` is called with {} arguments here and {} elsewhere",
-                args.len(),
-                entry.ports.len()
-            ));
-        }
-        let call = Called {
-            method: &method,
-            fresh,
-            rename,
-        };
-        let mut attrs = Vec::new();
-        let mut exact = true;
-        for (n, (meta, arg)) in args.into_iter().enumerate() {
-            exact &= !matches!(arg, Arg::Rust(_));
-            let attr = call.port(entry, n, meta, &arg)?;
-            if !matches!(arg, Arg::Unset) {
-                attrs.push(attr);
-            }
-        }
-        Ok(Some(LeafNode {
-            tag: entry.id.clone(),
-            attrs,
-            exact,
-        }))
+        self.ported(i, &method, args, rename).map(Some)
     }
 }
 

@@ -98,12 +98,8 @@ impl Reader<'_> {
             self.error(at, message);
             return None;
         }
-        let before = self.errors.len();
-        let children: Vec<Node> = kids
-            .iter()
-            .filter_map(|k| self.node(*k, depth + 1))
-            .collect();
-        (self.errors.len() == before).then(|| Kind::Custom {
+        let children = self.kids(kids, depth)?;
+        Some(Kind::Custom {
             id: id.to_owned(),
             decorator,
             ports,

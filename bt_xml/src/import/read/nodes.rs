@@ -76,6 +76,12 @@ impl Reader<'_> {
             self.error(at, message);
             return None;
         }
+        self.kids(kids, depth)
+    }
+
+    /// The nodes of `kids`, each read; `None` if any had an error (all are
+    /// read, so one run reports every error).
+    pub(super) fn kids(&mut self, kids: &[X<'_, '_>], depth: usize) -> Option<Vec<Node>> {
         let before = self.errors.len();
         let nodes: Vec<Node> = kids
             .iter()
@@ -109,12 +115,8 @@ impl Reader<'_> {
             );
             return None;
         }
-        let before = self.errors.len();
-        let children: Vec<Node> = kids
-            .iter()
-            .filter_map(|k| self.node(*k, depth + 1))
-            .collect();
-        (self.errors.len() == before).then_some(Kind::Switch {
+        let children = self.kids(kids, depth)?;
+        Some(Kind::Switch {
             key,
             cases: values,
             children,
