@@ -260,6 +260,10 @@ bt! {
     /// low battery preempts everything, dirt preempts exploring.
     pub(crate) tree Robot(v: Vacuum) {
         reactive_fallback {
+            // Charging runs while `GoHome` is checked again on every tick: if
+            // the robot is moved off the charger, `GoHome` runs again and
+            // halts `charge`, which is what a reactive sequence is for.
+            #[allow(reactive_running)]
             "recharge": reactive_sequence {
                 condition(v.battery < LOW || v.charging)
                 subtree(GoHome)

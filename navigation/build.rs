@@ -58,7 +58,22 @@ fn main() {
         let imported = btc::import_file(path, &models).unwrap_or_else(|e| panic!("{e}"));
         let shown = format!("{name}.bt");
         btc::check(&imported.bt, &shown).unwrap_or_else(|e| panic!("{e}\n{}", imported.bt));
-        let trees_rust = btc::expand(&imported.bt, &shown).unwrap_or_else(|e| panic!("{e}"));
+        // The stubs return `Status` whatever the real node does, so a
+        // reactive sequence of instant nodes looks as if several could run.
+        let stubbed: String = imported
+            .bt
+            .lines()
+            .map(|l| {
+                let header = l.starts_with("tree ") || l.starts_with("pub tree ");
+                let allow = if header {
+                    "#[allow(reactive_running)]\n"
+                } else {
+                    ""
+                };
+                format!("{allow}{l}\n")
+            })
+            .collect();
+        let trees_rust = btc::expand(&stubbed, &shown).unwrap_or_else(|e| panic!("{e}"));
         let rust = format!(
             "{}\n{}\n{}",
             with_default(&imported.rust),

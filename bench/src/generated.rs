@@ -32,9 +32,11 @@ const DECORATORS: &[&str] = &[
 pub fn tree_text(name: &str, nodes: usize) -> String {
     let mut rng = Rng::new(nodes as u64 ^ 0xb7);
     // Random shapes put children after ones that always end their parent
-    // (a `force_success` in a fallback): the lint is right, and silenced.
-    let mut out =
-        format!("#[allow(unreachable_child)]\npub tree {name}(g: Gen) {{\n  sequence {{\n");
+    // (a `force_success` in a fallback), and running actions side by side
+    // in reactive sequences: the lints are right, and silenced.
+    let mut out = format!(
+        "#[allow(unreachable_child, reactive_running)]\npub tree {name}(g: Gen) {{\n  sequence {{\n"
+    );
     let mut budget = nodes.saturating_sub(2);
     while budget > 0 {
         node(&mut rng, &mut budget, 2, &mut out);

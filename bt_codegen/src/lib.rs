@@ -252,8 +252,10 @@ fn generate_allowing(
         match lowered {
             Some(Ok(t)) => {
                 out.extend(emit::tree(&t));
+                let report = lints::report(tree, allowed);
+                out.extend(typed_lints(source, &t, &report));
                 trees.push(t);
-                for f in lints::check(tree, allowed) {
+                for f in report.known {
                     let message = format!(
                         "bt::{}: {} (`#[allow({})]` on the node or the tree silences it)",
                         f.lint.name, f.message, f.lint.name
@@ -301,6 +303,98 @@ fn warning(source: &dyn Source, f: &lints::Finding, message: &str) -> TokenStrea
             const #name: () = ();
             #name
         };
+    }
+}
+
+/// The lints that depend on the actions' types: one constant runs the
+/// analysis over them, and each site calls a function that is deprecated
+/// only when the analysis found its mistake, or panics for an error lint.
+/// A tree generic over types cannot name its actions in a constant; its
+/// lints are those the text decides.
+fn typed_lints(source: &dyn Source, tree: &lower::Tree, report: &lints::Report) -> TokenStream {
+    use quote::{format_ident, quote, quote_spanned};
+    let n = tree.nodes.len();
+    if report.sites.is_empty()
+        || tree.generics.has_types
+        || tree.generics.carries()
+        || n != report.shape.len() / bt_nodes::analysis::RECORD
+    {
+        return TokenStream::new();
+    }
+    let name = &tree.name;
+    let actions = report.actions.iter().map(|&id| match &tree.nodes[id].kind {
+        lower::Kind::Action { inline: false, .. } => {
+            let f = format_ident!("__bt_action_{}", id);
+            quote!(__bt::results(&#name::#f))
+        }
+        _ => quote!(15),
+    });
+    let shape = proc_macro2::Literal::byte_string(&report.shape);
+    let sites = report.sites.iter().map(|site| {
+        let span = source.span_at(site.span.start);
+        let node = proc_macro2::Literal::usize_unsuffixed(site.node);
+        let bit = proc_macro2::Literal::u8_unsuffixed(site.bit);
+        let found = quote!(__BT_LINTS[#node] & #bit != 0);
+        let lint = format_ident!("{}", site.lint.name, span = span);
+        let message = format!(
+            "bt::{0}: {1} (`#[allow({0})]` on the node or the tree silences it)",
+            site.lint.name,
+            typed_message(site.bit)
+        );
+        let note = source.error(site.span, &message).to_string();
+        if site.lint.deny {
+            // The note is the panic's format string: its braces are text.
+            let note = note.replace('{', "{{").replace('}', "}}");
+            quote_spanned!(span=> if #found { ::core::panic!(#note) })
+        } else if note != message {
+            // A `.bt` file's node has no span of its own: the note says where.
+            quote_spanned! {span=> {
+                struct __BtLint<const FOUND: bool>;
+                #[allow(dead_code)]
+                impl __BtLint<true> {
+                    #[deprecated(note = #note)]
+                    const fn #lint() {}
+                }
+                #[allow(dead_code)]
+                impl __BtLint<false> {
+                    const fn #lint() {}
+                }
+                __BtLint::<{ #found }>::#lint();
+            }}
+        } else {
+            quote_spanned!(span=> __bt::Lint::<{ #found }>::#lint();)
+        }
+    });
+    let n = proc_macro2::Literal::usize_unsuffixed(n);
+    quote! {
+        const _: () = {
+            use ::bt::__private_0_1_0 as __bt;
+            const __BT_LINTS: [u8; #n] = __bt::findings::<#n>(#shape, &[#(#actions),*]);
+            #(#sites)*
+        };
+    }
+}
+
+/// The message of a lint found through the leaves' types, for `.bt` files
+/// and error lints (the runtime's `Lint` carries the same words).
+fn typed_message(bit: u8) -> &'static str {
+    use bt_nodes::analysis as a;
+    match bit {
+        a::UNREACHABLE => {
+            "this child is never ticked: given the types its leaves return, a child before it never lets its sequence or fallback go on"
+        }
+        a::NEVER_RETURNS => {
+            "`tick()` may never return: given the types its leaves return, this loop's child can never be running, and the loop goes round again within the tick until the child stops it; tick the tree with `tick_exactly_once()` or give the loop a count"
+        }
+        a::INERT_TIMEOUT | a::INERT_HOOK => {
+            "this never acts: given the types its leaves return, the node it is on can never be running, so a `timeout` never fires and an `#[on_halted]` never runs"
+        }
+        a::UNMEETABLE_SUCCESS | a::UNMEETABLE_FAILURE => {
+            "given the types its leaves return, fewer of this `parallel`'s children can succeed, or fail, than its threshold asks"
+        }
+        _ => {
+            "given the types its leaves return, more than one child of this `reactive_sequence` can be running: each tick starts again from its first child, so a running child is halted only after an earlier one has returned running in its place (semantics RSEQ-2); keep one child that runs, or use `sequence`"
+        }
     }
 }
 

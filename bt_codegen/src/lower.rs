@@ -168,6 +168,7 @@ pub fn lower(tree: &ast::Tree, root: &ast::Node, map: &dyn Source) -> syn::Resul
         errors: None,
     };
     lowering.node(root, None);
+    lowering.decide_runs(&crate::lints::never_running(tree));
     let context = map.tokens(tree.context);
     if let Err(e) = syn::parse2::<syn::Type>(context.clone()) {
         lowering.error(map.fragment_error(tree.context, e));
@@ -286,7 +287,6 @@ impl Lowering<'_> {
             );
         }
         self.name_arms();
-        self.decide_runs();
     }
 
     /// One node on its own: links to children and the facts that need the
@@ -432,7 +432,7 @@ impl Lowering<'_> {
 
     /// Whether each node can return `Running`; children come after parents
     /// in pre-order, so one backward sweep settles every node.
-    fn decide_runs(&mut self) {
+    fn decide_runs(&mut self, never: &[bool]) {
         for i in (0..self.nodes.len()).rev() {
             let child_runs = self.nodes[i]
                 .children
@@ -452,6 +452,13 @@ impl Lowering<'_> {
                 _ if yields(node) => Runs::Always,
                 (_, Kind::Action { .. } | Kind::Subtree { .. }) => Runs::Typed,
                 _ => child_runs,
+            };
+            // The status sets know more: a child past one that always ends
+            // its parent is never ticked, so its running cannot reach here.
+            let runs = if never.get(i) == Some(&true) {
+                Runs::Never
+            } else {
+                runs
             };
             self.nodes[i].runs = runs;
         }

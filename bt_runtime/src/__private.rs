@@ -255,6 +255,45 @@ pub const fn can_run<A, T: IntoStatus, F: FnOnce(A) -> T>(_: &F) -> bool {
     T::CAN_RUN
 }
 
+/// Every status the action behind `f` can return, from its return type.
+#[inline]
+pub const fn results<A, T: IntoStatus, F: FnOnce(A) -> T>(_: &F) -> u8 {
+    T::RESULTS.0
+}
+
+pub use bt_nodes::analysis::findings;
+
+/// The lints whose findings depend on the leaves' types: the generated code
+/// calls `Lint::<{ FOUND }>::NAME()` at the node, and only the `true` form
+/// is deprecated, so rustc warns exactly where the constant analysis found
+/// the mistake.
+pub struct Lint<const FOUND: bool>;
+
+macro_rules! typed_lints {
+    ($($name:ident: $note:literal,)*) => {
+        impl Lint<true> {
+            $(
+                #[deprecated(note = $note)]
+                #[allow(missing_docs)]
+                pub const fn $name() {}
+            )*
+        }
+        impl Lint<false> {
+            $(
+                #[allow(missing_docs)]
+                pub const fn $name() {}
+            )*
+        }
+    };
+}
+
+typed_lints! {
+    unreachable_child: "bt::unreachable_child: this child is never ticked: given the types its leaves return, a child before it never lets its sequence or fallback go on (`#[allow(unreachable_child)]` on the node or the tree silences it)",
+    inert_halt: "bt::inert_halt: this never acts: given the types its leaves return, the node it is on can never be running, so a `timeout` never fires and an `#[on_halted]` never runs (`#[allow(inert_halt)]` on the node or the tree silences it)",
+    unmeetable_threshold: "bt::unmeetable_threshold: given the types its leaves return, fewer of this `parallel`'s children can succeed, or fail, than its threshold asks (`#[allow(unmeetable_threshold)]` on the node or the tree silences it)",
+    reactive_running: "bt::reactive_running: given the types its leaves return, more than one child of this `reactive_sequence` can be running: each tick starts again from its first child, so a running child is halted only after an earlier one has returned running in its place (semantics RSEQ-2); keep one child that runs, or use `sequence` (`#[allow(reactive_running)]` on the node or the tree silences it)",
+}
+
 /// Selects the storage of a state slot: `Flag<true>` stores `T`, `Flag<false>` nothing.
 pub struct Flag<const ON: bool>;
 

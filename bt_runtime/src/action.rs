@@ -1,4 +1,4 @@
-use crate::Status;
+use crate::{Status, StatusSet};
 
 /// Converts the value of an `action(...)` into a [`Status`] (semantics LEAF-2).
 ///
@@ -16,6 +16,16 @@ use crate::Status;
 pub trait IntoStatus {
     /// Whether a value of this type can convert to [`Status::Running`].
     const CAN_RUN: bool;
+
+    /// Every status a value of this type can convert to. The lints read it
+    /// at compile time: an action returning `()` always succeeds, so a
+    /// `fallback` child after it is never ticked. The default is what
+    /// `CAN_RUN` allows.
+    const RESULTS: StatusSet = if Self::CAN_RUN {
+        StatusSet::ANY
+    } else {
+        StatusSet::DONE
+    };
 
     /// The status this value stands for.
     fn into_status(self) -> Status;
@@ -48,6 +58,7 @@ impl IntoStatus for bool {
 #[diagnostic::do_not_recommend]
 impl IntoStatus for () {
     const CAN_RUN: bool = false;
+    const RESULTS: StatusSet = StatusSet::SUCCESS;
     #[inline(always)]
     fn into_status(self) -> Status {
         Status::Success

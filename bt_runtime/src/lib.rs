@@ -40,6 +40,7 @@ mod tree;
 pub mod __private_0_1_0;
 
 pub use action::IntoStatus;
+pub use bt_nodes::analysis::StatusSet;
 pub use clock::{Clock, ManualClock};
 pub use custom::{Child, Children, Control, Decorator};
 pub use node::{NodeId, NodeInfo, NodeKind};

@@ -35,6 +35,11 @@ pub const LINTS: &[Lint] = &[
         summary: "a `parallel` threshold more children than can ever succeed or fail",
         deny: false,
     },
+    Lint {
+        name: "reactive_running",
+        summary: "a `reactive_sequence` with more than one child that can be running",
+        deny: false,
+    },
 ];
 
 /// The lint named `name`.

@@ -12,6 +12,8 @@
 //! ```
 #![no_std]
 
+pub mod analysis;
+
 /// How many children a kind takes.
 #[derive(Clone, Copy, PartialEq, Eq, Debug)]
 pub enum Arity {

@@ -50,6 +50,8 @@ bt! {
         }
     }
     tree SkippedRetryIsIdle(s: Script) {
+        // Several running children are what this tree checks.
+        #[allow(reactive_running)]
         reactive_sequence {
             retry(2) {
                 #[while_(s.g[0])] #[on_halted(s.halted("A0"))] action(s.run("A0"))

@@ -27,6 +27,8 @@ bt! {
         }
     }
     tree RSeq3(s: Script) {
+        // Several running children are what this tree checks.
+        #[allow(reactive_running)]
         reactive_sequence {
             #[on_halted(s.halted("a"))] action(s.run("a"))
             #[on_halted(s.halted("b"))] action(s.run("b"))

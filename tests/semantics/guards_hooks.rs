@@ -353,6 +353,8 @@ bt! {
         repeat(3) { #[success_if(s.check("g"))] action(s.run("a")) }
     }
     tree WhileUnderReactive(s: Script) {
+        // Several running children are what this tree checks.
+        #[allow(reactive_running)]
         reactive_sequence {
             #[while_(s.check("w"))]
             #[on_halted(s.halted("a"))]

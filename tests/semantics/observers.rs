@@ -5,6 +5,8 @@ use bt::{Both, NodeStats, Observer, Stats, Status, TransitionLogger, bt};
 
 bt! {
     tree Rseq(s: Script) {
+        // Several running children are what this tree checks.
+        #[allow(reactive_running)]
         reactive_sequence {
             action(s.run("a"))
             #[on_halted(s.halted("b"))]

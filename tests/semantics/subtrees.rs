@@ -18,6 +18,8 @@ bt! {
     }
 
     tree Parent(s: Script) {
+        // Several running children are what this tree checks.
+        #[allow(reactive_running)]
         reactive_sequence {
             condition(s.check("ok"))
             subtree(Child)

@@ -65,6 +65,8 @@ bt! {
         }
     }
     tree Earlier(s: Script) {
+        // Several running children are what this tree checks.
+        #[allow(reactive_running)]
         reactive_sequence {
             task(Probe::new("x", &[S, S, R]))
             #[on_halted(s.halted("b"))]

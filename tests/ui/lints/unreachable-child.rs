@@ -1,21 +1,22 @@
 #![deny(deprecated)]
 use bt::bt;
 
-struct Npc;
+struct Npc {
+    scared: bool,
+}
 impl Npc {
-    fn flee(&mut self) {}
     fn fight(&mut self) {}
 }
 
 bt! {
     tree Brawler(npc: Npc) {
         fallback {
-            force_success { action(npc.flee()) }
+            force_success { condition(npc.scared) }
             action(npc.fight())
         }
     }
 }
 
 fn main() {
-    Brawler::new().tick(&mut Npc);
+    Brawler::new().tick(&mut Npc { scared: true });
 }
