@@ -9,3 +9,9 @@ pub use bt_macros::{bt, bt_file};
 #[doc = include_str!("../README.md")]
 pub struct ReadmeDoctests;
 pub use bt_runtime::*;
+
+/// Trees loaded from text at run time and interpreted, with the compiled
+/// trees' semantics: see the crate's own documentation.
+#[cfg(feature = "dynamic")]
+#[cfg_attr(docsrs, doc(cfg(feature = "dynamic")))]
+pub use bt_dynamic as dynamic;

@@ -18,14 +18,18 @@
 mod ast;
 mod error;
 mod format;
+mod key;
 mod lints;
+mod locate;
 mod parser;
 mod validate;
 
 pub use ast::*;
 pub use error::Error;
 pub use format::format;
+pub use key::{leaf_key, leaf_label, leaf_type};
 pub use lints::{LINTS, Lint, lint};
+pub use locate::{line_col, locate, render_error};
 pub use validate::suggest;
 
 /// What parsing produced: the trees that could be read, and every error.
