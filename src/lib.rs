@@ -15,3 +15,21 @@ pub use bt_runtime::*;
 #[cfg(feature = "dynamic")]
 #[cfg_attr(docsrs, doc(cfg(feature = "dynamic")))]
 pub use bt_dynamic as dynamic;
+
+/// What generated code wraps the trees' `registry()` methods in: they
+/// exist only where `bt::dynamic` does, and the code `bt!` writes cannot
+/// ask which features of `bt` are on.
+#[cfg(feature = "dynamic")]
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __bt_dynamic {
+    ($($items:tt)*) => { $($items)* };
+}
+
+/// Without the `dynamic` feature, trees have no `registry()`.
+#[cfg(not(feature = "dynamic"))]
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __bt_dynamic {
+    ($($items:tt)*) => {};
+}

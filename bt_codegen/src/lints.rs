@@ -338,10 +338,10 @@ impl Lints<'_, '_> {
                 else {
                     return false;
                 };
-                let again = if matches!(d, Decorator::Repeat(_)) {
-                    S
-                } else {
-                    F
+                let again = match d {
+                    Decorator::Repeat(Count::Forever) => S,
+                    Decorator::Retry(Count::Forever) => F,
+                    _ => return false,
                 };
                 lo.results[kid] & R == 0 && hi.results[kid] & again != 0
             }

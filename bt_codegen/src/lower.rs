@@ -40,6 +40,20 @@ pub struct Node {
     /// Whether the node lies in a `switch` arm, where the arm's pattern
     /// bindings are in scope: its code stays inside the arm's `match`.
     pub in_arm: bool,
+    /// The canonical text of the node's fragments, which names them in a
+    /// `bt::dynamic` registry.
+    pub keys: Keys,
+}
+
+/// A node's fragments as `bt_grammar::leaf_key` writes them.
+#[derive(Default)]
+pub struct Keys {
+    /// The kind's expression (a leaf's, a switch's, a place's).
+    pub expr: Option<String>,
+    /// A switch's arm patterns.
+    pub patterns: Vec<String>,
+    /// Each hook's expression, in the order written.
+    pub hooks: Vec<(ast::HookKind, String)>,
 }
 
 /// The expressions of a node's attributes (docs/semantics.md section 7).
@@ -315,6 +329,37 @@ impl Lowering<'_> {
             hooks,
             runs: Runs::Never,
             in_arm: in_switch,
+            keys: self.keys(node),
+        }
+    }
+
+    /// The canonical text of `node`'s fragments, from the source's text
+    /// (a `.bt` file's expressions are wrapped for their error positions).
+    fn keys(&self, node: &ast::Node) -> Keys {
+        let text = |f: ast::Span| bt_grammar::leaf_key(&self.map.text()[f.start..f.end]);
+        let expr = match &node.kind {
+            ast::NodeKind::Condition(f)
+            | ast::NodeKind::Action(f)
+            | ast::NodeKind::Task(f)
+            | ast::NodeKind::CustomControl(f, _)
+            | ast::NodeKind::CustomDecorator(f, _)
+            | ast::NodeKind::Switch { expr: f, .. }
+            | ast::NodeKind::Subtree { place: Some(f), .. } => Some(text(f.inner)),
+            _ => None,
+        };
+        let patterns = match &node.kind {
+            ast::NodeKind::Switch { arms, .. } => arms.iter().map(|a| text(a.pattern)).collect(),
+            _ => Vec::new(),
+        };
+        let hooks = node
+            .hooks
+            .iter()
+            .map(|h| (h.kind, text(h.expr.inner)))
+            .collect();
+        Keys {
+            expr,
+            patterns,
+            hooks,
         }
     }
 

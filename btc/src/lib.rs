@@ -52,7 +52,45 @@ pub fn format(text: &str, path: &str) -> Result<String, Errors> {
 pub fn expand(text: &str, path: &str) -> Result<String, Errors> {
     let tokens = bt_codegen::expand_checked(text, path).map_err(Errors)?;
     let file: syn::File = syn::parse2(tokens).map_err(|e| Errors(vec![format!("{path}: {e}")]))?;
-    Ok(prettyplease::unparse(&file))
+    Ok(unparse(file))
+}
+
+/// `file` formatted, with the items inside `::bt::__bt_dynamic! { .. }`
+/// (each tree's `registry()`) formatted too, which prettyplease leaves as
+/// one line: the macro stays, since a crate without `bt`'s `dynamic`
+/// feature must not see them.
+fn unparse(mut file: syn::File) -> String {
+    let mut wrapped = Vec::new();
+    for item in &mut file.items {
+        if let syn::Item::Macro(m) = item
+            && m.mac
+                .path
+                .segments
+                .last()
+                .is_some_and(|s| s.ident == "__bt_dynamic")
+            && let Ok(inner) = syn::parse2::<syn::File>(m.mac.tokens.clone())
+        {
+            // A marker the formatted text is spliced into.
+            let marker = format!("__bt_dynamic_{}", wrapped.len());
+            wrapped.push((marker.clone(), prettyplease::unparse(&inner)));
+            m.mac.tokens = marker.parse().unwrap_or_default();
+        }
+    }
+    let mut out = prettyplease::unparse(&file);
+    for (marker, inner) in wrapped {
+        let body: String = inner
+            .lines()
+            .map(|l| {
+                if l.is_empty() {
+                    "\n".to_owned()
+                } else {
+                    format!("    {l}\n")
+                }
+            })
+            .collect();
+        out = out.replace(&format!("{{\n    {marker}\n}}"), &format!("{{\n{body}}}"));
+    }
+    out
 }
 
 /// BehaviorTree.CPP v4 XML as `.bt` text and the Rust its leaves need (a

@@ -57,6 +57,8 @@ mod build;
 mod custom;
 mod engine;
 mod error;
+#[doc(hidden)]
+pub mod generated;
 mod halt;
 mod meta;
 mod place;

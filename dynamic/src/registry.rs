@@ -387,6 +387,32 @@ impl<C: ?Sized + 'static> Registry<C> {
         })
     }
 
+    /// Every entry of `other` added to this registry, replacing those of
+    /// the same name, and its clock where this one has none: how a tree's
+    /// `registry()` takes in its subtrees'.
+    pub fn merge(self, other: Registry<C>) -> Self {
+        self.edit(|r| {
+            let o = &other.inner;
+            r.conditions
+                .extend(o.conditions.iter().map(|(k, v)| (k.clone(), v.clone())));
+            r.actions
+                .extend(o.actions.iter().map(|(k, v)| (k.clone(), v.clone())));
+            r.tasks
+                .extend(o.tasks.iter().map(|(k, v)| (k.clone(), v.clone())));
+            r.controls
+                .extend(o.controls.iter().map(|(k, v)| (k.clone(), v.clone())));
+            r.decorators
+                .extend(o.decorators.iter().map(|(k, v)| (k.clone(), v.clone())));
+            r.switches
+                .extend(o.switches.iter().map(|(k, v)| (k.clone(), v.clone())));
+            r.places
+                .extend(o.places.iter().map(|(k, v)| (k.clone(), v.clone())));
+            if r.clock.is_none() {
+                r.clock.clone_from(&o.clock);
+            }
+        })
+    }
+
     /// Whether `name` is registered as a condition, an action, a task, a
     /// custom node, a switch selector or a place.
     pub fn contains(&self, name: &str) -> bool {

@@ -7,6 +7,7 @@ mod api;
 mod halt;
 mod kinds;
 mod meta;
+mod registry;
 mod state;
 mod tick;
 
@@ -30,11 +31,18 @@ pub fn tree(tree: &Tree) -> TokenStream {
     let api = e.api();
     let imp = e.tree_impl();
     let hidden = e.hidden(imp);
+    // Only where `bt::dynamic` is wanted: its closures cost compile time.
+    let registry = if cfg!(feature = "registry") {
+        e.registry()
+    } else {
+        TokenStream::new()
+    };
     quote! {
         #state
         #holder
         #api
         #hidden
+        #registry
     }
 }
 
