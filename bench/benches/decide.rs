@@ -63,6 +63,11 @@ fn seed_agent(c: &mut Criterion) {
             tree.tick_with(&mut a, &mut Nothing);
             black_box(a.decision);
         });
+        let mut tree = seed::dynamic();
+        walk(&mut g, "dynamic", inputs, |mut a| {
+            tree.tick(&mut a);
+            black_box(a.decision);
+        });
         let boxed = seed::boxed::build();
         walk(&mut g, "box-dyn", inputs, |mut a| {
             boxed.run(&mut a);
@@ -82,6 +87,11 @@ fn enemy_ai(c: &mut Criterion) {
     });
     let mut tree = game::EnemyAi::new();
     walk(&mut g, "bt", &inputs, |mut e| {
+        tree.tick(&mut e);
+        black_box(e.decision);
+    });
+    let mut tree = game::dynamic();
+    walk(&mut g, "dynamic", &inputs, |mut e| {
         tree.tick(&mut e);
         black_box(e.decision);
     });
@@ -107,6 +117,12 @@ fn robot_vacuum(c: &mut Criterion) {
     });
     let (mut robot, mut tree) = (vacuum::Robot::default(), vacuum::Vacuum::new());
     walk(&mut g, "bt", &inputs, |r| {
+        vacuum::sense(&mut robot, r);
+        tree.tick(&mut robot);
+        black_box(robot.doing);
+    });
+    let (mut robot, mut tree) = (vacuum::Robot::default(), vacuum::dynamic());
+    walk(&mut g, "dynamic", &inputs, |r| {
         vacuum::sense(&mut robot, r);
         tree.tick(&mut robot);
         black_box(robot.doing);

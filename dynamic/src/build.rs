@@ -10,8 +10,12 @@
 //! deep through its subtrees, overflows the stack.
 
 use crate::engine::{
-    CustomSlot, Engine, Hooks, IDLE, Masks, Node, Op, State, SwitchSlot, TaskSlot, Unit,
+    CustomSlot, Engine, F, Hooks, How, IDLE, Kid, Masks, Node, Op, S, State, SwitchSlot, TaskSlot,
+    Unit,
 };
+use crate::inplace::MAX_DEPTH;
+use crate::inplace::{self, Run};
+use crate::leaf;
 use crate::meta::NodeMeta;
 use crate::place::PlaceLoader;
 use crate::registry::{Entry, Inner, Registry};
@@ -91,6 +95,9 @@ pub(crate) fn build<C: ?Sized + 'static>(
     // frames the stack ever holds (engine.rs).
     let deepest = b.depth.iter().copied().max().unwrap_or(0) as usize;
     b.engine.stack = Vec::with_capacity(2 * deepest + 4);
+    let e = &mut b.engine;
+    let at = e.nodes.get(e.units[0].root as usize).map(|n| n.entry);
+    e.root_at = at.filter(|&at| e.kids[at as usize].run.is_some());
     Ok((b.engine, b.meta))
 }
 
@@ -163,6 +170,9 @@ impl<'t, C: ?Sized + 'static> Builder<'_, 't, C> {
             }
         }
         let (mut lists, mut pending) = (Lists::default(), Vec::new());
+        let kids_from = self.engine.kids.len();
+        // The root's entry; each node's children's follow with the node.
+        self.engine.kids.push(unresolved(arena as u32));
         for (i, w) in order.iter().enumerate() {
             let id = ids + i;
             let parent_id = w.parent.map(|p| ids + p).or(parent);
@@ -171,7 +181,9 @@ impl<'t, C: ?Sized + 'static> Builder<'_, 't, C> {
             let under_custom = w.parent.is_some_and(|p| is_custom(order[p].node));
             self.meta.push(self.meta_of(w, id, parent_id, &t.name.text));
             let start = self.engine.kids.len() as u32;
-            self.engine.kids.extend(&kids[i]);
+            self.engine
+                .kids
+                .extend(kids[i].iter().map(|&c| unresolved(c)));
             let mut node = Node {
                 op: Op::AlwaysFailure,
                 id: id as u32,
@@ -180,7 +192,8 @@ impl<'t, C: ?Sized + 'static> Builder<'_, 't, C> {
                 slot: 0,
                 hooks: self.hooks(&w.node.hooks),
                 under_custom,
-                plain: false,
+                how: How::Frame,
+                entry: 0,
             };
             let at = (arena + i) as u32;
             if let ast::NodeKind::Subtree { tree, place } = &w.node.kind {
@@ -189,13 +202,69 @@ impl<'t, C: ?Sized + 'static> Builder<'_, 't, C> {
             } else {
                 self.resolve(&mut node, w, &mut lists, at);
             }
-            node.plain = is_plain(&node);
+            node.how = self.leaf_how(&node);
             self.engine.nodes.push(node);
             self.engine.state.push(State::default());
         }
+        self.ticked_how(arena, kids_from);
         self.engine.units[unit as usize].root = arena as u32;
         self.finish_unit(unit as usize, lists);
         pending
+    }
+
+    /// A leaf ticked in place: its kind, if it keeps no state and has no
+    /// guards or completion hooks (an `#[on_halted]` hook runs in its halt,
+    /// which is the same either way); otherwise `How::Frame`.
+    fn leaf_how(&self, node: &Node) -> How {
+        let h = match node.hooks {
+            0 => Hooks::default(),
+            h => self.engine.hooks[h as usize - 1],
+        };
+        let quiet = [h.on_success, h.on_failure, h.post]
+            .iter()
+            .all(Option::is_none);
+        let leaf = matches!(
+            node.op,
+            Op::Condition | Op::Action | Op::AlwaysSuccess | Op::AlwaysFailure
+        );
+        if leaf && quiet && !h.has_guards() {
+            How::Leaf
+        } else {
+            How::Frame
+        }
+    }
+
+    /// Once a unit's nodes (from arena index `from`) and their entries
+    /// (from `kids_from`) are laid out: which of its nodes are ticked in
+    /// place (`How::Nested`, `How::Leaf`), and their objects. A group ticked
+    /// in place takes its children's objects, which leaves their entries
+    /// empty: only the group ticks or halts them.
+    fn ticked_how(&mut self, from: usize, kids_from: usize) {
+        let e = &mut self.engine;
+        for i in kids_from..e.kids.len() {
+            let n = e.kids[i].node as usize;
+            e.nodes[n].entry = i as u32;
+        }
+        // Levels above the leaves, children before parents (pre-order
+        // reversed); 0 for a plain leaf, and for a node ticked in a frame.
+        let mut level = vec![0u8; e.nodes.len() - from];
+        for n in (from..e.nodes.len()).rev() {
+            let node = e.nodes[n];
+            let kids = &e.kids[node.kids as usize..(node.kids + node.len) as usize];
+            let kind = matches!(
+                node.op,
+                Op::Sequence | Op::Fallback | Op::ReactiveSequence | Op::ReactiveFallback
+            );
+            if kind && node.hooks == 0 && !kids.is_empty() && kids.iter().all(|k| k.run.is_some()) {
+                let below = kids.iter().map(|k| level[k.node as usize - from]).max();
+                let l = below.unwrap_or(0) + 1;
+                if l <= MAX_DEPTH {
+                    (level[n - from], e.nodes[n].how) = (l, How::Nested);
+                }
+            }
+            let run = in_place(e, n);
+            e.kids[node.entry as usize].run = run;
+        }
     }
 
     /// Records a unit's lists.
@@ -596,13 +665,36 @@ fn walk(root: &ast::Node) -> Vec<Walked<'_>> {
     order
 }
 
-/// A leaf that keeps no state and has no guards or hooks (`Node::plain`).
-fn is_plain(node: &Node) -> bool {
-    let leaf = matches!(
-        node.op,
-        Op::Condition | Op::Action | Op::AlwaysSuccess | Op::AlwaysFailure
-    );
-    leaf && node.hooks == 0
+/// Node `n`'s entry before the unit is laid out (`Builder::ticked_how`).
+fn unresolved<C: ?Sized>(n: u32) -> Kid<C> {
+    Kid { node: n, run: None }
+}
+
+/// Node `n`'s object if it is ticked in place; a leaf whose entry the
+/// registry lacks (the load fails) has none. A group takes its children's
+/// objects, which are built (`ticked_how`).
+fn in_place<C: ?Sized + 'static>(e: &mut Engine<C>, n: usize) -> Option<Box<dyn Run<C>>> {
+    let node = e.nodes[n];
+    let (id, slot) = (node.id, node.slot as usize);
+    let hooks = (node.hooks as usize).checked_sub(1).map(|h| e.hooks[h]);
+    let halted = hooks
+        .and_then(|h| h.on_halted)
+        .and_then(|a| e.acts.get(a as usize).cloned());
+    match (node.how, node.op) {
+        (How::Frame, _) => None,
+        (How::Nested, op) => {
+            let range = node.kids as usize..(node.kids + node.len) as usize;
+            let kids = e.kids[range].iter_mut().map(|k| k.run.take());
+            let kids: Option<Vec<Box<dyn Run<C>>>> = kids.collect();
+            let sequence = matches!(op, Op::Sequence | Op::ReactiveSequence);
+            let reactive = matches!(op, Op::ReactiveSequence | Op::ReactiveFallback);
+            kids.map(|kids| inplace::group(kids, id, sequence, reactive))
+        }
+        (_, Op::Condition) => e.conds.get(slot).map(|f| Arc::clone(f).leaf(id, halted)),
+        (_, Op::Action) => e.acts.get(slot).map(|f| Arc::clone(f).leaf(id, halted)),
+        (_, Op::AlwaysSuccess) => Some(leaf::constant(S, id, halted)),
+        _ => Some(leaf::constant(F, id, halted)),
+    }
 }
 
 fn is_custom(node: &ast::Node) -> bool {

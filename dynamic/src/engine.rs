@@ -16,6 +16,7 @@
 //! as deep as custom nodes (and places) are nested, not as the tree.
 
 use crate::custom::{DynCustom, Kids};
+use crate::inplace::{Ob, Run};
 use crate::registry::{ActFn, ClockFn, CondFn, Selector};
 use bt_grammar::Count;
 use bt_runtime::{Observer, Status, Task};
@@ -85,9 +86,36 @@ pub(crate) struct Node {
     /// The parent is a custom node: a completed custom child stays active
     /// until that parent resets it (CUSTOM-5).
     pub under_custom: bool,
-    /// A condition, action or constant leaf without guards or hooks: it
-    /// keeps no state, so it is ticked where its parent asks (`drive`).
-    pub plain: bool,
+    /// Whether the node is ticked in place, without a frame of its own.
+    pub how: How,
+    /// Its entry in `Engine::kids`: among its parent's children, or for a
+    /// root, on its own.
+    pub entry: u32,
+}
+
+/// How a node is ticked: in a frame of its own, or in place by the step
+/// that asks for it, as the generated code inlines it (`inplace.rs`).
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub(crate) enum How {
+    /// In a frame, by the driver.
+    Frame,
+    /// A plain leaf (a condition, an action, a constant, without guards or
+    /// completion hooks, `#[on_halted]` aside): it keeps no state.
+    Leaf,
+    /// A sequence or fallback, reactive or not, without guards or hooks,
+    /// whose children are all ticked in place, at most
+    /// [`MAX_DEPTH`](crate::inplace::MAX_DEPTH) levels above the leaves.
+    Nested,
+}
+
+/// A node's entry in `Engine::kids`: the node, and if it is ticked in place
+/// (`inplace.rs`), its object.
+pub(crate) struct Kid<C: ?Sized> {
+    pub node: u32,
+    /// `None` for a node ticked in a frame; also for a node within a group
+    /// ticked in place, whose object the group holds (and which nothing
+    /// else ticks or halts).
+    pub run: Option<Box<dyn Run<C>>>,
 }
 
 /// A node's state between ticks: a cursor, place or phase (`a`), a count,
@@ -237,7 +265,9 @@ pub(crate) enum Step {
 /// A whole tree, ready to tick.
 pub(crate) struct Engine<C: ?Sized> {
     pub nodes: Vec<Node>,
-    pub kids: Vec<u32>,
+    /// Every node's children, each node's in one run (`Node::kids`), and
+    /// each root: every node is in it once (`Node::entry`).
+    pub kids: Vec<Kid<C>>,
     pub state: Vec<State>,
     pub hooks: Vec<Hooks>,
     pub masks: Vec<Masks>,
@@ -251,6 +281,8 @@ pub(crate) struct Engine<C: ?Sized> {
     pub lists: Vec<u32>,
     pub clock: Option<ClockFn<C>>,
     pub stack: Vec<Frame>,
+    /// The root's entry, if it is ticked in place.
+    pub root_at: Option<u32>,
 }
 
 impl<C: ?Sized> Engine<C> {
@@ -271,13 +303,28 @@ impl<C: ?Sized> Engine<C> {
             lists: Vec::new(),
             clock: None,
             stack: Vec::new(),
+            root_at: None,
         }
     }
 
     /// Child `i` of node `n`.
     #[inline]
     pub(crate) fn kid(&self, n: usize, i: u32) -> u32 {
-        self.kids[(self.nodes[n].kids + i) as usize]
+        self.child(n, i).node
+    }
+
+    /// Child `i` of node `n`, as its parent sees it.
+    #[inline]
+    pub(crate) fn child(&self, n: usize, i: u32) -> &Kid<C> {
+        &self.kids[(self.nodes[n].kids + i) as usize]
+    }
+
+    /// Node `n`'s object, if it is ticked in place.
+    #[inline]
+    pub(crate) fn run_of(&self, n: u32) -> Option<&dyn Run<C>> {
+        self.kids[self.nodes[n as usize].entry as usize]
+            .run
+            .as_deref()
     }
 
     /// The node's hooks, if it has any.
@@ -298,14 +345,25 @@ impl<C: ?Sized> Engine<C> {
         }
     }
 
-    /// Runs `frame` to its end: one node's tick (its status) or halt.
-    pub(crate) fn call<O: Observer>(
+    /// Runs `frame` to its end: one node's tick (its status) or halt, in
+    /// place if it is ticked in place.
+    #[inline]
+    pub(crate) fn call<O: Ob>(
         &mut self,
         frame: Frame,
         ctx: &mut C,
         obs: &mut O,
         wake: &mut bool,
     ) -> Status {
+        if frame.mode != Mode::Unit
+            && let Some(r) = self.run_of(frame.node)
+        {
+            if frame.mode == Mode::Halt {
+                obs.halt(r, ctx);
+                return K;
+            }
+            return obs.tick(r, ctx);
+        }
         let base = self.stack.len();
         self.drive(base, frame, ctx, obs, wake)
     }
@@ -319,9 +377,10 @@ impl<C: ?Sized> Engine<C> {
 
     /// Steps `frame`, and the frames it calls, until it finishes. The frame
     /// being stepped is kept here, the ones waiting for it on the stack
-    /// above `base`; a plain leaf is ticked in place, as the generated code
-    /// inlines it, without a frame of its own.
-    fn drive<O: Observer>(
+    /// above `base`; a node ticked in place (`inplace.rs`) needs no frame
+    /// of its own, as the generated code inlines it.
+    #[inline(never)]
+    fn drive<O: Ob>(
         &mut self,
         base: usize,
         mut f: Frame,
@@ -345,25 +404,45 @@ impl<C: ?Sized> Engine<C> {
                     f = self.stack.pop().unwrap_or(f);
                     continue;
                 }
-                Step::Tick(c) if self.nodes[c as usize].plain => {
-                    input = self.plain_leaf(c as usize, ctx, obs);
-                    continue;
-                }
-                Step::Tick(c) => (Mode::Tick, c),
-                Step::Halt(c) => (Mode::Halt, c),
+                Step::Tick(c) => match self.run_of(c) {
+                    None => (Mode::Tick, c),
+                    Some(r) => {
+                        input = obs.tick(r, ctx);
+                        continue;
+                    }
+                },
+                Step::Halt(c) => match self.run_of(c) {
+                    None => (Mode::Halt, c),
+                    Some(r) => {
+                        obs.halt(r, ctx);
+                        input = K;
+                        continue;
+                    }
+                },
                 Step::Unit(u) => (Mode::Unit, u),
             };
             self.push(f);
             (f, input) = (Frame::new(mode, node), K);
         }
     }
+
     /// One pass from the root (TICK-1); a yielding node sets `wake`.
-    pub(crate) fn pass<O: Observer>(
-        &mut self,
-        ctx: &mut C,
-        obs: &mut O,
-        wake: &mut bool,
-    ) -> Status {
+    #[inline]
+    pub(crate) fn pass<O: Ob>(&mut self, ctx: &mut C, obs: &mut O, wake: &mut bool) -> Status {
+        let root = self.root_at.and_then(|at| self.kids.get(at as usize));
+        let Some(r) = root.and_then(|k| k.run.as_deref()) else {
+            return self.pass_framed(ctx, obs, wake);
+        };
+        let status = obs.tick(r, ctx);
+        if let Some(unit) = self.units.first_mut() {
+            unit.root_running = status == R;
+        }
+        status
+    }
+
+    /// One pass from a root ticked in a frame.
+    #[inline(never)]
+    fn pass_framed<O: Ob>(&mut self, ctx: &mut C, obs: &mut O, wake: &mut bool) -> Status {
         let root = self.units[0].root;
         let status = self.call(Frame::new(Mode::Tick, root), ctx, obs, wake);
         self.units[0].root_running = status == R;
@@ -371,18 +450,18 @@ impl<C: ?Sized> Engine<C> {
     }
 
     /// The tree's halt (TICK-4).
-    pub(crate) fn halt<O: Observer>(&mut self, ctx: &mut C, obs: &mut O) {
+    pub(crate) fn halt<O: Ob>(&mut self, ctx: &mut C, obs: &mut O) {
         self.call(Frame::new(Mode::Unit, 0), ctx, obs, &mut false);
     }
 
     /// Halts node `n` now, from within a step.
-    pub(crate) fn halt_now<O: Observer>(&mut self, n: u32, ctx: &mut C, obs: &mut O) {
+    pub(crate) fn halt_now<O: Ob>(&mut self, n: u32, ctx: &mut C, obs: &mut O) {
         self.call(Frame::new(Mode::Halt, n), ctx, obs, &mut false);
     }
 
     /// Halts custom node `n`'s running children in order, and resets its
     /// custom children (the runtime's `halt_kids`).
-    pub(crate) fn halt_kids<O: Observer>(&mut self, n: usize, ctx: &mut C, obs: &mut O) {
+    pub(crate) fn halt_kids<O: Ob>(&mut self, n: usize, ctx: &mut C, obs: &mut O) {
         let slot = self.nodes[n].slot as usize;
         let running = std::mem::take(&mut self.customs[slot].kids);
         for i in 0..self.nodes[n].len {
@@ -405,7 +484,7 @@ impl<C: ?Sized> Engine<C> {
 
     /// CUSTOM-1, CUSTOM-2: the node's value ticks its children through a
     /// handle; a node that completes leaves none of them running.
-    pub(crate) fn custom_tick<O: Observer>(
+    pub(crate) fn custom_tick<O: Ob>(
         &mut self,
         n: usize,
         ctx: &mut C,
@@ -441,7 +520,7 @@ impl<C: ?Sized> Engine<C> {
     }
 
     /// CUSTOM-3: running children first, then the node's own `on_halted`.
-    pub(crate) fn custom_halt<O: Observer>(&mut self, n: usize, ctx: &mut C, obs: &mut O) {
+    pub(crate) fn custom_halt<O: Ob>(&mut self, n: usize, ctx: &mut C, obs: &mut O) {
         self.halt_kids(n, ctx, obs);
         self.custom_on_halted(self.nodes[n].slot as usize, ctx);
     }
@@ -470,7 +549,7 @@ struct Handle<'a, C: ?Sized, O> {
     node: usize,
 }
 
-impl<C: ?Sized, O: Observer> Handle<'_, C, O> {
+impl<C: ?Sized, O: Ob> Handle<'_, C, O> {
     #[track_caller]
     fn check(&self, i: usize) {
         let len = self.engine.nodes[self.node].len as usize;
@@ -487,7 +566,7 @@ impl<C: ?Sized, O: Observer> Handle<'_, C, O> {
     }
 }
 
-impl<C: ?Sized, O: Observer> Kids<C> for Handle<'_, C, O> {
+impl<C: ?Sized, O: Ob> Kids<C> for Handle<'_, C, O> {
     fn len(&self) -> usize {
         self.engine.nodes[self.node].len as usize
     }

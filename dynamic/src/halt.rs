@@ -5,8 +5,8 @@
 //! generated `halt_with` does (TICK-4, CUSTOM-4).
 
 use crate::engine::{Engine, Frame, K, Masks, Op, RUNNING, Step};
+use crate::inplace::Ob;
 use bt_grammar::Count;
-use bt_runtime::Observer;
 
 const START: u8 = 0;
 const P1: u8 = 1;
@@ -14,12 +14,7 @@ const P2: u8 = 2;
 
 impl<C: ?Sized> Engine<C> {
     /// One step of node `f.node`'s halt.
-    pub(crate) fn halt_step<O: Observer>(
-        &mut self,
-        f: &mut Frame,
-        ctx: &mut C,
-        obs: &mut O,
-    ) -> Step {
+    pub(crate) fn halt_step<O: Ob>(&mut self, f: &mut Frame, ctx: &mut C, obs: &mut O) -> Step {
         let n = f.node as usize;
         let step = self.halt_kind(f, ctx, obs);
         if step != Step::Done(K) {
@@ -38,7 +33,7 @@ impl<C: ?Sized> Engine<C> {
     }
 
     /// What halting does to the node's children and its own state.
-    fn halt_kind<O: Observer>(&mut self, f: &mut Frame, ctx: &mut C, obs: &mut O) -> Step {
+    fn halt_kind<O: Ob>(&mut self, f: &mut Frame, ctx: &mut C, obs: &mut O) -> Step {
         let n = f.node as usize;
         let node = self.nodes[n];
         let slot = node.slot as usize;
@@ -184,12 +179,7 @@ impl<C: ?Sized> Engine<C> {
     /// custom nodes that are idle are noted, its running root halted, its
     /// counts kept since a skip cleared, each of its subtrees halted as a
     /// tree, then the noted custom nodes get `on_halted` (CUSTOM-4).
-    pub(crate) fn unit_step<O: Observer>(
-        &mut self,
-        f: &mut Frame,
-        ctx: &mut C,
-        obs: &mut O,
-    ) -> Step {
+    pub(crate) fn unit_step<O: Ob>(&mut self, f: &mut Frame, ctx: &mut C, obs: &mut O) -> Step {
         let u = f.node as usize;
         if f.pc == START {
             for i in self.units[u].customs.0..self.units[u].customs.1 {

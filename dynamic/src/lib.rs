@@ -60,6 +60,8 @@ mod error;
 #[doc(hidden)]
 pub mod generated;
 mod halt;
+mod inplace;
+mod leaf;
 mod meta;
 mod place;
 mod registry;

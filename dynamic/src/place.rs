@@ -5,6 +5,7 @@
 
 use crate::build::{self, Source};
 use crate::engine::{Engine, Placed};
+use crate::inplace::Seen;
 use crate::meta::NodeMeta;
 use crate::registry::Registry;
 use bt_grammar::Error;
@@ -53,12 +54,13 @@ struct PlacedTree<C: ?Sized, P: ?Sized> {
 impl<C: ?Sized, P: ?Sized> Placed<C> for PlacedTree<C, P> {
     fn pass(&mut self, ctx: &mut C, obs: &mut dyn Observer, wake: &mut bool) -> Status {
         let part = (self.project)(ctx);
-        self.engine
-            .pass(part, &mut Offset::new(obs, self.base), wake)
+        let mut obs = Offset::new(obs, self.base);
+        self.engine.pass(part, &mut Seen(&mut obs), wake)
     }
 
     fn halt(&mut self, ctx: &mut C, obs: &mut dyn Observer) {
         let part = (self.project)(ctx);
-        self.engine.halt(part, &mut Offset::new(obs, self.base));
+        let mut obs = Offset::new(obs, self.base);
+        self.engine.halt(part, &mut Seen(&mut obs));
     }
 }

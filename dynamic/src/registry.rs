@@ -1,16 +1,19 @@
 //! The leaves a text may name, by their canonical text.
 
 use crate::custom::{AsControl, AsDecorator, DynCustom};
+use crate::leaf::{ActEntry, CondEntry};
 use crate::place::{PlaceEntry, PlaceLoader};
 use bt_grammar::leaf_key;
-use bt_runtime::{Clock, Control, Decorator, IntoStatus, Status, Task};
+use bt_runtime::{Clock, Control, Decorator, IntoStatus, Task};
 use std::collections::BTreeMap;
 use std::fmt;
 use std::sync::Arc;
 use std::time::Duration;
 
-pub(crate) type CondFn<C> = Arc<dyn Fn(&mut C) -> bool + Send + Sync>;
-pub(crate) type ActFn<C> = Arc<dyn Fn(&mut C) -> Status + Send + Sync>;
+// Callable as closures; each also builds the leaf a loaded tree ticks in
+// place, which calls the closure by its own type (`leaf.rs`).
+pub(crate) type CondFn<C> = Arc<dyn CondEntry<C>>;
+pub(crate) type ActFn<C> = Arc<dyn ActEntry<C>>;
 pub(crate) type ClockFn<C> = Arc<dyn Fn(&C) -> Duration + Send + Sync>;
 pub(crate) type TaskFactory<C> = Arc<dyn Fn() -> Box<dyn Task<C>> + Send + Sync>;
 

@@ -3,10 +3,11 @@
 //! row), cut where it ticks or halts a child: the frame's `pc` says where
 //! to resume, its fields hold the locals the generated code keeps.
 
-use crate::engine::{Engine, F, Frame, K, Masks, Op, R, S, Step};
+use crate::engine::{Engine, F, Frame, K, Kid, Masks, Op, R, S, Step};
+use crate::inplace::Ob;
 use crate::registry::Selector;
 use bt_grammar::Count;
-use bt_runtime::{Observer, Status};
+use bt_runtime::Status;
 use std::time::Duration;
 
 /// The frame has not begun: report the entry, try the guards.
@@ -42,7 +43,7 @@ fn stops(status: Status, go: Status, skipped: &mut bool) -> bool {
 impl<C: ?Sized> Engine<C> {
     /// One step of a node's tick: its events, guards and hooks around the
     /// kind's own code (the generator's `tick` and `guarded`).
-    pub(crate) fn tick_step<O: Observer>(
+    pub(crate) fn tick_step<O: Ob>(
         &mut self,
         f: &mut Frame,
         input: Status,
@@ -72,18 +73,20 @@ impl<C: ?Sized> Engine<C> {
         }
     }
 
-    /// A plain leaf's whole tick: its events around its code (LEAF-1, LEAF-2).
-    pub(crate) fn plain_leaf<O: Observer>(&mut self, n: usize, ctx: &mut C, obs: &mut O) -> Status {
-        let node = self.nodes[n];
-        obs.on_enter(node.id as usize);
-        let status = match node.op {
-            Op::Condition if (self.conds[node.slot as usize])(ctx) => S,
-            Op::Condition | Op::AlwaysFailure => F,
-            Op::Action => (self.acts[node.slot as usize])(ctx),
-            _ => S,
-        };
-        obs.on_result(node.id as usize, status);
-        status
+    /// Child `i` of node `n` ticked in place if it can be (`inplace.rs`);
+    /// otherwise the node to tick in a frame.
+    #[inline]
+    fn in_place<O: Ob>(
+        &mut self,
+        n: usize,
+        i: u32,
+        ctx: &mut C,
+        obs: &mut O,
+    ) -> Result<Status, u32> {
+        match self.child(n, i) {
+            Kid { run: Some(r), .. } => Ok(obs.tick(&**r, ctx)),
+            k => Err(k.node),
+        }
     }
 
     /// GUARD-1 while the node is idle; GUARD-2's `while_` while it runs.
@@ -110,7 +113,7 @@ impl<C: ?Sized> Engine<C> {
 
     /// The node's result: whether it runs under its guards, its completion
     /// hooks (HOOK-1), its `on_result`.
-    fn finish<O: Observer>(&mut self, n: usize, g: Status, ctx: &mut C, obs: &mut O) -> Step {
+    fn finish<O: Ob>(&mut self, n: usize, g: Status, ctx: &mut C, obs: &mut O) -> Step {
         if let Some(h) = self.hooks_of(n) {
             if h.has_guards() {
                 self.state[n].guard = g == R;
@@ -129,7 +132,7 @@ impl<C: ?Sized> Engine<C> {
     }
 
     /// The kind's own code.
-    fn body<O: Observer>(
+    fn body<O: Ob>(
         &mut self,
         f: &mut Frame,
         input: Status,
@@ -140,11 +143,11 @@ impl<C: ?Sized> Engine<C> {
         let n = f.node as usize;
         let slot = self.nodes[n].slot as usize;
         match self.nodes[n].op {
-            Op::Sequence => self.sequence(f, input, S),
-            Op::Fallback => self.sequence(f, input, F),
+            Op::Sequence => self.sequence(f, input, S, ctx, obs),
+            Op::Fallback => self.sequence(f, input, F, ctx, obs),
             Op::SequenceWithMemory => self.sequence_with_memory(f, input, wake),
-            Op::ReactiveSequence => self.reactive(f, input, S),
-            Op::ReactiveFallback => self.reactive(f, input, F),
+            Op::ReactiveSequence => self.reactive(f, input, S, ctx, obs),
+            Op::ReactiveFallback => self.reactive(f, input, F, ctx, obs),
             Op::Parallel { .. } | Op::ParallelAll { .. } => self.parallel(f, input),
             Op::IfThenElse => self.if_then_else(f, input),
             Op::WhileDoElse => self.while_do_else(f, input),
@@ -163,8 +166,16 @@ impl<C: ?Sized> Engine<C> {
     }
 
     /// SEQ-1 and FB-1: from the child the cursor names (the running child
-    /// plus one, 0 when idle); `go` moves on, anything else but Skipped stops.
-    fn sequence(&mut self, f: &mut Frame, input: Status, go: Status) -> Step {
+    /// plus one, 0 when idle); `go` moves on, anything else but Skipped
+    /// stops. Children that can be are ticked in place, in one loop.
+    fn sequence<O: Ob>(
+        &mut self,
+        f: &mut Frame,
+        mut input: Status,
+        go: Status,
+        ctx: &mut C,
+        obs: &mut O,
+    ) -> Step {
         let n = f.node as usize;
         if f.pc == BODY {
             let from = self.state[n].a;
@@ -172,20 +183,29 @@ impl<C: ?Sized> Engine<C> {
             f.flags = u8::from(from <= 1);
             f.i = from.saturating_sub(1);
             f.pc = P3;
-            return Step::Tick(self.kid(n, f.i));
+            match self.in_place(n, f.i, ctx, obs) {
+                Ok(status) => input = status,
+                Err(c) => return Step::Tick(c),
+            }
         }
-        let mut skipped = f.flags != 0;
-        if stops(input, go, &mut skipped) {
-            self.state[n].a = if input == R { f.i + 1 } else { 0 };
-            return Step::Done(input);
+        let len = self.nodes[n].len;
+        loop {
+            let mut skipped = f.flags != 0;
+            if stops(input, go, &mut skipped) {
+                self.state[n].a = if input == R { f.i + 1 } else { 0 };
+                return Step::Done(input);
+            }
+            f.flags = u8::from(skipped);
+            f.i += 1;
+            if f.i >= len {
+                self.state[n].a = 0;
+                return Step::Done(if skipped { K } else { go });
+            }
+            match self.in_place(n, f.i, ctx, obs) {
+                Ok(status) => input = status,
+                Err(c) => return Step::Tick(c),
+            }
         }
-        f.flags = u8::from(skipped);
-        f.i += 1;
-        if f.i < self.nodes[n].len {
-            return Step::Tick(self.kid(n, f.i));
-        }
-        self.state[n].a = 0;
-        Step::Done(if skipped { K } else { go })
     }
 
     /// SEQM-1 to SEQM-3 (the runtime's `Memory`): the place survives
@@ -229,36 +249,64 @@ impl<C: ?Sized> Engine<C> {
     /// RSEQ-1, RSEQ-2, RFB-1: from child 0 on every tick; a later child
     /// left running is halted once, after the child that stopped the node.
     /// `a` is the running child plus one, `b` the child that stopped it.
-    fn reactive(&mut self, f: &mut Frame, input: Status, go: Status) -> Step {
+    /// Children that can be are ticked and halted in place.
+    fn reactive<O: Ob>(
+        &mut self,
+        f: &mut Frame,
+        mut input: Status,
+        go: Status,
+        ctx: &mut C,
+        obs: &mut O,
+    ) -> Step {
         let n = f.node as usize;
         match f.pc {
             BODY => {
                 (f.a, f.flags, f.i, f.pc) = (self.state[n].a, 1, 0, P3);
-                return Step::Tick(self.kid(n, 0));
-            }
-            P3 => {
-                let mut skipped = f.flags != 0;
-                if stops(input, go, &mut skipped) {
-                    (f.b, f.r) = (f.i + 1, input);
-                } else {
-                    f.flags = u8::from(skipped);
-                    if f.a == f.i + 1 {
-                        f.a = 0;
-                    }
-                    f.i += 1;
-                    if f.i < self.nodes[n].len {
-                        return Step::Tick(self.kid(n, f.i));
-                    }
-                    (f.b, f.r) = (0, if skipped { K } else { go });
-                }
-                if f.a != 0 && f.a != f.b {
-                    f.pc = P4;
-                    return Step::Halt(self.kid(n, f.a - 1));
+                match self.in_place(n, 0, ctx, obs) {
+                    Ok(status) => input = status,
+                    Err(c) => return Step::Tick(c),
                 }
             }
-            _ => {}
+            P3 => {}
+            _ => return self.reactive_end(f),
         }
-        self.state[n].a = if f.r == R { f.b } else { 0 };
+        let len = self.nodes[n].len;
+        loop {
+            let mut skipped = f.flags != 0;
+            if stops(input, go, &mut skipped) {
+                (f.b, f.r) = (f.i + 1, input);
+                break;
+            }
+            f.flags = u8::from(skipped);
+            if f.a == f.i + 1 {
+                f.a = 0;
+            }
+            f.i += 1;
+            if f.i >= len {
+                (f.b, f.r) = (0, if skipped { K } else { go });
+                break;
+            }
+            match self.in_place(n, f.i, ctx, obs) {
+                Ok(status) => input = status,
+                Err(c) => return Step::Tick(c),
+            }
+        }
+        if f.a != 0 && f.a != f.b {
+            match self.child(n, f.a - 1) {
+                Kid { run: Some(r), .. } => obs.halt(&**r, ctx),
+                k => {
+                    f.pc = P4;
+                    return Step::Halt(k.node);
+                }
+            }
+        }
+        self.reactive_end(f)
+    }
+
+    /// The reactive node's result, its running child noted.
+    #[inline]
+    fn reactive_end(&mut self, f: &Frame) -> Step {
+        self.state[f.node as usize].a = if f.r == R { f.b } else { 0 };
         Step::Done(f.r)
     }
 

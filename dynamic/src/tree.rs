@@ -3,6 +3,7 @@
 use crate::build::{self, Source};
 use crate::engine::{Engine, R};
 use crate::error::LoadError;
+use crate::inplace::{Ob, Seen};
 use crate::meta::NodeMeta;
 use crate::registry::Registry;
 use bt_grammar::{Error, Span};
@@ -70,12 +71,18 @@ impl<C: ?Sized + 'static> DynTree<C> {
     /// then another as long as the root is running and a yielding node
     /// asked to be woken.
     pub fn tick(&mut self, ctx: &mut C) -> Status {
-        self.tick_with(ctx, &mut NoObserver)
+        self.passes(ctx, &mut NoObserver)
     }
 
     /// Ticks the tree, reporting every node's events to `observer`.
     pub fn tick_with<O: Observer>(&mut self, ctx: &mut C, observer: &mut O) -> Status {
         observer.on_tick();
+        self.passes(ctx, &mut Seen(observer))
+    }
+
+    /// Passes while the root runs and a yielding node asked to be woken.
+    #[inline]
+    fn passes<B: Ob>(&mut self, ctx: &mut C, observer: &mut B) -> Status {
         loop {
             let mut wake = false;
             let status = self.engine.pass(ctx, observer, &mut wake);
@@ -99,7 +106,7 @@ impl<C: ?Sized + 'static> DynTree<C> {
 
     /// Halts every running node, reporting each halt to `observer`.
     pub fn halt_with<O: Observer>(&mut self, ctx: &mut C, observer: &mut O) {
-        self.engine.halt(ctx, observer);
+        self.engine.halt(ctx, &mut Seen(observer));
     }
 
     /// Replaces the tree with the same tree of `text` (the first, or the

@@ -24,16 +24,19 @@ const IMPLEMENTATIONS: &[&str] = &[
     "seed/bt",
     "seed/bt-observed",
     "seed/bt-custom",
+    "seed/dynamic",
     "seed/box-dyn",
     "seed/bonsai",
     "seed/behaviortree-rs",
     "game-ai/if-then",
     "game-ai/bt",
+    "game-ai/dynamic",
     "game-ai/box-dyn",
     "game-ai/bonsai",
     "game-ai/behaviortree-rs",
     "vacuum/state-machine",
     "vacuum/bt",
+    "vacuum/dynamic",
     "vacuum/box-dyn",
     "vacuum/bonsai",
     "vacuum/behaviortree-rs",
@@ -75,6 +78,13 @@ fn main() {
                 black_box(a.decision);
             })
         }
+        "seed/dynamic" => {
+            let mut t = seed::dynamic();
+            run(&seed::inputs(), n, |mut a| {
+                t.tick(&mut a);
+                black_box(a.decision);
+            })
+        }
         "seed/box-dyn" => {
             let t = seed::boxed::build();
             run(&seed::inputs(), n, |mut a| {
@@ -102,6 +112,13 @@ fn main() {
         }),
         "game-ai/bt" => {
             let mut t = game::EnemyAi::new();
+            run(&game::inputs(), n, |mut e| {
+                t.tick(&mut e);
+                black_box(e.decision);
+            })
+        }
+        "game-ai/dynamic" => {
+            let mut t = game::dynamic();
             run(&game::inputs(), n, |mut e| {
                 t.tick(&mut e);
                 black_box(e.decision);
@@ -138,6 +155,14 @@ fn main() {
         }
         "vacuum/bt" => {
             let (mut r, mut t) = (vacuum::Robot::default(), vacuum::Vacuum::new());
+            run(&vacuum::inputs(), n, |x| {
+                vacuum::sense(&mut r, x);
+                t.tick(&mut r);
+                black_box(r.doing);
+            })
+        }
+        "vacuum/dynamic" => {
+            let (mut r, mut t) = (vacuum::Robot::default(), vacuum::dynamic());
             run(&vacuum::inputs(), n, |x| {
                 vacuum::sense(&mut r, x);
                 t.tick(&mut r);

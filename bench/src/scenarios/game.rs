@@ -2,7 +2,7 @@
 //! near, patrol otherwise. Every action finishes within the tick.
 
 use crate::inputs::{Rng, STATES};
-use bt::bt;
+use bt_dynamic::{DynTree, Registry};
 
 /// What the enemy does this frame.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
@@ -64,22 +64,29 @@ pub fn if_then(e: &mut Enemy) {
     }
 }
 
-bt! {
-    /// The same decisions as a tree.
-    pub tree EnemyAi(e: Enemy) {
-        fallback {
-            "low health": sequence {
-                condition(e.health < 30)
-                action(e.act(Move::Retreat))
-            }
-            "player near": sequence {
-                condition(e.player_visible)
-                condition(e.player_distance < 5.0)
-                action(e.act(Move::Attack))
-            }
-            action(e.act(Move::Patrol))
-        }
-    }
+bt::bt_file!("trees/game.bt");
+
+/// The text of [`EnemyAi`], which `bt_file!` compiles above and the
+/// interpreter loads ([`dynamic`]): one text for both.
+pub const TREE: &str = include_str!("../../trees/game.bt");
+
+/// The leaves of [`TREE`], by their text, for the interpreter.
+pub fn registry() -> Registry<Enemy> {
+    Registry::new()
+        .condition("e.health < 30", |e: &Enemy| e.health < 30)
+        .condition("e.player_visible", |e: &Enemy| e.player_visible)
+        .condition("e.player_distance < 5.0", |e: &Enemy| {
+            e.player_distance < 5.0
+        })
+        .action("e.act(Move::Retreat)", |e: &mut Enemy| e.act(Move::Retreat))
+        .action("e.act(Move::Attack)", |e: &mut Enemy| e.act(Move::Attack))
+        .action("e.act(Move::Patrol)", |e: &mut Enemy| e.act(Move::Patrol))
+}
+
+/// [`TREE`] loaded by the interpreter over [`registry`]: the same decisions as
+/// [`EnemyAi`], interpreted.
+pub fn dynamic() -> DynTree<Enemy> {
+    DynTree::load(TREE, &registry()).expect("the tree loads")
 }
 
 /// The same tree with boxed nodes, as a hand-rolled BT does it.

@@ -4,6 +4,7 @@
 
 use crate::inputs::{Rng, STATES};
 use bt::{Status, bt};
+use bt_dynamic::{DynTree, Registry};
 
 /// What the agent does.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
@@ -73,28 +74,42 @@ pub fn if_then(agent: &mut Agent) {
     }
 }
 
-bt! {
-    /// The seed's behavior tree.
-    pub tree Explorer(agent: Agent) {
-        fallback {
-            sequence {
-                condition(agent.unknown_area_detected)
-                fallback {
-                    sequence {
-                        condition(agent.teammate_nearby)
-                        condition(agent.model_confidence > 0.7)
-                        action(agent.decide(Decision::CollaborativeDetailed))
-                    }
-                    sequence {
-                        condition(agent.teammate_nearby)
-                        action(agent.decide(Decision::CollaborativeRiskReduction))
-                    }
-                    action(agent.decide(Decision::Solo))
-                }
-            }
-            action(agent.decide(Decision::Patrol))
-        }
-    }
+bt::bt_file!("trees/seed.bt");
+
+/// The text of [`Explorer`], which `bt_file!` compiles above and the
+/// interpreter loads ([`dynamic`]): one text for both.
+pub const TREE: &str = include_str!("../../trees/seed.bt");
+
+/// The leaves of [`TREE`], by their text, for the interpreter.
+pub fn registry() -> Registry<Agent> {
+    Registry::new()
+        .condition("agent.unknown_area_detected", |a: &Agent| {
+            a.unknown_area_detected
+        })
+        .condition("agent.teammate_nearby", |a: &Agent| a.teammate_nearby)
+        .condition("agent.model_confidence > 0.7", |a: &Agent| {
+            a.model_confidence > 0.7
+        })
+        .action(
+            "agent.decide(Decision::CollaborativeDetailed)",
+            |a: &mut Agent| a.decide(Decision::CollaborativeDetailed),
+        )
+        .action(
+            "agent.decide(Decision::CollaborativeRiskReduction)",
+            |a: &mut Agent| a.decide(Decision::CollaborativeRiskReduction),
+        )
+        .action("agent.decide(Decision::Solo)", |a: &mut Agent| {
+            a.decide(Decision::Solo)
+        })
+        .action("agent.decide(Decision::Patrol)", |a: &mut Agent| {
+            a.decide(Decision::Patrol)
+        })
+}
+
+/// [`TREE`] loaded by the interpreter over [`registry`]: the same decisions as
+/// [`Explorer`], interpreted.
+pub fn dynamic() -> DynTree<Agent> {
+    DynTree::load(TREE, &registry()).expect("the tree loads")
 }
 
 /// A sequence written as a custom node, as a user would write one, for

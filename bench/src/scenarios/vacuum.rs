@@ -3,7 +3,8 @@
 //! halting, against the hand-written state machine it replaces.
 
 use crate::inputs::{Rng, STATES};
-use bt::{Status, bt};
+use bt::Status;
+use bt_dynamic::{DynTree, Registry};
 
 /// What the robot did this tick.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
@@ -104,23 +105,31 @@ pub fn state_machine(robot: &mut Robot) {
     }
 }
 
-bt! {
-    /// Charge on low battery, vacuum dirt, navigate otherwise; a reactive
-    /// fallback halts the running navigation when either preempts it.
-    pub tree Vacuum(robot: Robot) {
-        reactive_fallback {
-            sequence {
-                condition(robot.battery_low)
-                action(robot.doing = Doing::Charge)
-            }
-            sequence {
-                condition(robot.dirt)
-                action(robot.doing = Doing::Vacuum)
-            }
-            #[on_halted(robot.cancel())]
-            action(robot.navigate())
-        }
-    }
+bt::bt_file!("trees/vacuum.bt");
+
+/// The text of [`Vacuum`], which `bt_file!` compiles above and the
+/// interpreter loads ([`dynamic`]): one text for both.
+pub const TREE: &str = include_str!("../../trees/vacuum.bt");
+
+/// The leaves of [`TREE`], by their text, for the interpreter.
+pub fn registry() -> Registry<Robot> {
+    Registry::new()
+        .condition("robot.battery_low", |r: &Robot| r.battery_low)
+        .condition("robot.dirt", |r: &Robot| r.dirt)
+        .action("robot.doing = Doing::Charge", |r: &mut Robot| {
+            r.doing = Doing::Charge
+        })
+        .action("robot.doing = Doing::Vacuum", |r: &mut Robot| {
+            r.doing = Doing::Vacuum
+        })
+        .action("robot.navigate()", Robot::navigate)
+        .action("robot.cancel()", Robot::cancel)
+}
+
+/// [`TREE`] loaded by the interpreter over [`registry`]: the same decisions as
+/// [`Vacuum`], interpreted, its halts included.
+pub fn dynamic() -> DynTree<Robot> {
+    DynTree::load(TREE, &registry()).expect("the tree loads")
 }
 
 /// The same tree with boxed nodes that remember a running child, as a
