@@ -96,8 +96,10 @@ impl Ob for Seen<'_> {
 
 /// A sequence (`SEQ`) or fallback, reactive or not, without guards or
 /// hooks, whose children are all ticked in place.
-struct Group<C: ?Sized, const SEQ: bool, const REACTIVE: bool> {
-    kids: Box<[Box<dyn Run<C>>]>,
+struct Group<K, const SEQ: bool, const REACTIVE: bool> {
+    /// Its children's objects: an array for the common two to four, so
+    /// that the loops over them unroll, or a boxed slice.
+    kids: K,
     /// Its running child plus one, 0 when idle: the `State::a` its frame
     /// would keep.
     cursor: Cell<u32>,
@@ -111,23 +113,51 @@ pub(crate) fn group<C: ?Sized + 'static>(
     sequence: bool,
     reactive: bool,
 ) -> Box<dyn Run<C>> {
-    let (kids, cursor) = (kids.into_boxed_slice(), Cell::new(0));
-    match (sequence, reactive) {
-        (true, false) => Box::new(Group::<C, true, false> { kids, cursor, id }),
-        (false, false) => Box::new(Group::<C, false, false> { kids, cursor, id }),
-        (true, true) => Box::new(Group::<C, true, true> { kids, cursor, id }),
-        (false, true) => Box::new(Group::<C, false, true> { kids, cursor, id }),
+    let kids = match <[_; 2]>::try_from(kids) {
+        Ok(kids) => return kind(kids, id, sequence, reactive),
+        Err(kids) => kids,
+    };
+    let kids = match <[_; 3]>::try_from(kids) {
+        Ok(kids) => return kind(kids, id, sequence, reactive),
+        Err(kids) => kids,
+    };
+    match <[_; 4]>::try_from(kids) {
+        Ok(kids) => kind(kids, id, sequence, reactive),
+        Err(kids) => kind(kids.into_boxed_slice(), id, sequence, reactive),
     }
 }
 
-impl<C: ?Sized, const SEQ: bool, const REACTIVE: bool> Group<C, SEQ, REACTIVE> {
+/// Group `id` over `kids`, of its kind.
+fn kind<C, K>(kids: K, id: u32, sequence: bool, reactive: bool) -> Box<dyn Run<C>>
+where
+    C: ?Sized + 'static,
+    K: Kids<C> + 'static,
+{
+    let cursor = Cell::new(0);
+    match (sequence, reactive) {
+        (true, false) => Box::new(Group::<K, true, false> { kids, cursor, id }),
+        (false, false) => Box::new(Group::<K, false, false> { kids, cursor, id }),
+        (true, true) => Box::new(Group::<K, true, true> { kids, cursor, id }),
+        (false, true) => Box::new(Group::<K, false, true> { kids, cursor, id }),
+    }
+}
+
+/// A group's children's objects.
+trait Kids<C: ?Sized>: AsRef<[Box<dyn Run<C>>]> {}
+
+impl<C: ?Sized, K: AsRef<[Box<dyn Run<C>>]>> Kids<C> for K {}
+
+impl<K, const SEQ: bool, const REACTIVE: bool> Group<K, SEQ, REACTIVE> {
     /// The status that moves on to the next child.
     const GO: Status = if SEQ { S } else { F };
 
     /// Its whole tick: its events around its kind's code (the generator's
     /// `tick` and `guarded`, without guards or hooks).
     #[inline(always)]
-    fn run<B: Ob>(&self, ctx: &mut C, b: &mut B) -> Status {
+    fn run<C: ?Sized, B: Ob>(&self, ctx: &mut C, b: &mut B) -> Status
+    where
+        K: Kids<C>,
+    {
         b.on_enter(self.id as usize);
         let status = if REACTIVE {
             self.reactive(ctx, b)
@@ -142,28 +172,24 @@ impl<C: ?Sized, const SEQ: bool, const REACTIVE: bool> Group<C, SEQ, REACTIVE> {
     /// (the running child plus one, 0 when idle); `GO` moves on, anything
     /// else but Skipped stops.
     #[inline(always)]
-    fn sequence<B: Ob>(&self, ctx: &mut C, b: &mut B) -> Status {
+    fn sequence<C: ?Sized, B: Ob>(&self, ctx: &mut C, b: &mut B) -> Status
+    where
+        K: Kids<C>,
+    {
         let from = self.cursor.get() as usize;
         // A resumed sequence has seen its earlier children finish.
-        let (start, mut skipped) = if from <= 1 {
-            (0, true)
-        } else {
-            (from - 1, false)
-        };
-        let mut rest = self.kids.get(start..).unwrap_or_default().iter();
-        while let Some(kid) = rest.next() {
+        let mut skipped = from <= 1;
+        // The next child's place, which is the ticked child's plus one.
+        let mut i = from.saturating_sub(1);
+        while let Some(kid) = self.kids.as_ref().get(i) {
+            i += 1;
             let status = b.tick(&**kid, ctx);
             if status == Self::GO {
                 skipped = false;
-                continue;
+            } else if status != K {
+                self.cursor.set(if status == R { i as u32 } else { 0 });
+                return status;
             }
-            if status == K {
-                continue;
-            }
-            // The child's place plus one.
-            let at = self.kids.len() - rest.len();
-            self.cursor.set(if status == R { at as u32 } else { 0 });
-            return status;
         }
         self.cursor.set(0);
         if skipped { K } else { Self::GO }
@@ -173,13 +199,16 @@ impl<C: ?Sized, const SEQ: bool, const REACTIVE: bool> Group<C, SEQ, REACTIVE> {
     /// tick; a later child left running is halted once, after the child
     /// that stopped the node. The cursor is the running child plus one.
     #[inline(always)]
-    fn reactive<B: Ob>(&self, ctx: &mut C, b: &mut B) -> Status {
+    fn reactive<C: ?Sized, B: Ob>(&self, ctx: &mut C, b: &mut B) -> Status
+    where
+        K: Kids<C>,
+    {
         let mut running = self.cursor.get() as usize;
         let (mut skipped, mut i) = (true, 0);
         let mut status;
         // `i` ends as the child that stopped the node plus one, or 0.
         loop {
-            let Some(kid) = self.kids.get(i) else {
+            let Some(kid) = self.kids.as_ref().get(i) else {
                 (i, status) = (0, if skipped { K } else { Self::GO });
                 break;
             };
@@ -196,7 +225,7 @@ impl<C: ?Sized, const SEQ: bool, const REACTIVE: bool> Group<C, SEQ, REACTIVE> {
         }
         if running != 0
             && running != i
-            && let Some(kid) = self.kids.get(running - 1)
+            && let Some(kid) = self.kids.as_ref().get(running - 1)
         {
             b.halt(&**kid, ctx);
         }
@@ -207,9 +236,15 @@ impl<C: ?Sized, const SEQ: bool, const REACTIVE: bool> Group<C, SEQ, REACTIVE> {
     /// Its halt (HALT-1, `halt::halt_kind`): its running child, which the
     /// cursor names, then the cursor reset, then its event.
     #[inline(always)]
-    fn stop<B: Ob>(&self, ctx: &mut C, b: &mut B) {
+    fn stop<C: ?Sized, B: Ob>(&self, ctx: &mut C, b: &mut B)
+    where
+        K: Kids<C>,
+    {
         let cursor = self.cursor.get() as usize;
-        if let Some(kid) = cursor.checked_sub(1).and_then(|i| self.kids.get(i)) {
+        if let Some(kid) = cursor
+            .checked_sub(1)
+            .and_then(|i| self.kids.as_ref().get(i))
+        {
             b.halt(&**kid, ctx);
         }
         self.cursor.set(0);
@@ -217,7 +252,9 @@ impl<C: ?Sized, const SEQ: bool, const REACTIVE: bool> Group<C, SEQ, REACTIVE> {
     }
 }
 
-impl<C: ?Sized, const SEQ: bool, const REACTIVE: bool> Run<C> for Group<C, SEQ, REACTIVE> {
+impl<C: ?Sized, K: Kids<C>, const SEQ: bool, const REACTIVE: bool> Run<C>
+    for Group<K, SEQ, REACTIVE>
+{
     fn tick(&self, ctx: &mut C) -> Status {
         self.run(ctx, &mut NoObserver)
     }
