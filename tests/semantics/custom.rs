@@ -2,8 +2,9 @@
 //! decorator whose every tick is a scripted program of handle calls.
 
 use crate::calls;
+use crate::pair::Twin;
 use crate::script::*;
-use bt::{Child, Children, Control, Decorator, NodeKind, Status, bt};
+use bt::{Child, Children, Control, Decorator, NodeKind, Status};
 
 /// One call a scripted node makes through its handle.
 #[derive(Clone, Copy, Debug)]
@@ -96,105 +97,19 @@ impl Decorator<Script> for Abandon {
     }
 }
 
-bt! {
-    tree Order(s: Script) {
-        control(Program::new(&[
-            &[Tick(2), Tick(0), Tick(2), Running, ReturnLast],
-            &[Running, Tick(1), Running, Return(Status::Running)],
-        ])) {
-            #[on_halted(s.halted("a"))]
-            action(s.run("a"))
-            #[on_halted(s.halted("b"))]
-            action(s.run("b"))
-            action(s.run("c"))
-        }
-    }
-
-    tree Completes(s: Script) {
-        sequence {
-            control(Program::new(&[
-                &[Tick(0), Tick(1), Running, Return(Status::Success)],
-                &[Tick(0), Return(Status::Failure)],
-            ])) {
-                #[on_halted(s.halted("a"))]
-                action(s.run("a"))
-                #[on_halted(s.halted("b"))]
-                action(s.run("b"))
-            }
-            action(s.run("after"))
-        }
-    }
-
-    tree Halts(s: Script) {
-        control(Program::new(&[
-            &[Tick(0), Tick(1), Halt(1), Halt(1), Running, Tick(1), HaltAll, Running, Return(Status::Running)],
-        ])) {
-            #[on_halted(s.halted("a"))]
-            action(s.run("a"))
-            #[on_halted(s.halted("b"))]
-            action(s.run("b"))
-        }
-    }
-
-    tree Preempted(s: Script) {
-        reactive_sequence {
-            condition(s.check("ok"))
-            #[on_halted(s.note("hook"))]
-            control(Program::new(&[
-                &[Tick(1), Tick(0), Return(Status::Running)],
-                &[Tick(1), Tick(0), Return(Status::Running)],
-                &[Tick(0), Return(Status::Running)],
-            ])) {
-                #[on_halted(s.halted("a"))]
-                action(s.run("a"))
-                #[on_halted(s.halted("b"))]
-                action(s.run("b"))
-            }
-        }
-    }
-
-    tree TreeHalt(s: Script) {
-        sequence {
-            control(Program::new(&[&[Tick(0), ReturnLast], &[Tick(0), ReturnLast]])) {
-                action(s.run("a"))
-            }
-            control(Program::new(&[&[Tick(0), ReturnLast]])) {
-                #[on_halted(s.halted("b"))]
-                action(s.run("b"))
-            }
-        }
-    }
-
-    tree Decorated(s: Script) {
-        sequence {
-            decorator(Twice) {
-                #[on_halted(s.halted("a"))]
-                action(s.run("a"))
-            }
-            decorator(Abandon) {
-                #[on_halted(s.halted("b"))]
-                action(s.run("b"))
-            }
-        }
-    }
-
-    tree OutOfRange(s: Script) {
-        control(Program::new(&[&[Tick(1), ReturnLast]])) {
-            action(s.run("a"))
-        }
-    }
-}
+bt::bt_file!("tests/semantics/trees/custom.bt");
+const TREES: &str = include_str!("trees/custom.bt");
 
 // CUSTOM-1: the node ticks children in any order and any number of times
 // in one tick, returns what its code returns, and a child counts as running
 // from the tick that returned R until it completes.
 #[test]
 fn custom_1_the_node_decides_which_child_to_tick() {
-    let (mut t, mut s) = (Order::new(), Script::new());
-    s.plan("c", &[R, S]).plan("a", &[S]).plan("b", &[R]);
-    assert_eq!(t.tick(&mut s), S);
+    let mut t = Twin::<Order>::new(TREES);
+    t.plan("c", &[R, S]).plan("a", &[S]).plan("b", &[R]);
+    assert_eq!(t.tick(), S);
     calls!(
-        s,
+        t,
         [
             "c",
             "2=Running",
@@ -206,23 +121,23 @@ fn custom_1_the_node_decides_which_child_to_tick() {
         ]
     );
     // Returned R: nothing is halted, the running child stays running.
-    assert_eq!(t.tick(&mut s), R);
-    calls!(s, ["running=[]", "b", "1=Running", "running=[1]"]);
+    assert_eq!(t.tick(), R);
+    calls!(t, ["running=[]", "b", "1=Running", "running=[1]"]);
     assert_eq!(Order::NODES[0].kind, NodeKind::CustomControl);
     assert_eq!(Order::NODES[0].type_name, Some("Program"));
     assert_eq!(Order::NODES[1].type_name, None);
-    s.assert_plans_used();
+    t.assert_plans_used();
 }
 
 // CUSTOM-2: a node that completes while a child runs has that child halted
 // before its status reaches the parent; the next activation starts afresh.
 #[test]
 fn custom_2_a_completed_node_leaves_no_child_running() {
-    let (mut t, mut s) = (Completes::new(), Script::new());
-    s.plan("a", &[R, S]).plan("b", &[R]).plan("after", &[S]);
-    assert_eq!(t.tick(&mut s), S);
+    let mut t = Twin::<Completes>::new(TREES);
+    t.plan("a", &[R, S]).plan("b", &[R]).plan("after", &[S]);
+    assert_eq!(t.tick(), S);
     calls!(
-        s,
+        t,
         [
             "a",
             "0=Running",
@@ -234,20 +149,20 @@ fn custom_2_a_completed_node_leaves_no_child_running() {
             "after"
         ]
     );
-    assert_eq!(t.tick(&mut s), F);
-    calls!(s, ["a", "0=Success"]);
-    s.assert_plans_used();
+    assert_eq!(t.tick(), F);
+    calls!(t, ["a", "0=Success"]);
+    t.assert_plans_used();
 }
 
 // CUSTOM-1: halting child `i` halts it only while it runs, once; halting
 // every child halts the running ones in order.
 #[test]
 fn custom_1_the_handle_halts_running_children_only() {
-    let (mut t, mut s) = (Halts::new(), Script::new());
-    s.plan("a", &[R]).plan("b", &[R, R]);
-    assert_eq!(t.tick(&mut s), R);
+    let mut t = Twin::<Halts>::new(TREES);
+    t.plan("a", &[R]).plan("b", &[R, R]);
+    assert_eq!(t.tick(), R);
     calls!(
-        s,
+        t,
         [
             "a",
             "0=Running",
@@ -262,42 +177,42 @@ fn custom_1_the_handle_halts_running_children_only() {
             "running=[]"
         ]
     );
-    s.assert_plans_used();
+    t.assert_plans_used();
 }
 
 // CUSTOM-3: a parent's halt reaches the running children in order, then the
 // node's `on_halted`, then its `#[on_halted]` hook.
 #[test]
 fn custom_3_halting_the_node_halts_its_children_first() {
-    let (mut t, mut s) = (Preempted::new(), Script::new());
-    s.plan("ok", &[S, S, F])
+    let mut t = Twin::<Preempted>::new(TREES);
+    t.plan("ok", &[S, S, F])
         .plan("a", &[R, R])
         .plan("b", &[R, R]);
-    assert_eq!(t.tick(&mut s), R);
-    calls!(s, ["ok?", "b", "1=Running", "a", "0=Running"]);
-    assert_eq!(t.tick(&mut s), R);
-    calls!(s, ["ok?", "b", "1=Running", "a", "0=Running"]);
-    assert_eq!(t.tick(&mut s), F);
-    calls!(s, ["ok?", "halt a", "halt b", "program halted", "hook"]);
-    s.assert_plans_used();
+    assert_eq!(t.tick(), R);
+    calls!(t, ["ok?", "b", "1=Running", "a", "0=Running"]);
+    assert_eq!(t.tick(), R);
+    calls!(t, ["ok?", "b", "1=Running", "a", "0=Running"]);
+    assert_eq!(t.tick(), F);
+    calls!(t, ["ok?", "halt a", "halt b", "program halted", "hook"]);
+    t.assert_plans_used();
 }
 
 // CUSTOM-4: the tree's halt calls `on_halted` once on every custom node,
 // idle or running.
 #[test]
 fn custom_4_a_tree_halt_halts_idle_custom_nodes_too() {
-    let (mut t, mut s) = (TreeHalt::new(), Script::new());
-    s.plan("a", &[S]).plan("b", &[R]);
-    assert_eq!(t.tick(&mut s), R);
-    calls!(s, ["a", "0=Success", "b", "0=Running"]);
-    t.halt(&mut s);
+    let mut t = Twin::<TreeHalt>::new(TREES);
+    t.plan("a", &[S]).plan("b", &[R]);
+    assert_eq!(t.tick(), R);
+    calls!(t, ["a", "0=Success", "b", "0=Running"]);
+    t.halt();
     // The first node is idle, the second running: each is halted once.
-    calls!(s, ["halt b", "program halted", "program halted"]);
+    calls!(t, ["halt b", "program halted", "program halted"]);
     // A halted node starts again; the first program's second tick follows.
-    s.plan("a", &[F]);
-    assert_eq!(t.tick(&mut s), F);
-    calls!(s, ["a", "0=Failure"]);
-    s.assert_plans_used();
+    t.plan("a", &[F]);
+    assert_eq!(t.tick(), F);
+    calls!(t, ["a", "0=Failure"]);
+    t.assert_plans_used();
 }
 
 // CUSTOM-1 and CUSTOM-2 for decorators: the child handle ticks, says whether
@@ -305,57 +220,48 @@ fn custom_4_a_tree_halt_halts_idle_custom_nodes_too() {
 // child halted.
 #[test]
 fn custom_2_decorators_tick_their_one_child() {
-    let (mut t, mut s) = (Decorated::new(), Script::new());
-    s.plan("a", &[S, S, R]).plan("b", &[R]);
-    assert_eq!(t.tick(&mut s), F);
-    calls!(s, ["a", "a", "b", "halt b"]);
-    assert_eq!(t.tick(&mut s), R);
-    calls!(s, ["a", "child running: true"]);
-    t.halt(&mut s);
-    calls!(s, ["halt a", "twice halted"]);
+    let mut t = Twin::<Decorated>::new(TREES);
+    t.plan("a", &[S, S, R]).plan("b", &[R]);
+    assert_eq!(t.tick(), F);
+    calls!(t, ["a", "a", "b", "halt b"]);
+    assert_eq!(t.tick(), R);
+    calls!(t, ["a", "child running: true"]);
+    t.halt();
+    calls!(t, ["halt a", "twice halted"]);
     assert_eq!(Decorated::NODES[1].kind, NodeKind::CustomDecorator);
     assert_eq!(Decorated::NODES[3].type_name, Some("Abandon"));
-    s.assert_plans_used();
+    t.assert_plans_used();
 }
 
 // CUSTOM-1: a child that is not there panics, as indexing does.
 #[test]
 #[should_panic(expected = "child 1 of `Program` was asked for, but it has 1")]
 fn custom_1_a_child_out_of_range_panics() {
-    OutOfRange::new().tick(&mut Script::new());
+    let mut t = Twin::<OutOfRange>::new(TREES);
+    t.dynamic.tick(&mut t.sd);
 }
 
-bt! {
-    tree Inner(s: Script) {
-        #[on_halted(s.halted("inner"))]
-        action(s.run("inner"))
-    }
-
-    tree Nested(s: Script) {
-        control(Program::new(&[
-            &[Tick(0), Tick(1), Running, Return(Status::Running)],
-            &[Tick(0), Running, Return(Status::Running)],
-        ])) {
-            sequence_with_memory {
-                action(s.run("a"))
-                action(s.run("b"))
-            }
-            subtree(Inner)
-        }
-    }
+// The compiled tree panics alike.
+#[test]
+#[should_panic(expected = "child 1 of `Program` was asked for, but it has 1")]
+fn custom_1_a_compiled_child_out_of_range_panics() {
+    OutOfRange::new().tick(&mut Script::default());
 }
+
+bt::bt_file!("tests/semantics/trees/custom_2.bt");
+const TREES2: &str = include_str!("trees/custom_2.bt");
 
 // CUSTOM-1 with TICK-2 and subtrees: a child that yields makes `tick()`
 // pass again, which ticks the custom node again; a subtree child is halted
 // through its own tree.
 #[test]
 fn custom_1_children_may_yield_and_be_subtrees() {
-    let (mut t, mut s) = (Nested::new(), Script::new());
-    s.plan("a", &[S]).plan("b", &[R]).plan("inner", &[R]);
-    assert_eq!(t.tick(&mut s), R);
+    let mut t = Twin::<Nested>::new(TREES2);
+    t.plan("a", &[S]).plan("b", &[R]).plan("inner", &[R]);
+    assert_eq!(t.tick(), R);
     // Child 0 yields after `a`: the second pass runs the program's second tick.
     calls!(
-        s,
+        t,
         [
             "a",
             "0=Running",
@@ -367,9 +273,9 @@ fn custom_1_children_may_yield_and_be_subtrees() {
             "running=[0, 1]"
         ]
     );
-    t.halt(&mut s);
-    calls!(s, ["halt inner", "program halted"]);
-    s.assert_plans_used();
+    t.halt();
+    calls!(t, ["halt inner", "program halted"]);
+    t.assert_plans_used();
 }
 
 /// A decorator that logs its activations and passes its child's status.
@@ -387,62 +293,44 @@ impl Decorator<Script> for Counted {
     }
 }
 
-bt! {
-    tree UnderBuiltIn(s: Script) {
-        sequence {
-            decorator(Counted { name: "x" }) { action(s.run("x")) }
-            action(s.run("after"))
-        }
-    }
-
-    tree UnderCustom(s: Script) {
-        control(Program::new(&[
-            &[Tick(0), Return(Status::Running)],
-            &[Tick(0), Return(Status::Running)],
-            &[Halt(0), Tick(0), Return(Status::Running)],
-            &[Tick(0), Return(Status::Success)],
-            &[Tick(0), Return(Status::Success)],
-        ])) {
-            decorator(Counted { name: "x" }) { action(s.run("x")) }
-        }
-    }
-}
+bt::bt_file!("tests/semantics/trees/custom_3.bt");
+const TREES3: &str = include_str!("trees/custom_3.bt");
 
 // CUSTOM-5: under a built-in parent, a custom node that completed starts a
 // new activation on its next tick; while it runs, it continues one.
 #[test]
 fn custom_5_a_built_in_parent_resets_a_completed_custom_node() {
-    let (mut t, mut s) = (UnderBuiltIn::new(), Script::new());
-    s.plan("x", &[R, S, S]).plan("after", &[R, S, R]);
-    assert_eq!(t.tick(&mut s), R);
-    calls!(s, ["start x", "x"]);
-    assert_eq!(t.tick(&mut s), R);
-    calls!(s, ["x", "after"]);
-    assert_eq!(t.tick(&mut s), S);
-    calls!(s, ["after"]);
-    assert_eq!(t.tick(&mut s), R);
-    calls!(s, ["start x", "x", "after"]);
-    s.assert_plans_used();
+    let mut t = Twin::<UnderBuiltIn>::new(TREES3);
+    t.plan("x", &[R, S, S]).plan("after", &[R, S, R]);
+    assert_eq!(t.tick(), R);
+    calls!(t, ["start x", "x"]);
+    assert_eq!(t.tick(), R);
+    calls!(t, ["x", "after"]);
+    assert_eq!(t.tick(), S);
+    calls!(t, ["after"]);
+    assert_eq!(t.tick(), R);
+    calls!(t, ["start x", "x", "after"]);
+    t.assert_plans_used();
 }
 
 // CUSTOM-5: under a custom parent, a completed child stays active until the
 // parent resets it through the handle, or completes (CUSTOM-2).
 #[test]
 fn custom_5_a_custom_parent_resets_its_children_itself() {
-    let (mut t, mut s) = (UnderCustom::new(), Script::new());
-    s.plan("x", &[S, S, S, S, S]);
-    assert_eq!(t.tick(&mut s), R);
-    calls!(s, ["start x", "x", "0=Success"]);
+    let mut t = Twin::<UnderCustom>::new(TREES3);
+    t.plan("x", &[S, S, S, S, S]);
+    assert_eq!(t.tick(), R);
+    calls!(t, ["start x", "x", "0=Success"]);
     // Ticked again without a reset: the activation goes on.
-    assert_eq!(t.tick(&mut s), R);
-    calls!(s, ["x", "0=Success"]);
+    assert_eq!(t.tick(), R);
+    calls!(t, ["x", "0=Success"]);
     // `halt(0)` of a completed child resets it.
-    assert_eq!(t.tick(&mut s), R);
-    calls!(s, ["start x", "x", "0=Success"]);
+    assert_eq!(t.tick(), R);
+    calls!(t, ["start x", "x", "0=Success"]);
     // The parent completes: its children are reset with it.
-    assert_eq!(t.tick(&mut s), S);
-    calls!(s, ["x", "0=Success"]);
-    assert_eq!(t.tick(&mut s), S);
-    calls!(s, ["start x", "x", "0=Success"]);
-    s.assert_plans_used();
+    assert_eq!(t.tick(), S);
+    calls!(t, ["x", "0=Success"]);
+    assert_eq!(t.tick(), S);
+    calls!(t, ["start x", "x", "0=Success"]);
+    t.assert_plans_used();
 }

@@ -1,8 +1,8 @@
 //! Leaves and the `on_halted` hook: LEAF-1, LEAF-2, HOOK-1.
 
 use crate::calls;
+use crate::pair::Twin;
 use crate::script::*;
-use bt::bt;
 
 pub struct Counter {
     pub ticks: u32,
@@ -15,31 +15,17 @@ impl Counter {
     }
 }
 
-bt! {
-    tree Cond(s: Script) { condition(s.check("x")) }
-    tree Unit(c: Counter) { action(c.bump()) }
-    tree Flag(c: Counter) { action({ c.ticks += 1; c.ok }) }
-    tree Planned(s: Script) { action(s.run("a")) }
-    tree Hooked(s: Script) {
-        sequence {
-            #[on_halted(s.halted("seq"))]
-            sequence {
-                action(s.run("a"))
-                #[on_halted(s.halted("b"))]
-                action(s.run("b"))
-            }
-        }
-    }
-}
+bt::bt_file!("tests/semantics/trees/leaves.bt");
+const TREES: &str = include_str!("trees/leaves.bt");
 
 // LEAF-1: a condition is S or F, never R.
 #[test]
 fn leaf_1_condition_is_success_or_failure() {
-    let (mut t, mut s) = (Cond::new(), Script::new());
-    s.plan("x", &[S, F]);
-    assert_eq!(t.tick(&mut s), S);
-    assert_eq!(t.tick(&mut s), F);
-    calls!(s, ["x?", "x?"]);
+    let mut t = Twin::<Cond>::new(TREES);
+    t.plan("x", &[S, F]);
+    assert_eq!(t.tick(), S);
+    assert_eq!(t.tick(), F);
+    calls!(t, ["x?", "x?"]);
     // A tree of conditions can never run, so it stores nothing at all.
     assert_eq!(core::mem::size_of::<Cond>(), 0);
 }
@@ -70,33 +56,33 @@ fn leaf_2_unit_and_bool_actions() {
 // LEAF-2: a Status-returning action may return R; the next tick evaluates it again.
 #[test]
 fn leaf_2_running_action_is_evaluated_again() {
-    let (mut t, mut s) = (Planned::new(), Script::new());
-    s.plan("a", &[R, R, S]);
-    assert_eq!(t.tick(&mut s), R);
-    assert_eq!(t.tick(&mut s), R);
-    assert_eq!(t.tick(&mut s), S);
-    calls!(s, ["a", "a", "a"]);
+    let mut t = Twin::<Planned>::new(TREES);
+    t.plan("a", &[R, R, S]);
+    assert_eq!(t.tick(), R);
+    assert_eq!(t.tick(), R);
+    assert_eq!(t.tick(), S);
+    calls!(t, ["a", "a", "a"]);
 }
 
 // HOOK-1: `on_halted` runs when the node is halted while running, and not
 // when it completes; it runs on every halted running node, innermost first.
 #[test]
 fn hook_1_on_halted_runs_only_for_halted_running_nodes() {
-    let (mut t, mut s) = (Hooked::new(), Script::new());
-    s.plan("a", &[S, S, S]).plan("b", &[R, S, R]);
-    assert_eq!(t.tick(&mut s), R);
-    calls!(s, ["a", "b"]);
-    t.halt(&mut s);
-    calls!(s, ["halt b", "halt seq"]);
+    let mut t = Twin::<Hooked>::new(TREES);
+    t.plan("a", &[S, S, S]).plan("b", &[R, S, R]);
+    assert_eq!(t.tick(), R);
+    calls!(t, ["a", "b"]);
+    t.halt();
+    calls!(t, ["halt b", "halt seq"]);
     // Completing runs no halt hook.
-    assert_eq!(t.tick(&mut s), S);
-    calls!(s, ["a", "b"]);
-    t.halt(&mut s);
-    calls!(s, []);
+    assert_eq!(t.tick(), S);
+    calls!(t, ["a", "b"]);
+    t.halt();
+    calls!(t, []);
     // Halting twice halts once.
-    assert_eq!(t.tick(&mut s), R);
-    calls!(s, ["a", "b"]);
-    t.halt(&mut s);
-    t.halt(&mut s);
-    calls!(s, ["halt b", "halt seq"]);
+    assert_eq!(t.tick(), R);
+    calls!(t, ["a", "b"]);
+    t.halt();
+    t.halt();
+    calls!(t, ["halt b", "halt seq"]);
 }

@@ -1,4 +1,7 @@
 //! Observer events in the order docs/semantics.md gives, and the runtime's observers.
+//! Compiled trees only: `Recorder`, `Stats` and `TransitionLogger`, sized
+//! by `NODE_COUNT`, are the compiled tree's API; the other modules compare
+//! the interpreter's observer events with the compiled tree's at every step.
 
 use crate::script::*;
 use bt::{Both, NodeStats, Observer, Stats, Status, TransitionLogger, bt};
@@ -57,7 +60,7 @@ impl Events {
 // running child is halted, then the node returns.
 #[test]
 fn rseq_2_events_in_order() {
-    let (mut t, mut s, mut ev) = (Rseq::new(), Script::new(), Events::default());
+    let (mut t, mut s, mut ev) = (Rseq::new(), Script::default(), Events::default());
     s.plan("a", &[S, R]).plan("b", &[R]);
     t.tick_with(&mut s, &mut ev);
     assert_eq!(
@@ -81,7 +84,7 @@ fn rseq_2_events_in_order() {
 // HALT-1 as events: halting is top-down, each node after its running children.
 #[test]
 fn halt_1_events_innermost_first() {
-    let (mut t, mut s, mut ev) = (Nested::new(), Script::new(), Events::default());
+    let (mut t, mut s, mut ev) = (Nested::new(), Script::default(), Events::default());
     s.plan("a", &[S]).plan("b", &[R]);
     t.tick_with(&mut s, &mut ev);
     ev.take();
@@ -95,7 +98,7 @@ fn halt_1_events_innermost_first() {
 // TICK-2 as events: a yield ends a pass, and `tick` starts another at the root.
 #[test]
 fn tick_2_each_pass_enters_the_root() {
-    let (mut t, mut s, mut ev) = (Yielding::new(), Script::new(), Events::default());
+    let (mut t, mut s, mut ev) = (Yielding::new(), Script::default(), Events::default());
     s.plan("a", &[S]).plan("b", &[S]);
     assert_eq!(t.tick_with(&mut s, &mut ev), S);
     assert_eq!(
@@ -115,7 +118,7 @@ fn tick_2_each_pass_enters_the_root() {
 
 #[test]
 fn stats_count_ticks_results_and_halts() {
-    let (mut t, mut s) = (Rseq::new(), Script::new());
+    let (mut t, mut s) = (Rseq::new(), Script::default());
     let mut stats = Stats::<{ Rseq::NODE_COUNT }>::new();
     s.plan("a", &[S, S, F]).plan("b", &[R, R]);
     for _ in 0..3 {
@@ -138,7 +141,7 @@ fn stats_count_ticks_results_and_halts() {
 // The recorder shows the last pass: a node halted by a reactive parent is idle.
 #[test]
 fn recorder_shows_the_last_pass() {
-    let (mut t, mut s) = (Rseq::new(), Script::new());
+    let (mut t, mut s) = (Rseq::new(), Script::default());
     let mut rec = Rseq::recorder();
     s.plan("a", &[S, F]).plan("b", &[R]);
     t.tick_with(&mut s, &mut rec);
@@ -154,11 +157,11 @@ fn recorder_shows_the_last_pass() {
 // is recorded whole: `a`, ticked only in the first pass, shows its success.
 #[test]
 fn recorder_records_every_pass_of_one_tick() {
-    let (mut t, mut s) = (Yielding::new(), Script::new());
+    let (mut t, mut s) = (Yielding::new(), Script::default());
     let mut rec = Yielding::recorder();
     s.plan("a", &[S]).plan("b", &[S]);
     assert_eq!(t.tick_with(&mut s, &mut rec), S);
-    crate::calls!(s, ["a", "b"]);
+    assert_eq!(s.log, ["a", "b"]);
     assert_eq!(rec.codes(), [2, 2, 2]);
     // The next tick starts the record afresh.
     s.plan("a", &[R]);
@@ -169,7 +172,7 @@ fn recorder_records_every_pass_of_one_tick() {
 // The transition logger writes BT.CPP's console lines, idle included.
 #[test]
 fn transition_logger_lines() {
-    let (mut t, mut s) = (Rseq::new(), Script::new());
+    let (mut t, mut s) = (Rseq::new(), Script::default());
     let logger = TransitionLogger::<String, { Rseq::NODE_COUNT }>::new(Rseq::NODES, String::new());
     let mut both = Both(Stats::<3>::new(), logger);
     s.plan("a", &[S, F]).plan("b", &[R]);
@@ -211,7 +214,7 @@ bt! {
 // a halt reaches its running children, in order, then the node.
 #[test]
 fn custom_nodes_report_their_events() {
-    let (mut t, mut s, mut ev) = (Custom::new(), Script::new(), Events::default());
+    let (mut t, mut s, mut ev) = (Custom::new(), Script::default(), Events::default());
     s.plan("ok", &[S, F]).plan("a", &[R]).plan("b", &[R]);
     t.tick_with(&mut s, &mut ev);
     assert_eq!(

@@ -1,5 +1,5 @@
-//! A context whose leaves return planned statuses and that records every
-//! call and every halt, so tests can step a tree tick by tick.
+//! A scripted context: leaves return planned statuses and log every call,
+//! halt and hook, so a test can step a tree tick by tick.
 
 use bt::{Clock, ManualClock, Status};
 use core::time::Duration;
@@ -12,14 +12,15 @@ pub const K: Status = Status::Skipped;
 
 #[derive(Default)]
 pub struct Script {
-    plans: BTreeMap<&'static str, VecDeque<Status>>,
-    log: Vec<String>,
-    /// A part of the context that `subtree(NAME, PLACE)` tests run on.
+    plans: BTreeMap<String, VecDeque<Status>>,
+    pub log: Vec<String>,
+    /// The part of the context `subtree(NAME, s.arm)` runs on.
     pub arm: Arm,
-    /// The time timed nodes read; tests move it with `advance_ms`.
     pub clock: ManualClock,
-    /// Booleans that guards read, set by the test before each step.
+    /// Booleans guards read.
     pub g: [bool; 4],
+    /// What `switch(s.mode)` matches on.
+    pub mode: u8,
 }
 
 impl Clock for Script {
@@ -35,7 +36,7 @@ pub struct Arm {
 }
 
 impl Arm {
-    pub fn run(&mut self, leaf: &'static str) -> Status {
+    pub fn run(&mut self, leaf: &str) -> Status {
         self.log.push(leaf.to_owned());
         self.plan
             .pop_front()
@@ -44,75 +45,45 @@ impl Arm {
 }
 
 impl Script {
-    pub fn new() -> Self {
-        Self::default()
-    }
-
-    /// Plans the statuses `leaf` returns on its next ticks, in order.
-    pub fn plan(&mut self, leaf: &'static str, statuses: &[Status]) -> &mut Self {
+    pub fn plan(&mut self, leaf: &str, statuses: &[Status]) -> &mut Self {
         self.plans
-            .entry(leaf)
+            .entry(leaf.to_owned())
             .or_default()
             .extend(statuses.iter().copied());
         self
     }
 
-    /// An action leaf: records the call, returns the next planned status.
-    pub fn run(&mut self, leaf: &'static str) -> Status {
+    pub fn run(&mut self, leaf: &str) -> Status {
         self.log.push(leaf.to_owned());
         self.next(leaf)
     }
 
-    /// A condition leaf: records the call, returns the next planned S or F.
-    pub fn check(&mut self, leaf: &'static str) -> bool {
+    pub fn check(&mut self, leaf: &str) -> bool {
         self.log.push(format!("{leaf}?"));
         match self.next(leaf) {
             Status::Success => true,
             Status::Failure => false,
-            other => panic!("condition `{leaf}` planned {other:?}; conditions are S or F"),
+            other => panic!("condition `{leaf}` planned {other:?}"),
         }
     }
 
-    /// An `#[on_halted]` hook: records the halt.
-    pub fn halted(&mut self, leaf: &'static str) {
+    pub fn halted(&mut self, leaf: &str) {
         self.log.push(format!("halt {leaf}"));
     }
 
-    /// Moves the clock forward.
-    pub fn advance_ms(&mut self, ms: u64) {
-        self.clock.advance_ms(ms);
-    }
-
-    /// Records a hook or any other event by name.
     pub fn note(&mut self, event: &str) {
         self.log.push(event.to_owned());
     }
 
-    /// The calls and halts since the last `take`, in order.
-    pub fn take(&mut self) -> Vec<String> {
-        std::mem::take(&mut self.log)
+    pub fn unused_plans(&self) -> Vec<String> {
+        let left = self.plans.iter().filter(|(_, p)| !p.is_empty());
+        left.map(|(leaf, p)| format!("{leaf}: {p:?}")).collect()
     }
 
-    /// Every planned status has been used.
-    pub fn assert_plans_used(&self) {
-        for (leaf, rest) in &self.plans {
-            assert!(rest.is_empty(), "leaf `{leaf}` still has {rest:?} planned");
-        }
-    }
-
-    fn next(&mut self, leaf: &'static str) -> Status {
+    fn next(&mut self, leaf: &str) -> Status {
         self.plans
             .get_mut(leaf)
             .and_then(VecDeque::pop_front)
             .unwrap_or_else(|| panic!("leaf `{leaf}` ticked with no status planned"))
     }
-}
-
-/// Asserts the log of calls since the last check.
-#[macro_export]
-macro_rules! calls {
-    ($script:expr, [$($e:expr),* $(,)?]) => {{
-        let expected: Vec<String> = vec![$(String::from($e)),*];
-        assert_eq!($script.take(), expected);
-    }};
 }

@@ -1,83 +1,48 @@
 //! Subtrees: SUB-1, on the same context and on a part of it.
 
 use crate::calls;
+use crate::pair::Twin;
 use crate::script::*;
-use bt::{NodeKind, Observer, Status, bt};
+use bt::NodeKind;
 
-bt! {
-    tree Child(s: Script) {
-        sequence {
-            action(s.run("c1"))
-            #[on_halted(s.halted("c2"))]
-            action(s.run("c2"))
-        }
-    }
-
-    tree ArmTree(arm: Arm) {
-        action(arm.run("grip"))
-    }
-
-    tree Parent(s: Script) {
-        // Several running children are what this tree checks.
-        #[allow(reactive_running)]
-        reactive_sequence {
-            condition(s.check("ok"))
-            subtree(Child)
-            subtree(ArmTree, s.arm)
-        }
-    }
-}
+bt::bt_file!("tests/semantics/trees/subtrees.bt");
+const TREES: &str = include_str!("trees/subtrees.bt");
 
 // SUB-1: the subtree's root is ticked and its result returned; its state is
 // reset when it completes.
 #[test]
 fn sub_1_ticks_the_other_tree() {
-    let (mut t, mut s) = (Parent::new(), Script::new());
-    s.plan("ok", &[S, S, S])
+    let mut t = Twin::<Parent>::new(TREES);
+    t.plan("ok", &[S, S, S])
         .plan("c1", &[S, S])
         .plan("c2", &[R, S, S]);
-    s.arm.plan.extend([R, S]);
-    assert_eq!(t.tick(&mut s), R);
-    calls!(s, ["ok?", "c1", "c2"]);
-    assert_eq!(t.tick(&mut s), R);
-    calls!(s, ["ok?", "c2"]);
-    assert_eq!(s.arm.log, ["grip"]);
+    t.arm(&[R, S]);
+    assert_eq!(t.tick(), R);
+    calls!(t, ["ok?", "c1", "c2"]);
+    assert_eq!(t.tick(), R);
+    calls!(t, ["ok?", "c2"]);
+    assert_eq!(t.sd.arm.log, ["grip"]);
     // The child tree completed and reset: the reactive parent re-ticks it
     // from its first child.
-    assert_eq!(t.tick(&mut s), S);
-    calls!(s, ["ok?", "c1", "c2"]);
-    assert_eq!(s.arm.log, ["grip", "grip"]);
+    assert_eq!(t.tick(), S);
+    calls!(t, ["ok?", "c1", "c2"]);
+    assert_eq!(t.sd.arm.log, ["grip", "grip"]);
 }
 
 // SUB-1: a halted subtree halts its running nodes and resets.
 #[test]
 fn sub_1_halt_reaches_into_the_subtree() {
-    let (mut t, mut s) = (Parent::new(), Script::new());
-    s.plan("ok", &[S, F, S])
+    let mut t = Twin::<Parent>::new(TREES);
+    t.plan("ok", &[S, F, S])
         .plan("c1", &[S, S])
         .plan("c2", &[R, S]);
-    s.arm.plan.extend([S]);
-    assert_eq!(t.tick(&mut s), R);
-    calls!(s, ["ok?", "c1", "c2"]);
-    assert_eq!(t.tick(&mut s), F);
-    calls!(s, ["ok?", "halt c2"]);
-    assert_eq!(t.tick(&mut s), S);
-    calls!(s, ["ok?", "c1", "c2"]);
-}
-
-#[derive(Default)]
-struct Events(Vec<(&'static str, usize, Option<Status>)>);
-
-impl Observer for Events {
-    fn on_enter(&mut self, node: usize) {
-        self.0.push(("enter", node, None));
-    }
-    fn on_result(&mut self, node: usize, status: Status) {
-        self.0.push(("result", node, Some(status)));
-    }
-    fn on_halt(&mut self, node: usize) {
-        self.0.push(("halt", node, None));
-    }
+    t.arm(&[S]);
+    assert_eq!(t.tick(), R);
+    calls!(t, ["ok?", "c1", "c2"]);
+    assert_eq!(t.tick(), F);
+    calls!(t, ["ok?", "halt c2"]);
+    assert_eq!(t.tick(), S);
+    calls!(t, ["ok?", "c1", "c2"]);
 }
 
 // SUB-1 metadata: the subtree's nodes follow the parent's own, its root a
@@ -99,20 +64,24 @@ fn sub_1_nodes_and_events_share_one_numbering() {
     assert_eq!(nodes[own + 3].parent, Some(3));
     assert_eq!(nodes[own + 3].tree, "ArmTree");
 
-    let (mut t, mut s) = (Parent::new(), Script::new());
-    s.plan("ok", &[S, F]).plan("c1", &[S]).plan("c2", &[R]);
-    let mut ev = Events::default();
-    assert_eq!(t.tick_with(&mut s, &mut ev), R);
-    let entered: Vec<usize> =
-        ev.0.iter()
-            .filter(|e| e.0 == "enter")
-            .map(|e| e.1)
-            .collect();
-    assert_eq!(entered, [0, 1, 2, own, own + 1, own + 2]);
-    ev.0.clear();
-    assert_eq!(t.tick_with(&mut s, &mut ev), F);
-    let halts: Vec<usize> = ev.0.iter().filter(|e| e.0 == "halt").map(|e| e.1).collect();
+    let mut t = Twin::<Parent>::new(TREES);
+    t.plan("ok", &[S, F]).plan("c1", &[S]).plan("c2", &[R]);
+    assert_eq!(t.tick(), R);
+    let entered: Vec<&str> = t
+        .events
+        .0
+        .iter()
+        .filter_map(|e| e.strip_prefix("enter "))
+        .collect();
+    assert_eq!(entered, ["0", "1", "2", "4", "5", "6"]);
+    assert_eq!(t.tick(), F);
+    let halts: Vec<&str> = t
+        .events
+        .0
+        .iter()
+        .filter_map(|e| e.strip_prefix("halt "))
+        .collect();
     // Innermost first: the action, the child's sequence, then the `subtree` node.
-    assert_eq!(halts, [own + 2, own, 2]);
-    calls!(s, ["ok?", "c1", "c2", "ok?", "halt c2"]);
+    assert_eq!(halts, ["6", "4", "2"]);
+    calls!(t, ["ok?", "c1", "c2", "ok?", "halt c2"]);
 }

@@ -2,11 +2,13 @@
 //! its own scripted context with the same plans, stepped together: every
 //! step asserts that both return the same status, make the same calls and
 //! halts, and report the same observer events, and loading asserts that
-//! both have the same node metadata.
+//! both have the same node metadata. The interpreter's leaves are the
+//! compiled tree's own, from its generated `registry()`.
 
-use crate::script::{self, Script};
+use crate::script::Script;
+use bt::dynamic::generated::Registered;
+use bt::dynamic::{DynTree, Registry};
 use bt::{NodeId, Observer, Status, Tree};
-use bt_dynamic::{DynTree, Registry};
 
 /// Every observer event, as text.
 #[derive(Default, Clone, PartialEq, Eq, Debug)]
@@ -37,16 +39,19 @@ pub struct Twin<T> {
     taken: usize,
 }
 
-impl<T: Tree<Script> + Default> Twin<T> {
-    /// The tree named as `T` is, from `text`, over the leaves `text` names.
+// `Registered` is the trait `bt!` implements for every tree with a
+// `registry()`: the one bound that reaches `T::registry()` generically.
+impl<T: Tree<Script> + Default + Registered<Script>> Twin<T> {
+    /// The tree named as `T` is, from `text`, over `T::registry()`.
     pub fn new(text: &str) -> Self {
         Self::with(text, |r| r)
     }
 
-    /// As `new`, with more entries in the registry (custom nodes, selectors).
+    /// As `new`, with entries of `T::registry()` added or replaced (other
+    /// selectors).
     pub fn with(text: &str, more: impl FnOnce(Registry<Script>) -> Registry<Script>) -> Self {
         let name = T::NODES[0].tree;
-        let registry = more(script::registry(text));
+        let registry = more(T::registry());
         let dynamic = DynTree::load_tree(text, name, &registry).unwrap_or_else(|e| panic!("{e}"));
         assert_eq!(dynamic.node_count(), T::NODES.len(), "{name}: node count");
         for (d, c) in dynamic.nodes().iter().zip(T::NODES) {
