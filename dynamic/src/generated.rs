@@ -9,8 +9,43 @@
 //! it is (autoref specialisation, decided at the call, where `T` is known).
 
 use crate::Registry;
-use bt_runtime::{Clock, Control, Decorator, Task, Tree};
+use bt_runtime::{Clock, Control, Decorator, IntoStatus, Status, Task, Tree};
 use core::marker::PhantomData;
+
+/// Conditions under the canonical texts of their expressions.
+pub type Conditions<'k, C> = [(&'k str, fn(&mut C) -> bool)];
+/// Actions under the canonical texts of their expressions.
+pub type Actions<'k, C> = [(&'k str, fn(&mut C) -> Status)];
+/// Hooks under the canonical texts of their expressions.
+pub type Hooks<'k, C> = [(&'k str, fn(&mut C))];
+/// `switch` selectors under the canonical texts of their expressions.
+pub type Switches<'k, C> = [(&'k str, fn(&mut C) -> &'static str)];
+
+/// Registers the conditions `all`, by their keys.
+pub fn conditions<C: ?Sized + 'static>(r: Registry<C>, all: &Conditions<C>) -> Registry<C> {
+    all.iter().fold(r, |r, &(key, f)| r.condition_mut(key, f))
+}
+
+/// Registers the actions `all`, by their keys.
+pub fn actions<C: ?Sized + 'static>(r: Registry<C>, all: &Actions<C>) -> Registry<C> {
+    all.iter().fold(r, |r, &(key, f)| r.action(key, f))
+}
+
+/// Registers the hooks `all` as actions, by their keys.
+pub fn hooks<C: ?Sized + 'static>(r: Registry<C>, all: &Hooks<C>) -> Registry<C> {
+    all.iter().fold(r, |r, &(key, f)| r.action(key, f))
+}
+
+/// Registers the `switch` selectors `all`, by their keys.
+pub fn switches<C: ?Sized + 'static>(r: Registry<C>, all: &Switches<C>) -> Registry<C> {
+    all.iter().fold(r, |r, &(key, f)| r.switch(key, f))
+}
+
+/// An action's value as a status.
+#[inline(always)]
+pub fn status<S: IntoStatus>(value: S) -> Status {
+    value.into_status()
+}
 
 /// Marks `C` and `T` without owning either.
 type Marks<C, T> = PhantomData<(fn(&C), fn(&T))>;

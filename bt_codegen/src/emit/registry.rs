@@ -22,12 +22,17 @@ impl Emitter<'_> {
             return TokenStream::new();
         }
         let (name, vis, ty) = (&self.tree.name, &self.tree.vis, &self.tree.context);
-        let entries: Vec<TokenStream> = self
-            .tree
-            .nodes
-            .iter()
-            .flat_map(|n| self.entries(n))
-            .collect();
+        let mut e = Entries::default();
+        for n in &self.tree.nodes {
+            self.entries(n, &mut e);
+        }
+        let Entries {
+            conditions,
+            actions,
+            hooks,
+            switches,
+            others,
+        } = e;
         let timed = self.tree.nodes.iter().any(|n| {
             matches!(
                 n.kind,
@@ -36,6 +41,19 @@ impl Emitter<'_> {
                 ) | Kind::Builtin(Builtin::Sleep(_))
             )
         });
+        let tables = [
+            (quote!(hooks), hooks),
+            (quote!(conditions), conditions),
+            (quote!(actions), actions),
+            (quote!(switches), switches),
+        ];
+        let tables = tables
+            .iter()
+            .filter(|(_, t)| !t.entries.is_empty())
+            .map(|(register, t)| {
+                let all = &t.entries;
+                quote!(let r = __bt::#register::<#ty>(r, &[#((#all),)*]);)
+            });
         let allowed = super::allowed_lints();
         let clock = timed.then(|| quote!(let r = (&&__bt::Probe::<#ty, #ty>::new()).clock(r);));
         quote! {
@@ -55,15 +73,14 @@ impl Emitter<'_> {
                         // mistake is reported twice.
                         #[allow(unused_imports)]
                         use ::bt::dynamic::generated::{self as __bt, AddClock as _, AddControl as _, AddDecorator as _, AddPlace as _, AddSubtree as _, AddTask as _, SkipClock as _, SkipControl as _, SkipDecorator as _, SkipPlace as _, SkipSubtree as _, SkipTask as _};
-                        // One type for every leaf of a kind: the registry's
-                        // methods are then compiled once, not once a leaf.
-                        type __BtIf = fn(&mut #ty) -> bool;
-                        type __BtAct = fn(&mut #ty) -> ::bt::Status;
-                        type __BtHook = fn(&mut #ty);
-                        type __BtPick = fn(&mut #ty) -> &'static str;
                         let r = ::bt::dynamic::Registry::new();
                         #clock
-                        #(let r = #entries;)*
+                        // Leaves as tables of function pointers, one type
+                        // a kind, so the registry's methods are compiled
+                        // once, not once a leaf. Hooks first: an action of
+                        // the same text keeps its status.
+                        #(#tables)*
+                        #(let r = #others;)*
                         r
                     }
                 }
@@ -95,11 +112,10 @@ impl Emitter<'_> {
 
     /// The registry entries node `n` brings: its guards and hooks, then
     /// what its kind names.
-    fn entries(&self, n: &crate::lower::Node) -> Vec<TokenStream> {
+    fn entries(&self, n: &crate::lower::Node, out: &mut Entries) {
         use bt_grammar::HookKind as H;
-        let (name, ctx, ty) = (&self.tree.name, &self.tree.binding, &self.tree.context);
+        let (ctx, ty) = (&self.tree.binding, &self.tree.context);
         let h = &n.hooks;
-        let mut out = Vec::new();
         for (kind, k) in &n.keys.hooks {
             let guard = match kind {
                 H::FailureIf => &h.failure_if,
@@ -117,42 +133,41 @@ impl Emitter<'_> {
             };
             if let Some(e) = guard {
                 // The tick's own shape, so a mistake in it is one error.
-                out.push(
-                    quote!(r.condition_mut(#k, (|#ctx: &mut #ty| if #e { true } else { false }) as __BtIf)),
-                );
+                out.conditions
+                    .add(k, || quote!(#k, |#ctx| if #e { true } else { false }));
             }
             if let Some(e) = hook {
-                out.push(quote!(r.action(#k, (|#ctx: &mut #ty| { let _ = #e; }) as __BtHook)));
+                out.hooks.add(k, || quote!(#k, |#ctx| { let _ = #e; }));
             }
         }
         if let Kind::Subtree { tree, place: None } = &n.kind {
-            out.push(quote!((&&__bt::Probe::<#ty, #tree>::new()).subtree(r)));
+            out.others
+                .push(quote!((&&__bt::Probe::<#ty, #tree>::new()).subtree(r)));
         }
         let Some(k) = &n.keys.expr else {
-            return out;
+            return;
         };
         match &n.kind {
             Kind::Condition(e) => out
-                .push(quote!(r.condition_mut(#k, (|#ctx: &mut #ty| if #e { true } else { false }) as __BtIf))),
+                .conditions
+                .add(k, || quote!(#k, |#ctx| if #e { true } else { false })),
             // An action's function is already there (its opaque result
             // borrows the context, hence the status).
             Kind::Action { inline: false, .. } => {
                 let f = format_ident!("__bt_action_{}", n.id);
-                out.push(quote! {
-                    r.action(#k, (|#ctx: &mut #ty| ::bt::IntoStatus::into_status(#name::#f(#ctx))) as __BtAct)
-                });
+                out.actions
+                    .add(k, || quote!(#k, |#ctx| __bt::status(Self::#f(#ctx))));
             }
             // One in a `switch` arm may use the arm's bindings, which a
             // registry cannot give it: it is there only where no arm around
             // it binds a name.
             Kind::Action { expr, inline: true } if !self.in_binding_arm(n.id) => {
-                out.push(
-                    quote!(r.action(#k, (|#ctx: &mut #ty| ::bt::IntoStatus::into_status(#expr)) as __BtAct)),
-                );
+                out.actions
+                    .add(k, || quote!(#k, |#ctx| __bt::status(#expr)));
             }
-            Kind::Task { expr, ty: task } => {
-                out.push(quote!((&&__bt::Probe::<#ty, #task>::new()).task(r, #k, || #expr)))
-            }
+            Kind::Task { expr, ty: task } => out
+                .others
+                .push(quote!((&&__bt::Probe::<#ty, #task>::new()).task(r, #k, || #expr))),
             Kind::Custom {
                 expr,
                 ty: node,
@@ -163,25 +178,55 @@ impl Emitter<'_> {
                 } else {
                     quote!(control)
                 };
-                out.push(quote!((&&__bt::Probe::<#ty, #node>::new()).#method(r, #k, || #expr)));
+                out.others
+                    .push(quote!((&&__bt::Probe::<#ty, #node>::new()).#method(r, #k, || #expr)));
             }
             Kind::Switch { expr, patterns } => {
                 let names = &n.keys.patterns;
-                out.push(quote! {
-                    r.switch(#k, (|#ctx: &mut #ty| match #expr { #(#patterns => #names,)* }) as __BtPick)
-                });
+                out.switches.add(
+                    k,
+                    || quote!(#k, |#ctx| match #expr { #(#patterns => #names,)* }),
+                );
             }
             Kind::Subtree {
                 tree,
                 place: Some(place),
             } => {
-                out.push(quote! {
+                out.others.push(quote! {
                     (&&__bt::PlaceProbe::<#ty, _, #tree, _>::new(|#ctx: &mut #ty| &mut #place)).place(r, #k)
                 });
             }
             _ => {}
         }
-        out
+    }
+}
+
+/// A tree's registry entries: `(key, closure)` pairs by kind, each closure
+/// coerced to the kind's one function-pointer type, and the calls that
+/// register the rest.
+#[derive(Default)]
+struct Entries {
+    conditions: Table,
+    actions: Table,
+    hooks: Table,
+    switches: Table,
+    others: Vec<TokenStream>,
+}
+
+/// One kind's `(key, closure)` pairs, each key once: two leaves of the
+/// same canonical text are the same expression, so one entry serves both.
+#[derive(Default)]
+struct Table {
+    keys: std::collections::BTreeSet<String>,
+    entries: Vec<TokenStream>,
+}
+
+impl Table {
+    /// Adds the entry `make` writes under `key`, unless `key` is there.
+    fn add(&mut self, key: &str, make: impl FnOnce() -> TokenStream) {
+        if self.keys.insert(key.to_owned()) {
+            self.entries.push(make());
+        }
     }
 }
 
