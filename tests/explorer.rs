@@ -155,7 +155,7 @@ fn explorer_with_resources_agrees_with_if_then_when_reused() {
 /// Counts what an observer sees during one tick.
 #[derive(Default)]
 struct Counts {
-    nodes: &'static [bt::NodeInfo],
+    nodes: &'static [bt::NodeInfo<'static>],
     entered: usize,
     results: usize,
     actions: usize,

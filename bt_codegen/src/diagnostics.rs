@@ -190,7 +190,7 @@ pub fn stub(header: &Header) -> TokenStream {
 
         #[allow(unused_variables)]
         impl #params ::bt::Tree<#ty> for #name #clause {
-            const NODES: &'static [::bt::NodeInfo] = &[];
+            const NODES: &'static [::bt::NodeInfo<'static>] = &[];
             fn tick_with<O: ::bt::Observer>(&mut self, #ctx: &mut #ty, observer: &mut O) -> ::bt::Status {
                 ::bt::Status::Failure
             }

@@ -518,7 +518,7 @@ pub const fn node(
     label: &'static str,
     parent: usize,
     line: u32,
-) -> crate::NodeInfo {
+) -> crate::NodeInfo<'static> {
     crate::NodeInfo {
         id: 0,
         kind,
@@ -533,7 +533,7 @@ pub const fn node(
 }
 
 /// The node with a label the user wrote.
-pub const fn labelled(node: crate::NodeInfo) -> crate::NodeInfo {
+pub const fn labelled(node: crate::NodeInfo<'static>) -> crate::NodeInfo<'static> {
     crate::NodeInfo {
         labelled: true,
         ..node
@@ -541,7 +541,10 @@ pub const fn labelled(node: crate::NodeInfo) -> crate::NodeInfo {
 }
 
 /// The node of a `switch` arm, with the arm's pattern.
-pub const fn arm(node: crate::NodeInfo, pattern: &'static str) -> crate::NodeInfo {
+pub const fn arm(
+    node: crate::NodeInfo<'static>,
+    pattern: &'static str,
+) -> crate::NodeInfo<'static> {
     crate::NodeInfo {
         arm: Some(pattern),
         ..node
@@ -549,7 +552,7 @@ pub const fn arm(node: crate::NodeInfo, pattern: &'static str) -> crate::NodeInf
 }
 
 /// A custom node, with its type's name.
-pub const fn typed(node: crate::NodeInfo, name: &'static str) -> crate::NodeInfo {
+pub const fn typed(node: crate::NodeInfo<'static>, name: &'static str) -> crate::NodeInfo<'static> {
     crate::NodeInfo {
         type_name: Some(name),
         ..node
@@ -560,8 +563,8 @@ pub const fn typed(node: crate::NodeInfo, name: &'static str) -> crate::NodeInfo
 /// first is the root.
 pub const fn numbered<const N: usize>(
     tree: &'static str,
-    mut nodes: [crate::NodeInfo; N],
-) -> [crate::NodeInfo; N] {
+    mut nodes: [crate::NodeInfo<'static>; N],
+) -> [crate::NodeInfo<'static>; N] {
     let mut i = 0;
     while i < N {
         nodes[i].id = i;
@@ -576,11 +579,11 @@ pub const fn numbered<const N: usize>(
 
 /// Builds a tree's `NODES` in a constant: its own nodes, then each subtree's.
 pub struct Nodes<const N: usize> {
-    nodes: [crate::NodeInfo; N],
+    nodes: [crate::NodeInfo<'static>; N],
     len: usize,
 }
 
-const PLACEHOLDER: crate::NodeInfo = crate::NodeInfo {
+const PLACEHOLDER: crate::NodeInfo<'static> = crate::NodeInfo {
     id: 0,
     kind: crate::NodeKind::Action,
     label: "",
@@ -602,7 +605,7 @@ impl<const N: usize> Nodes<N> {
     }
 
     /// Appends the tree's own nodes, already numbered.
-    pub const fn own(mut self, own: &[crate::NodeInfo]) -> Self {
+    pub const fn own(mut self, own: &[crate::NodeInfo<'static>]) -> Self {
         let mut i = 0;
         while i < own.len() {
             self.nodes[self.len] = own[i];
@@ -614,7 +617,7 @@ impl<const N: usize> Nodes<N> {
 
     /// Appends a subtree's nodes, renumbered after the nodes so far, its root
     /// becoming the child of node `parent`.
-    pub const fn splice(mut self, sub: &[crate::NodeInfo], parent: crate::NodeId) -> Self {
+    pub const fn splice(mut self, sub: &[crate::NodeInfo<'static>], parent: crate::NodeId) -> Self {
         let base = self.len;
         let mut i = 0;
         while i < sub.len() {
@@ -632,7 +635,7 @@ impl<const N: usize> Nodes<N> {
     }
 
     /// The finished table; fails const evaluation if it is not full.
-    pub const fn finish(self) -> [crate::NodeInfo; N] {
+    pub const fn finish(self) -> [crate::NodeInfo<'static>; N] {
         assert!(self.len == N, "node table length mismatch");
         self.nodes
     }

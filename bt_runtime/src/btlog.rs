@@ -21,9 +21,9 @@ use std::vec::Vec;
 /// Time is the caller's: set it with [`set_time`](Self::set_time) (the
 /// simulation's clock, say) before each tick; records are stamped with it,
 /// relative to the wall-clock start written in the header.
-pub struct BtLog<W: Write> {
+pub struct BtLog<'a, W: Write> {
     out: W,
-    nodes: &'static [NodeInfo],
+    nodes: &'a [NodeInfo<'a>],
     /// BT.CPP's uid of each node: 1-based, pre-order, a subtree's nodes
     /// right after its `SubTree` node.
     uids: Vec<u16>,
@@ -32,9 +32,9 @@ pub struct BtLog<W: Write> {
     error: Option<io::Error>,
 }
 
-impl<W: Write> BtLog<W> {
+impl<'a, W: Write> BtLog<'a, W> {
     /// Writes the header for the tree `nodes` (its `Tree::NODES`) to `out`.
-    pub fn new(nodes: &'static [NodeInfo], mut out: W) -> io::Result<Self> {
+    pub fn new(nodes: &'a [NodeInfo<'a>], mut out: W) -> io::Result<Self> {
         let uids = uids(nodes);
         let xml = tree_xml(nodes, &uids);
         out.write_all(b"BTCPP4-FileLogger2")?;
@@ -86,7 +86,7 @@ impl<W: Write> BtLog<W> {
     }
 }
 
-impl<W: Write> Observer for BtLog<W> {
+impl<W: Write> Observer for BtLog<'_, W> {
     fn on_enter(&mut self, node: NodeId) {
         transitions(self.nodes, Event::Enter(node), |n, code| {
             self.record(n, code)

@@ -1,5 +1,7 @@
 //! Observers that need no heap: each is sized by the tree's node count,
-//! `Tree::NODE_COUNT` of the generated struct (`<T as Tree>::NODES.len()`).
+//! `Tree::NODE_COUNT` of the generated struct (`<T as Tree>::NODES.len()`),
+//! or by any bound above it for a table whose size is known only at run
+//! time.
 
 use crate::{IDLE_WIRE_CODE, NodeId, NodeInfo, Observer, Status};
 use core::fmt;
@@ -13,16 +15,21 @@ use core::time::Duration;
 /// last tick took. A tick that makes several passes (a node yielded,
 /// TICK-2) is recorded whole: each node shows the last status it returned
 /// in any of them. A halted node is idle.
+///
+/// `N` is the room it has: `nodes.len()` or more. A compiled tree's
+/// `recorder()` gives it `NODE_COUNT`; a tree loaded at run time, whose
+/// size the compiler does not know, takes a bound (`Recorder::<256>`).
 #[derive(Clone, Debug)]
-pub struct Recorder<const N: usize> {
-    nodes: &'static [NodeInfo],
+pub struct Recorder<'a, const N: usize> {
+    nodes: &'a [NodeInfo<'a>],
     codes: [u8; N],
 }
 
-impl<const N: usize> Recorder<N> {
-    /// A recorder for `nodes`, every node idle. `N` must be `nodes.len()`.
-    pub const fn new(nodes: &'static [NodeInfo]) -> Self {
-        assert!(nodes.len() == N, "Recorder::<N> needs N == NODES.len()");
+impl<'a, const N: usize> Recorder<'a, N> {
+    /// A recorder for `nodes`, every node idle. Panics (fails const
+    /// evaluation) unless `nodes.len() <= N`.
+    pub const fn new(nodes: &'a [NodeInfo<'a>]) -> Self {
+        assert!(nodes.len() <= N, "Recorder::<N> needs N >= NODES.len()");
         Recorder {
             nodes,
             codes: [IDLE_WIRE_CODE; N],
@@ -31,7 +38,7 @@ impl<const N: usize> Recorder<N> {
 
     /// The wire code of every node, indexed by node id.
     pub fn codes(&self) -> &[u8] {
-        &self.codes
+        &self.codes[..self.nodes.len()]
     }
 
     /// The last status of `node`, `None` while it is idle.
@@ -45,12 +52,12 @@ impl<const N: usize> Recorder<N> {
     }
 
     /// The nodes this recorder describes.
-    pub fn nodes(&self) -> &'static [NodeInfo] {
+    pub fn nodes(&self) -> &'a [NodeInfo<'a>] {
         self.nodes
     }
 }
 
-impl<const N: usize> Observer for Recorder<N> {
+impl<const N: usize> Observer for Recorder<'_, N> {
     /// The record is of one whole `tick()`: a node that finished in an
     /// earlier pass of the same call keeps its status.
     fn on_tick(&mut self) {
@@ -70,20 +77,22 @@ impl<const N: usize> Observer for Recorder<N> {
 /// does: `[time]: label  OLD -> NEW`.
 ///
 /// The time is whatever the caller last gave [`set_time`](Self::set_time)
-/// (the simulation's clock, say), printed in seconds.
-pub struct TransitionLogger<W, const N: usize> {
-    nodes: &'static [NodeInfo],
+/// (the simulation's clock, say), printed in seconds. `N` is its room, at
+/// least `nodes.len()`, as a [`Recorder`]'s.
+pub struct TransitionLogger<'a, W, const N: usize> {
+    nodes: &'a [NodeInfo<'a>],
     codes: [u8; N],
     out: W,
     now: Duration,
 }
 
-impl<W: fmt::Write, const N: usize> TransitionLogger<W, N> {
-    /// A logger for `nodes` writing to `out`. `N` must be `nodes.len()`.
-    pub fn new(nodes: &'static [NodeInfo], out: W) -> Self {
+impl<'a, W: fmt::Write, const N: usize> TransitionLogger<'a, W, N> {
+    /// A logger for `nodes` writing to `out`. Panics unless
+    /// `nodes.len() <= N`.
+    pub fn new(nodes: &'a [NodeInfo<'a>], out: W) -> Self {
         assert!(
-            nodes.len() == N,
-            "TransitionLogger::<_, N> needs N == NODES.len()"
+            nodes.len() <= N,
+            "TransitionLogger::<_, N> needs N >= NODES.len()"
         );
         TransitionLogger {
             nodes,
@@ -133,7 +142,7 @@ fn name(code: u8) -> &'static str {
     Status::from_wire_code(code).map_or("IDLE", Status::as_str)
 }
 
-impl<W: fmt::Write, const N: usize> Observer for TransitionLogger<W, N> {
+impl<W: fmt::Write, const N: usize> Observer for TransitionLogger<'_, W, N> {
     fn on_enter(&mut self, node: NodeId) {
         transitions(self.nodes, Event::Enter(node), |n, code| {
             self.change(n, code)
@@ -166,7 +175,7 @@ pub(crate) enum Event {
 /// its children, and a node that completes resets its descendants to idle
 /// first (BT.CPP's `resetChildren`). Callers skip changes to the same code.
 pub(crate) fn transitions(
-    nodes: &'static [NodeInfo],
+    nodes: &[NodeInfo<'_>],
     event: Event,
     mut change: impl FnMut(NodeId, u8),
 ) {
@@ -192,7 +201,8 @@ pub(crate) fn transitions(
 }
 
 /// How often each node was ticked, succeeded, failed, was skipped and was
-/// halted: counts for tests and profiling.
+/// halted: counts for tests and profiling. `N` is its room, at least the
+/// tree's node count.
 #[derive(Clone, Debug)]
 pub struct Stats<const N: usize> {
     counts: [NodeStats; N],

@@ -22,78 +22,78 @@ use crate::{NodeId, NodeInfo, NodeKind, Status};
 use core::fmt::{self, Display, Formatter, Write};
 
 /// The indented tree: `├─`, `│` and `└─`, one node a line.
-pub fn text(nodes: &[NodeInfo]) -> Text<'_> {
+pub fn text<'a>(nodes: &'a [NodeInfo<'a>]) -> Text<'a> {
     Text { nodes, codes: None }
 }
 
 /// Graphviz DOT: `dot -Tsvg` draws it.
-pub fn dot(nodes: &[NodeInfo]) -> Dot<'_> {
+pub fn dot<'a>(nodes: &'a [NodeInfo<'a>]) -> Dot<'a> {
     Dot { nodes, codes: None }
 }
 
 /// A Mermaid flowchart, for Markdown that renders Mermaid.
-pub fn mermaid(nodes: &[NodeInfo]) -> Mermaid<'_> {
+pub fn mermaid<'a>(nodes: &'a [NodeInfo<'a>]) -> Mermaid<'a> {
     Mermaid { nodes, codes: None }
 }
 
 /// Several trees' `NODES` as text: each tree's name and a colon, then the
 /// tree, a blank line between trees. A `subtree` of one of `trees` is one
 /// line, `subtree(Name)`, and is not expanded.
-pub fn text_file<'a>(trees: &'a [&'a [NodeInfo]]) -> TextFile<'a> {
+pub fn text_file<'a>(trees: &'a [&'a [NodeInfo<'a>]]) -> TextFile<'a> {
     TextFile { trees }
 }
 
 /// Several trees' `NODES` as one Graphviz graph: each tree a cluster, node
 /// ids unique across the graph (`t1n4`), and a `subtree` of one of `trees`
 /// a node with a dashed edge to that tree's root instead of a copy of it.
-pub fn dot_file<'a>(trees: &'a [&'a [NodeInfo]]) -> DotFile<'a> {
+pub fn dot_file<'a>(trees: &'a [&'a [NodeInfo<'a>]]) -> DotFile<'a> {
     DotFile { trees }
 }
 
 /// Several trees' `NODES` as one Mermaid flowchart: each tree a subgraph,
 /// node ids unique across the chart (`t1n4`), and a `subtree` of one of
 /// `trees` a node with a dotted link to that tree's root instead of a copy.
-pub fn mermaid_file<'a>(trees: &'a [&'a [NodeInfo]]) -> MermaidFile<'a> {
+pub fn mermaid_file<'a>(trees: &'a [&'a [NodeInfo<'a>]]) -> MermaidFile<'a> {
     MermaidFile { trees }
 }
 
 /// The indented text rendering; see [`text`].
 #[derive(Clone, Copy, Debug)]
 pub struct Text<'a> {
-    nodes: &'a [NodeInfo],
+    nodes: &'a [NodeInfo<'a>],
     codes: Option<&'a [u8]>,
 }
 
 /// The Graphviz rendering; see [`dot`].
 #[derive(Clone, Copy, Debug)]
 pub struct Dot<'a> {
-    nodes: &'a [NodeInfo],
+    nodes: &'a [NodeInfo<'a>],
     codes: Option<&'a [u8]>,
 }
 
 /// The Mermaid rendering; see [`mermaid`].
 #[derive(Clone, Copy, Debug)]
 pub struct Mermaid<'a> {
-    nodes: &'a [NodeInfo],
+    nodes: &'a [NodeInfo<'a>],
     codes: Option<&'a [u8]>,
 }
 
 /// The text rendering of several trees; see [`text_file`].
 #[derive(Clone, Copy, Debug)]
 pub struct TextFile<'a> {
-    trees: &'a [&'a [NodeInfo]],
+    trees: &'a [&'a [NodeInfo<'a>]],
 }
 
 /// The Graphviz rendering of several trees; see [`dot_file`].
 #[derive(Clone, Copy, Debug)]
 pub struct DotFile<'a> {
-    trees: &'a [&'a [NodeInfo]],
+    trees: &'a [&'a [NodeInfo<'a>]],
 }
 
 /// The Mermaid rendering of several trees; see [`mermaid_file`].
 #[derive(Clone, Copy, Debug)]
 pub struct MermaidFile<'a> {
-    trees: &'a [&'a [NodeInfo]],
+    trees: &'a [&'a [NodeInfo<'a>]],
 }
 
 macro_rules! with_statuses {
@@ -116,18 +116,18 @@ with_statuses!(Text, Dot, Mermaid);
 /// One tree as a rendering draws it: alone, or as one of a file's trees.
 #[derive(Clone, Copy)]
 struct Scope<'a> {
-    nodes: &'a [NodeInfo],
+    nodes: &'a [NodeInfo<'a>],
     codes: Option<&'a [u8]>,
     /// The trees drawn together; a `subtree` of one of them is drawn as a
     /// link to it rather than with its nodes. Empty for a tree alone.
-    file: &'a [&'a [NodeInfo]],
+    file: &'a [&'a [NodeInfo<'a>]],
     /// This tree's place in `file`, which prefixes its node ids.
     index: Option<usize>,
 }
 
 impl<'a> Scope<'a> {
     /// The trees of `file`, each knowing its place.
-    fn all(file: &'a [&'a [NodeInfo]]) -> impl Iterator<Item = Scope<'a>> {
+    fn all(file: &'a [&'a [NodeInfo<'a>]]) -> impl Iterator<Item = Scope<'a>> {
         file.iter().enumerate().map(move |(i, nodes)| Scope {
             nodes,
             codes: None,
@@ -171,7 +171,7 @@ impl<'a> Scope<'a> {
         true
     }
 
-    fn drawn_nodes(self) -> impl Iterator<Item = &'a NodeInfo> {
+    fn drawn_nodes(self) -> impl Iterator<Item = &'a NodeInfo<'a>> {
         self.nodes.iter().filter(move |n| self.drawn(n.id))
     }
 
@@ -196,7 +196,7 @@ impl Display for Id {
 }
 
 /// The name of a tree from its `NODES`.
-fn tree_name(nodes: &[NodeInfo]) -> &str {
+fn tree_name<'a>(nodes: &[NodeInfo<'a>]) -> &'a str {
     nodes.first().map_or("tree", |n| n.tree)
 }
 
@@ -211,14 +211,14 @@ pub fn mark(status: Option<Status>) -> char {
     }
 }
 
-fn is_last_child(nodes: &[NodeInfo], id: NodeId) -> bool {
+fn is_last_child(nodes: &[NodeInfo<'_>], id: NodeId) -> bool {
     let parent = nodes[id].parent;
     !nodes.iter().any(|n| n.parent == parent && n.id > id)
 }
 
 /// What a node is called: its label, with its kind when the label is the
 /// user's and the node is not a leaf (`unknown area (sequence)`).
-struct Title<'a>(&'a NodeInfo);
+struct Title<'a>(&'a NodeInfo<'a>);
 
 impl Display for Title<'_> {
     fn fmt(&self, f: &mut Formatter<'_>) -> fmt::Result {
@@ -574,7 +574,7 @@ mod tests {
         parent: Option<NodeId>,
         arm: Option<&'static str>,
         tree: &'static str,
-    ) -> NodeInfo {
+    ) -> NodeInfo<'static> {
         NodeInfo {
             id,
             kind,

@@ -20,7 +20,7 @@ use crate::{NoObserver, NodeInfo, Observer, Status};
 )]
 pub trait Tree<C: ?Sized> {
     /// Static metadata for every node, indexed by node id.
-    const NODES: &'static [NodeInfo];
+    const NODES: &'static [NodeInfo<'static>];
 
     /// Ticks the tree (BT.CPP `tickOnce`, semantics TICK-2).
     #[inline]

@@ -216,13 +216,41 @@ mod remap;
 
 pub use error::XmlError;
 
-/// The two texts an import writes.
+/// The two texts an import writes, and where the `.bt` text came from.
 #[derive(Clone, PartialEq, Eq, Debug, Default)]
 pub struct Imported {
     /// The `.bt` file: one tree per `<BehaviorTree>`, the main one first.
     pub bt: String,
     /// The Rust the trees need: the context struct and the leaves' trait.
     pub rust: String,
+    /// Where each tree and node of `bt` comes from, by offset in `bt`:
+    /// what points a mistake found in `bt` (a leaf a program lacks, say)
+    /// back at the XML the user wrote.
+    pub origins: Vec<Origin>,
+}
+
+impl Imported {
+    /// The element the text at byte `offset` of [`bt`](Self::bt) was
+    /// written for: the tree or node whose text starts last at or before
+    /// it, which for an offset inside a leaf is that leaf. `None` before
+    /// the first tree.
+    pub fn origin(&self, offset: usize) -> Option<Origin> {
+        let after = self.origins.partition_point(|o| o.offset <= offset);
+        after.checked_sub(1).map(|i| self.origins[i])
+    }
+}
+
+/// Where a tree or node of an import's `.bt` text comes from.
+#[derive(Clone, Copy, PartialEq, Eq, Debug, Default)]
+pub struct Origin {
+    /// The byte offset in [`Imported::bt`] where its text starts: a tree's
+    /// `pub tree`, a hook's `#[`, a node's label or keyword.
+    pub offset: usize,
+    /// The line of its element (or of its hook's attribute), from 1, in
+    /// the document that element is in.
+    pub line: u32,
+    /// The column there, from 1, counted in characters.
+    pub column: u32,
 }
 
 /// The names an import gives what BT.CPP leaves unnamed.

@@ -187,8 +187,8 @@ pub fn render(
             Format::Mermaid => render::mermaid(&infos).to_string(),
         });
     }
-    let infos: Vec<Vec<NodeInfo>> = trees.iter().map(|(_, nodes)| infos(nodes)).collect();
-    let all: Vec<&[NodeInfo]> = infos.iter().map(Vec::as_slice).collect();
+    let infos: Vec<Vec<NodeInfo<'_>>> = trees.iter().map(|(_, nodes)| infos(nodes)).collect();
+    let all: Vec<&[NodeInfo<'_>]> = infos.iter().map(Vec::as_slice).collect();
     Ok(match format {
         Format::Text => render::text_file(&all).to_string(),
         Format::Dot => render::dot_file(&all).to_string(),
@@ -196,23 +196,21 @@ pub fn render(
     })
 }
 
-/// The runtime's metadata for described nodes. The renderers take static
-/// labels, as compiled trees have; a command that runs once may leak them.
-fn infos(nodes: &[bt_codegen::NodeDescription]) -> Vec<NodeInfo> {
-    let leak = |s: &str| -> &'static str { Box::leak(s.to_owned().into_boxed_str()) };
+/// The runtime's metadata for described nodes, borrowing their strings.
+fn infos(nodes: &[bt_codegen::NodeDescription]) -> Vec<NodeInfo<'_>> {
     nodes
         .iter()
         .enumerate()
         .map(|(id, n)| NodeInfo {
             id,
             kind: n.kind,
-            label: leak(&n.label),
+            label: &n.label,
             labelled: n.labelled,
             parent: n.parent,
-            arm: n.arm.as_deref().map(leak),
-            type_name: n.type_name.as_deref().map(leak),
+            arm: n.arm.as_deref(),
+            type_name: n.type_name.as_deref(),
             line: n.line,
-            tree: leak(&n.tree),
+            tree: &n.tree,
         })
         .collect()
 }

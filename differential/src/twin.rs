@@ -25,7 +25,7 @@ pub trait Driver {
     /// `halt`, without an observer.
     fn halt_plain(&mut self, s: &mut Script);
     /// The tree's `NODES`.
-    fn nodes(&self) -> &'static [NodeInfo];
+    fn nodes(&self) -> &'static [NodeInfo<'static>];
 }
 
 impl<T: Tree<Script>> Driver for T {
@@ -44,7 +44,7 @@ impl<T: Tree<Script>> Driver for T {
     fn halt(&mut self, s: &mut Script, observer: &mut Events) {
         self.halt_with(s, observer);
     }
-    fn nodes(&self) -> &'static [NodeInfo] {
+    fn nodes(&self) -> &'static [NodeInfo<'static>] {
         T::NODES
     }
 }

@@ -46,7 +46,12 @@
 //! - `subtree(Name, PLACE)` runs on the part of the context a registered
 //!   place projects to, with that part's own registry ([`Registry::place`]).
 //! - Node metadata is an owned table ([`NodeMeta`]) rather than `'static`
-//!   [`bt_runtime::NodeInfo`]s, with the same ids, kinds and labels.
+//!   [`bt_runtime::NodeInfo`]s, with the same ids, kinds and labels; it
+//!   lends them ([`NodeMeta::infos`] of [`DynTree::table`]) to the
+//!   runtime's renderings and observers.
+//!
+//! [`DynTree::load_xml`] loads BehaviorTree.CPP v4 XML, as `btc import`
+//! translates it (`bt_xml`), its errors shown at the XML's lines.
 //!
 //! Ticking never recurses over the tree, so a tree deep through its
 //! subtrees cannot overflow the stack; custom nodes (`control(..)`,
@@ -67,6 +72,7 @@ mod place;
 mod registry;
 mod tick;
 mod tree;
+mod xml;
 
 pub use error::LoadError;
 pub use meta::NodeMeta;

@@ -5,7 +5,9 @@ use bt_runtime::{NodeId, NodeInfo, NodeKind};
 /// One node's metadata: the fields of [`bt_runtime::NodeInfo`], owned.
 ///
 /// A compiled tree's table is `'static`; a tree loaded at run time (and
-/// reloaded) owns its strings instead of leaking them. The ids, kinds,
+/// reloaded) owns its strings instead of leaking them, and lends them to
+/// the runtime's renderings and observers as [`NodeInfo`]s
+/// ([`NodeMeta::infos`]). The ids, kinds,
 /// labels, parents, arms, type names and lines are those the same text
 /// compiles to, so an observer sees the same events from both engines, and
 /// a `NodeMeta` compares equal to the compiled `NodeInfo` of its node.
@@ -26,14 +28,15 @@ pub struct NodeMeta {
     pub arm: Option<String>,
     /// For a custom control or decorator, the name of its type.
     pub type_name: Option<String>,
-    /// The 1-based line of the node's keyword in the loaded text.
+    /// The 1-based line of the node's keyword in the loaded text; for a
+    /// tree loaded from XML, of its element in the XML (0 where unknown).
     pub line: u32,
     /// The name of the tree whose source defines this node.
     pub tree: String,
 }
 
-impl PartialEq<NodeInfo> for NodeMeta {
-    fn eq(&self, info: &NodeInfo) -> bool {
+impl PartialEq<NodeInfo<'_>> for NodeMeta {
+    fn eq(&self, info: &NodeInfo<'_>) -> bool {
         self.id == info.id
             && self.kind == info.kind
             && self.label == info.label
@@ -47,9 +50,34 @@ impl PartialEq<NodeInfo> for NodeMeta {
 }
 
 impl NodeMeta {
+    /// This node as the runtime describes nodes, borrowing its strings.
+    pub fn info(&self) -> NodeInfo<'_> {
+        NodeInfo {
+            id: self.id,
+            kind: self.kind,
+            label: &self.label,
+            labelled: self.labelled,
+            parent: self.parent,
+            arm: self.arm.as_deref(),
+            type_name: self.type_name.as_deref(),
+            line: self.line,
+            tree: &self.tree,
+        }
+    }
+
+    /// A table as the runtime's renderings (`bt::render`) and observers
+    /// (`bt::Recorder`, `bt::TransitionLogger`, `bt::btlog::BtLog`) take
+    /// it: a compiled tree's `NODES`, borrowing `nodes`' strings.
+    ///
+    /// Borrow it from [`DynTree::table`](crate::DynTree::table), not from
+    /// the tree, so that an observer can watch the tree tick.
+    pub fn infos(nodes: &[NodeMeta]) -> Vec<NodeInfo<'_>> {
+        nodes.iter().map(NodeMeta::info).collect()
+    }
+
     /// Whether this node and a compiled one agree on everything but the
     /// line, which differs when the same text is written inside `bt!`.
-    pub fn same_node(&self, info: &NodeInfo) -> bool {
+    pub fn same_node(&self, info: &NodeInfo<'_>) -> bool {
         *self
             == NodeInfo {
                 line: self.line,

@@ -8,6 +8,7 @@ use crate::meta::NodeMeta;
 use crate::registry::Registry;
 use bt_grammar::{Error, Span};
 use bt_runtime::{NoObserver, Observer, Status};
+use std::sync::Arc;
 
 /// A behavior tree loaded from DSL text and interpreted, with the compiled
 /// trees' semantics: the same text, over leaves that do the same, makes
@@ -24,7 +25,8 @@ use bt_runtime::{NoObserver, Observer, Status};
 /// thread that ticks it (the [`Registry`] itself is `Send + Sync`).
 pub struct DynTree<C: ?Sized + 'static> {
     engine: Engine<C>,
-    nodes: Vec<NodeMeta>,
+    /// Shared, so observers can borrow it while the tree ticks.
+    nodes: Arc<[NodeMeta]>,
     registry: Registry<C>,
     /// The tree asked for by name, if it was; otherwise the text's first.
     name: Option<String>,
@@ -61,7 +63,7 @@ impl<C: ?Sized + 'static> DynTree<C> {
             build::build(&src, tree, registry).map_err(|e| LoadError::new(text, e))?;
         Ok(DynTree {
             engine,
-            nodes,
+            nodes: nodes.into(),
             registry: registry.clone(),
             name: name.map(str::to_owned),
         })
@@ -127,6 +129,26 @@ impl<C: ?Sized + 'static> DynTree<C> {
     /// Every node's metadata, indexed by node id: the compiled `NODES`.
     pub fn nodes(&self) -> &[NodeMeta] {
         &self.nodes
+    }
+
+    /// The same table, shared: what renderings and observers borrow
+    /// ([`NodeMeta::infos`]) while the tree ticks. A reload gives the tree
+    /// a new table; this one lives on until its last holder drops it.
+    pub fn table(&self) -> Arc<[NodeMeta]> {
+        Arc::clone(&self.nodes)
+    }
+
+    /// Gives every node the line `line` maps its line to: a tree loaded
+    /// from a text written for another (the XML's) shows that one's lines.
+    pub(crate) fn relines(&mut self, line: impl Fn(u32) -> u32) {
+        self.nodes = self
+            .nodes
+            .iter()
+            .map(|n| NodeMeta {
+                line: line(n.line),
+                ..n.clone()
+            })
+            .collect();
     }
 
     /// How many nodes the tree has, subtrees included.

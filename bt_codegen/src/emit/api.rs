@@ -48,10 +48,10 @@ impl Surface<'_> {
 
                 /// Every node's metadata, numbered in pre-order with subtrees
                 /// spliced in (the same table as `bt::Tree::NODES`).
-                pub const NODES: &'static [::bt::NodeInfo] = #nodes;
+                pub const NODES: &'static [::bt::NodeInfo<'static>] = #nodes;
 
                 /// A `bt::Recorder` of this tree's node statuses, for renderings.
-                pub const fn recorder() -> ::bt::Recorder<{ #count }> {
+                pub const fn recorder() -> ::bt::Recorder<'static, { #count }> {
                     ::bt::Recorder::new(Self::NODES)
                 }
 

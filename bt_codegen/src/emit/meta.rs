@@ -29,7 +29,7 @@ impl Emitter<'_> {
         });
         let own = Literal::usize_unsuffixed(self.tree.nodes.len());
         quote! {
-            const __BT_OWN: [::bt::NodeInfo; #own] = __bt::numbered(#tree_name, [#(#infos),*]);
+            const __BT_OWN: [::bt::NodeInfo<'static>; #own] = __bt::numbered(#tree_name, [#(#infos),*]);
         }
     }
 
@@ -106,7 +106,7 @@ impl Emitter<'_> {
         quote! {
             #table
             const __BT_LEN: usize = #own #(+ #lens)*;
-            const __BT_SPLICED: [::bt::NodeInfo; #name::__BT_LEN] =
+            const __BT_SPLICED: [::bt::NodeInfo<'static>; #name::__BT_LEN] =
                 __bt::Nodes::<{ #name::__BT_LEN }>::new().own(&#name::__BT_OWN) #(#splices)* .finish();
         }
     }

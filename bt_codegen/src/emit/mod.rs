@@ -342,7 +342,7 @@ impl Emitter<'_> {
         let (impl_params, own, impl_where) = (g.impl_params(), g.own_params(), g.impl_where());
         quote! {
             impl #impl_params ::bt::Tree<#ty> for #name #own #impl_where {
-                const NODES: &'static [::bt::NodeInfo] = <#name #own>::NODES;
+                const NODES: &'static [::bt::NodeInfo<'static>] = <#name #own>::NODES;
 
                 #[inline]
                 fn tick_with<O: ::bt::Observer>(&mut self, #ctx: &mut #ty, observer: &mut O) -> ::bt::Status {

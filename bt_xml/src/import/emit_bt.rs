@@ -7,9 +7,9 @@ use super::model::{Dir, LeafDecl, PortDecl};
 use super::read::parse_bool;
 use super::rustify::{self, Env};
 use super::types::Ty;
-use crate::ImportOptions;
 use crate::error::{Errors, Pos};
 use crate::names::{rust_ident, rust_string};
+use crate::{ImportOptions, Origin};
 use std::collections::BTreeMap;
 
 /// Writing state for one document.
@@ -24,6 +24,10 @@ pub struct Emitter<'a> {
     pub errors: &'a mut Errors,
     /// The text so far.
     pub out: String,
+    /// Where the trees and nodes written so far came from, by offset in
+    /// `out`; a node written aside (see `block`) is shifted into place
+    /// once its text is.
+    pub origins: Vec<Origin>,
     tree: usize,
     /// The current tree's binding: the options', or its exported header's.
     binding: String,
@@ -49,6 +53,7 @@ impl<'a> Emitter<'a> {
             analysis,
             errors,
             out: String::new(),
+            origins: Vec::new(),
             tree: 0,
             binding: opts.binding.clone(),
         }
@@ -60,6 +65,7 @@ impl<'a> Emitter<'a> {
         for d in &t.docs {
             self.out.push_str(&format!("///{d}\n"));
         }
+        self.origin(self.out.len(), t.pos);
         let o = self.opts;
         match t
             .header
@@ -109,19 +115,42 @@ impl<'a> Emitter<'a> {
         }
     }
 
+    fn origin(&mut self, offset: usize, pos: Pos) {
+        self.origins.push(Origin {
+            offset,
+            line: pos.line,
+            column: pos.column,
+        });
+    }
+
     /// Writes `node` at the cursor, which is already indented to `depth`.
     fn node(&mut self, node: &Node, depth: usize) {
         for h in &node.hooks {
+            self.origin(self.out.len(), h.pos);
             let text = self.hook(h);
             self.out.push_str(&format!("#[{}({text})]", h.kind.name()));
             self.newline(depth);
         }
+        // The children's origins, written aside, are by offset in `body`.
+        let aside = self.origins.len();
         let body = self.body(node, depth);
+        self.origins.insert(
+            aside,
+            Origin {
+                offset: self.out.len(),
+                line: node.pos.line,
+                column: node.pos.column,
+            },
+        );
         // A `name` is always a label: export writes none for an unlabelled
         // node, so one equal to the node's text was written as a label too.
         if let Some(label) = &node.label {
             self.out.push_str(&rust_string(label));
             self.out.push_str(": ");
+        }
+        let start = self.out.len();
+        for o in &mut self.origins[aside + 1..] {
+            o.offset += start;
         }
         self.out.push_str(&body);
     }

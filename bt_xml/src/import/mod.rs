@@ -402,8 +402,9 @@ fn emit(
         emitter.tree(i, t);
     }
     let bt = std::mem::take(&mut emitter.out);
+    let origins = std::mem::take(&mut emitter.origins);
     let rust = emit_rust::rust(opts, decls, &used, &customs, &analysis, timed);
-    errors.finish(Imported { bt, rust })
+    errors.finish(Imported { bt, rust, origins })
 }
 
 fn check_options(opts: &ImportOptions, errors: &mut Errors) {
