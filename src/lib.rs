@@ -16,6 +16,12 @@ pub use bt_runtime::*;
 #[cfg_attr(docsrs, doc(cfg(feature = "dynamic")))]
 pub use bt_dynamic as dynamic;
 
+/// Live monitoring of a running tree in Groot2, over BehaviorTree.CPP's
+/// Groot2 protocol: see the crate's own documentation.
+#[cfg(feature = "groot2")]
+#[cfg_attr(docsrs, doc(cfg(feature = "groot2")))]
+pub use bt_groot2 as groot2;
+
 /// What generated code wraps the trees' `registry()` methods in: they
 /// exist only where `bt::dynamic` does, and the code `bt!` writes cannot
 /// ask which features of `bt` are on.
