@@ -288,7 +288,7 @@ impl Script {
         b
     }
 
-    /// The guard `s.g(K)`: true [`GUARD_PERCENT`]`[K]` times in a hundred.
+    /// The guard `s.g(K)`: true `GUARD_PERCENT[K]` times in a hundred.
     pub fn g(&mut self, k: u8) -> bool {
         let (r, _) = self.draw(Draw::Guard, k);
         let b = r % 100 < GUARD_PERCENT[usize::from(k)];
