@@ -31,7 +31,8 @@ fn main() {
             .unwrap_or_else(|e| panic!("seed {seed} does not compile:\n{}\n{e}", g.text));
         let _ = write!(
             modules,
-            "#[allow(clippy::all)] // generated code: clippy's style is not its concern\n\
+            "// The alphabet's texts build their custom nodes by `Default`.\n\
+             #[allow(clippy::default_constructed_unit_structs)]\n\
              mod t{seed} {{\n\
              #[allow(unused_imports)]\n\
              use bt_differential::{{Chaos, Retick, Script, Step, Turns}};\n\

@@ -70,6 +70,9 @@ impl Emitter<'_> {
         let flag = self.field_of(id, super::state::CHILD_RUNNING);
         let get = Self::get_slot(&flag, &quote!(bool));
         let clear = Self::set_slot(&flag, &quote!(bool), quote!(false));
+        if halt.is_empty() {
+            return clear;
+        }
         quote!(if #get { #halt } #clear)
     }
 

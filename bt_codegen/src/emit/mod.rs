@@ -71,15 +71,18 @@ fn status(success: bool) -> TokenStream {
 
 /// The clippy lints node code can trigger: it is written for every shape
 /// of node, so some of it is trivial for a given tree (a `match` on one
-/// status, a block that only returns its binding). Nothing broader.
+/// status, a block that only returns its binding, an `if` nested in a
+/// guard's, an action returning `()` turned into a status). Nothing broader.
 pub(crate) fn allowed_lints() -> TokenStream {
     quote! {
         #[allow(
             clippy::assign_op_pattern,
             clippy::blocks_in_conditions,
+            clippy::collapsible_if,
             clippy::let_and_return,
             clippy::no_effect,
-            clippy::single_match
+            clippy::single_match,
+            clippy::unit_arg
         )]
     }
 }

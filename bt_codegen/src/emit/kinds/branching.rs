@@ -69,9 +69,10 @@ impl Emitter<'_> {
         let get = Self::get_slot(&f, &quote!(u8));
         let reset = Self::set_slot(&f, &quote!(u8), quote!(0));
         let (branch, doing, other, condition) = wde::literals();
+        let cond = (!cond.is_empty()).then(|| quote!(if __bt_st & #condition != 0 { #cond }));
         quote! {
             let __bt_st: u8 = #get;
-            if __bt_st & #condition != 0 { #cond }
+            #cond
             match __bt_st & #branch {
                 #doing => { #body }
                 #other => { #otherwise }
@@ -137,16 +138,21 @@ impl Emitter<'_> {
             .map(|&e| self.halt_child(e))
             .unwrap_or_default();
         let reset = Self::set_slot(&f, &ty, quote!(0));
+        // Halting a branch that cannot run is nothing, so no test for it.
+        let halt_if = |at: &Literal, halt: &TokenStream| {
+            (!halt.is_empty()).then(|| quote!(if __bt_branch == #at { #halt }))
+        };
+        let (stop_do, stop_else) = (halt_if(&doing, &halt_do), halt_if(&other, &halt_else));
         let on_failure = match children.get(2) {
             Some(&e) => {
                 let otherwise = self.tick(e);
                 quote! {{
-                    if __bt_branch == #doing { #halt_do }
+                    #stop_do
                     (#other, #otherwise)
                 }}
             }
             None => quote! {{
-                if __bt_branch == #doing { #halt_do }
+                #stop_do
                 #reset
                 break #l __BtFailure;
             }},
@@ -172,7 +178,7 @@ impl Emitter<'_> {
                         break #l __BtSkipped;
                     }
                     __BtSuccess => {
-                        if __bt_branch == #other { #halt_else }
+                        #stop_else
                         (#doing, #body)
                     }
                     __BtFailure => #on_failure,

@@ -71,10 +71,14 @@ impl Emitter<'_> {
             }
             // KRUF-1: the flag is kept whether or not the node yields.
             Decorator::KeepRunningUntilFailure => self.flagged(id, first),
-            Decorator::Delay(_) => quote! {
-                if self.#f.child_running { #first }
-                self.#f = __bt::DelayState { start: ::core::option::Option::None, child_running: false };
-            },
+            Decorator::Delay(_) => {
+                let first =
+                    (!first.is_empty()).then(|| quote!(if self.#f.child_running { #first }));
+                quote! {
+                    #first
+                    self.#f = __bt::DelayState { start: ::core::option::Option::None, child_running: false };
+                }
+            }
             Decorator::Timeout(_) => {
                 let ty = quote!(::core::option::Option<::core::time::Duration>);
                 let reset = Self::set_slot(&f, &ty, quote!(::core::option::Option::None));

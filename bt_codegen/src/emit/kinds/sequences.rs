@@ -111,8 +111,10 @@ impl Emitter<'_> {
             let child = self.tick(c);
             let (idx, next) = (self.index(id, i), self.index(id, i + 1));
             let yields_here = yields && i < last;
+            // `<= 0` of an unsigned place is `== 0`, which says it plainly.
+            let from = if i == 0 { quote!(==) } else { quote!(<=) };
             quote! {
-                if __bt_from <= #idx {
+                if __bt_from #from #idx {
                     let __bt_c = #child;
                     if let __BtSome(__bt_r) = __bt_k.step(__bt_c, #idx, #next, #yields_here, __bt_wake) {
                         break #l __bt_r;
