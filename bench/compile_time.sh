@@ -3,7 +3,7 @@
 # `btc expand` output per node, and the time rustc takes to build a crate
 # holding only that tree (its context type, `bt_file!` and one function
 # that ticks and halts it), in debug and in
-# release, after the crate's dependencies are built. Each time is the best of
+# release, after the crate's dependencies are built. Each time is the best (in CPU seconds) of
 # five builds after touching the crate's source, without incremental
 # compilation (a touched file with the same text would otherwise reuse the
 # previous build's work, which is not what a changed tree costs).
@@ -47,11 +47,12 @@ best() { # profile flag... -> seconds
   (cd "$work" && CARGO_INCREMENTAL=0 CARGO_TARGET_DIR=target cargo build -q "$@")
   for _ in 1 2 3 4 5; do
     touch "$work/src/lib.rs"
-    local start end t
-    start=$(date +%s.%N)
-    (cd "$work" && CARGO_INCREMENTAL=0 CARGO_TARGET_DIR=target cargo build -q "$@")
-    end=$(date +%s.%N)
-    t=$(awk -v a="$start" -v b="$end" 'BEGIN { printf "%.2f", b - a }')
+    local t
+    # CPU seconds (user and system) of the build and its children: on a
+    # shared machine they vary far less than the wall clock does.
+    (cd "$work" && CARGO_INCREMENTAL=0 CARGO_TARGET_DIR=target \
+      /usr/bin/time -f '%U %S' -o time.txt cargo build -q "$@")
+    t=$(awk '{ printf "%.2f", $1 + $2 }' "$work/time.txt")
     if [ -z "$best" ] || awk -v t="$t" -v b="$best" 'BEGIN { exit !(t < b) }'; then best=$t; fi
   done
   echo "$best"
@@ -59,4 +60,4 @@ best() { # profile flag... -> seconds
 debug=$(best)
 release=$(best --release)
 awk -v l="$lines" -v n="$nodes" 'BEGIN { printf "btc expand: %d lines for %d nodes, %.1f lines per node\n", l, n, l / n }'
-echo "build of a crate holding only that tree: debug ${debug} s, release ${release} s"
+echo "build of a crate holding only that tree (CPU seconds): debug ${debug} s, release ${release} s"
