@@ -115,9 +115,11 @@ pub fn xml(nodes: &[NodeInfo]) -> String {
     tree_xml(nodes, &uids(nodes))
 }
 
-/// BT.CPP numbers nodes from 1 in pre-order, a subtree's nodes right after
-/// its `SubTree` node; here they follow the tree's own nodes.
-fn uids(nodes: &[NodeInfo]) -> Vec<u16> {
+/// BT.CPP's uid of each node, by node id, as the XML's `_uid` and the log's
+/// records name it: BT.CPP numbers nodes from 1 in pre-order, a subtree's
+/// nodes right after its `SubTree` node; here they follow the tree's own
+/// nodes.
+pub fn uids(nodes: &[NodeInfo]) -> Vec<u16> {
     let mut uids = std::vec![0u16; nodes.len()];
     let mut next = 1u16;
     let mut stack: Vec<NodeId> = nodes

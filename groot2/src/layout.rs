@@ -36,22 +36,15 @@ impl Layout {
                 children[p].push(node.id);
             }
         }
-        // BT.CPP numbers nodes from 1 in pre-order, a subtree's nodes right
-        // after its `SubTree` node (as `bt::btlog` does), and keeps one
-        // instance per subtree in the order it creates them: depth first.
-        let mut uids = vec![0u16; n];
+        let uids = bt_runtime::btlog::uids(nodes);
+        // BT.CPP keeps one instance per subtree in the order it creates
+        // them, depth first: the order of the uids, a parent before its
+        // children.
+        let mut by_uid: Vec<NodeId> = (0..n).collect();
+        by_uid.sort_by_key(|&id| uids[id]);
         let mut instance = vec![0usize; n];
         let mut instances = 0usize;
-        let mut next = 1u16;
-        let mut stack: Vec<NodeId> = nodes
-            .iter()
-            .filter(|n| n.parent.is_none())
-            .map(|n| n.id)
-            .rev()
-            .collect();
-        while let Some(id) = stack.pop() {
-            uids[id] = next;
-            next = next.saturating_add(1);
+        for id in by_uid {
             instance[id] = match nodes[id].parent {
                 Some(p) if nodes[p].kind == NodeKind::Subtree => {
                     instances += 1;
@@ -60,7 +53,6 @@ impl Layout {
                 Some(p) => instance[p],
                 None => 0,
             };
-            stack.extend(children[id].iter().rev());
         }
         let mut status_order: Vec<NodeId> = (0..n).collect();
         status_order.sort_by_key(|&id| (instance[id], uids[id]));
