@@ -166,6 +166,116 @@ macro_rules! masks {
 }
 masks!(u8, u16, u32, u64, u128);
 
+/// A parallel node's pass (PAR-1 to PAR-3, PALL-1, DIV-2, DIV-3), one `||`
+/// chain of its children: `m.at(2) && m.go(child)` ticks child 2 unless it
+/// completed earlier in the activation, and is true where a `parallel`'s
+/// thresholds are reached (a `parallel_all` decides after every child).
+#[derive(Clone, Copy, Debug)]
+pub struct Parallel<T> {
+    masks: Masks<T>,
+    bit: u32,
+    skipped: usize,
+    status: Status,
+    n: usize,
+    success: usize,
+    failure: usize,
+    rule: Rule,
+}
+
+/// How a [`Parallel`] decides.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Rule {
+    /// `parallel` with its success threshold written positive.
+    Absolute,
+    /// `parallel` with its success threshold written negative (DIV-2).
+    Relative,
+    /// `parallel_all`, `failure` being its `max_failures`.
+    All,
+}
+
+macro_rules! parallel {
+    ($($t:ty),*) => {$(
+        impl Masks<$t> {
+            /// A `parallel`'s pass over `n` children with its thresholds;
+            /// `relative` when the success threshold was written negative.
+            #[inline]
+            pub fn parallel(self, n: usize, success: usize, failure: usize, relative: bool) -> Parallel<$t> {
+                let rule = if relative { Rule::Relative } else { Rule::Absolute };
+                Parallel { masks: self, bit: 0, skipped: 0, status: Status::Running, n, success, failure, rule }
+            }
+
+            /// A `parallel_all`'s pass over `n` children.
+            #[inline]
+            pub fn all(self, n: usize, max_failures: usize) -> Parallel<$t> {
+                Parallel { masks: self, bit: 0, skipped: 0, status: Status::Running, n, success: 0, failure: max_failures, rule: Rule::All }
+            }
+        }
+
+        impl Parallel<$t> {
+
+            /// Whether child `i` is ticked: it did not complete earlier in
+            /// this activation.
+            #[inline]
+            pub fn at(&mut self, i: u32) -> bool {
+                self.bit = i;
+                self.masks.pending(i)
+            }
+
+            /// The status of the child [`Parallel::at`] named: whether the
+            /// node decides now (PAR-2: the thresholds are checked after each child).
+            #[inline]
+            pub fn go(&mut self, status: Status) -> bool {
+                self.skipped += self.masks.record(self.bit, status);
+                if self.rule == Rule::All {
+                    return false;
+                }
+                let credit = self.rule == Rule::Relative;
+                match self.masks.verdict(self.n, self.success, self.failure, credit, self.skipped) {
+                    Some(status) => {
+                        self.status = status;
+                        true
+                    }
+                    None => false,
+                }
+            }
+
+            /// The node's result, `stopped` being the chain's: skipped when
+            /// every child was, else PALL-1's or DIV-3's verdict, else running.
+            #[inline]
+            pub fn end(&mut self, stopped: bool) -> Status {
+                self.status = if stopped {
+                    self.status
+                } else if self.skipped == self.n {
+                    Status::Skipped
+                } else if self.rule == Rule::All {
+                    self.masks.all_done(self.n, self.failure, self.skipped).unwrap_or(Status::Running)
+                } else if self.rule == Rule::Absolute && self.masks.unreachable(self.success) {
+                    Status::Failure
+                } else {
+                    Status::Running
+                };
+                self.status
+            }
+
+            /// Whether child `i` is to be halted: it runs, and the node finished.
+            #[inline]
+            pub fn halts(&self, i: u32) -> bool {
+                matches!(self.status, Status::Success | Status::Failure) && self.masks.runs(i)
+            }
+
+            /// Stores the masks (cleared when the node finished) and returns
+            /// the node's result.
+            #[inline]
+            pub fn store<C: Cell<Masks<$t>>>(self, slot: &mut C) -> Status {
+                let done = matches!(self.status, Status::Success | Status::Failure);
+                slot.set(if done { Masks::ZERO } else { self.masks });
+                self.status
+            }
+        }
+    )*};
+}
+parallel!(u8, u16, u32, u64, u128);
+
 impl<T: Zero> Zero for Masks<T> {
     const ZERO: Self = Masks {
         done: T::ZERO,
@@ -247,6 +357,13 @@ impl<O: Observer> Entered<'_, O> {
         self.obs.on_result(self.id, status);
         status
     }
+}
+
+/// Reports node `id`'s `status` as its result, and returns it.
+#[inline]
+pub fn leave<O: Observer>(obs: &mut O, id: NodeId, status: Status) -> Status {
+    obs.on_result(id, status);
+    status
 }
 
 /// Whether the action behind `f` can ever return `Running`, from its return type.
@@ -386,6 +503,87 @@ pub fn stops(status: Status, go: Status, skipped: &mut bool) -> bool {
     }
 }
 
+/// A sequence's or fallback's pass over its children (SEQ-1, FB-1), which
+/// the generated code writes as one `||` chain, a child a line:
+/// `k.at(2) && k.go(child)` ticks child 2 unless the cursor resumed past it,
+/// and is true where that child stops the node, which ends the chain there.
+/// `SEQ` is a sequence (success moves on); a fallback otherwise.
+#[derive(Clone, Copy, Debug)]
+pub struct Steps<T, const SEQ: bool> {
+    from: T,
+    mark: T,
+    /// The cursor to store: decided where a child stops the node, so that
+    /// each stop writes its own constant.
+    cursor: T,
+    /// The node's result so far: skipped until a child is not, then the
+    /// status that moves on, or the status of the child that stopped it.
+    status: Status,
+}
+
+/// A sequence's pass (SEQ-1).
+pub type Sequence<T> = Steps<T, true>;
+/// A fallback's pass (FB-1).
+pub type Fallback<T> = Steps<T, false>;
+
+impl<T: Copy + PartialOrd + Zero + From<u8>, const SEQ: bool> Steps<T, SEQ> {
+    const GO: Status = if SEQ {
+        Status::Success
+    } else {
+        Status::Failure
+    };
+
+    /// Resumes at the cursor `from` (the running child plus one, 0 when
+    /// idle). A resumed node has seen its earlier children finish, so it is
+    /// not "all skipped".
+    #[inline]
+    pub fn new(from: T) -> Self {
+        Steps {
+            from,
+            mark: T::ZERO,
+            cursor: T::ZERO,
+            status: if from <= T::from(1) {
+                Status::Skipped
+            } else {
+                Self::GO
+            },
+        }
+    }
+
+    /// Whether the child at cursor `mark` is ticked: the node did not resume
+    /// past it.
+    #[inline]
+    pub fn at(&mut self, mark: T) -> bool {
+        self.mark = mark;
+        self.from <= mark
+    }
+
+    /// The child's `status`: whether it stops the node.
+    #[inline]
+    pub fn go(&mut self, status: Status) -> bool {
+        if status == Self::GO {
+            self.status = status;
+            return false;
+        }
+        if matches!(status, Status::Skipped) {
+            return false;
+        }
+        self.status = status;
+        if matches!(status, Status::Running) {
+            self.cursor = self.mark;
+        }
+        true
+    }
+
+    /// The node's result, its cursor stored: the stopping child's status
+    /// (the cursor kept while it runs); else skipped when every child
+    /// skipped, or the status that moves on.
+    #[inline]
+    pub fn end<C: Cell<T>>(self, cursor: &mut C) -> Status {
+        cursor.set(self.cursor);
+        self.status
+    }
+}
+
 /// A reactive node stopping at child `at`: remembers which child stopped it
 /// and returns that child's `status`.
 #[inline]
@@ -401,6 +599,8 @@ pub struct Memory<T> {
     from: T,
     resumed: bool,
     skipped: bool,
+    mark: T,
+    status: Status,
     /// The place to store: the child to resume at.
     pub place: T,
     /// Whether the child at `place` is running.
@@ -415,6 +615,8 @@ impl<T: Copy + PartialEq + Zero> Memory<T> {
             from,
             resumed,
             skipped: from == T::ZERO,
+            mark: from,
+            status: Status::Success,
             place: from,
             running: resumed,
         }
@@ -451,6 +653,67 @@ impl<T: Copy + PartialEq + Zero> Memory<T> {
                 Some(other)
             }
         }
+    }
+
+    /// Whether child `i` is ticked: the node did not resume past it. The
+    /// generated code writes `k.at(2) && k.go(child)` a child, in one `||`
+    /// chain, each true where that child stops the node.
+    #[inline]
+    pub fn at(&mut self, i: T) -> bool
+    where
+        T: PartialOrd,
+    {
+        self.mark = i;
+        self.from <= i
+    }
+
+    /// The status of the child [`Memory::at`] named: whether it stops the node.
+    #[inline]
+    pub fn go(&mut self, status: Status) -> bool
+    where
+        T: core::ops::Add<Output = T> + From<u8>,
+    {
+        self.stops(status, false, &mut false)
+    }
+
+    /// [`Memory::go`] for a child after which the node yields (SEQM-3),
+    /// asking to be woken through `wake`.
+    #[inline]
+    pub fn yields(&mut self, status: Status, wake: &mut bool) -> bool
+    where
+        T: core::ops::Add<Output = T> + From<u8>,
+    {
+        self.stops(status, true, wake)
+    }
+
+    #[inline]
+    fn stops(&mut self, status: Status, yields: bool, wake: &mut bool) -> bool
+    where
+        T: core::ops::Add<Output = T> + From<u8>,
+    {
+        let (i, next) = (self.mark, self.mark + T::from(1));
+        match self.step(status, i, next, yields, wake) {
+            Some(status) => {
+                self.status = status;
+                true
+            }
+            None => false,
+        }
+    }
+
+    /// The node's result, `stopped` being the chain's, its place and its
+    /// running child's flag stored.
+    #[inline]
+    pub fn end<P: Cell<T>, R: Cell<bool>>(
+        mut self,
+        stopped: bool,
+        place: &mut P,
+        running: &mut R,
+    ) -> Status {
+        let status = if stopped { self.status } else { self.done() };
+        place.set(self.place);
+        running.set(self.running);
+        status
     }
 
     /// Every child done: back to the first, and the node's result.

@@ -7,8 +7,17 @@ use crate::lower::{Kind, Runs};
 use proc_macro2::{Literal, TokenStream};
 use quote::{format_ident, quote, quote_spanned};
 
-/// The smallest subtree (in nodes) whose tick gets a method of its own.
-const METHOD_MIN_NODES: usize = 8;
+/// The size (in nodes) from which a subtree's tick method is only
+/// `#[inline]`, for the optimiser to weigh: below it, `#[inline(always)]`.
+const INLINE_ALWAYS_BELOW: usize = 8;
+
+/// A node's code as statements and the expression of its status after them,
+/// which reads no observer (so that it can be the argument of the report of
+/// the node's result) and is written where the node's code stands.
+pub(super) struct Body {
+    pub stmts: TokenStream,
+    pub value: TokenStream,
+}
 
 impl Emitter<'_> {
     /// How many nodes the subtree at `id` has, itself included: nodes are
@@ -29,26 +38,53 @@ impl Emitter<'_> {
         if let Some(leaf) = self.plain_leaf(id) {
             return leaf;
         }
-        let body = self.guarded(id, self.kind_tick(id));
         let n = Literal::usize_unsuffixed(id);
-        let code = quote! {
-            __bt_obs.on_enter(#n);
-            let __bt_s = #body;
-            __bt_obs.on_result(#n, __bt_s);
-            __bt_s
+        let code = match self.kind_body(id) {
+            // A flat body's statements stand in the node's own code, and its
+            // value reads no observer, so it can be the report's argument.
+            Some(Body { stmts, value })
+                if !self.node(id).hooks.has_guards()
+                    && !self.node(id).hooks.has_completion_hooks() =>
+            {
+                quote! {
+                    __bt_obs.on_enter(#n);
+                    #stmts
+                    __bt::leave(__bt_obs, #n, #value)
+                }
+            }
+            body => {
+                let body = match body {
+                    Some(Body { stmts, value }) => quote!({ #stmts #value }),
+                    None => self.kind_tick(id),
+                };
+                let body = self.guarded(id, body);
+                quote! {
+                    __bt_obs.on_enter(#n);
+                    let __bt_s = #body;
+                    __bt_obs.on_result(#n, __bt_s);
+                    __bt_s
+                }
+            }
         };
-        // Small subtrees stay inline in their parent: their code is short,
-        // and the optimiser then sees exactly the branches it saw before.
-        if node.in_arm || self.subtree_size(id) < METHOD_MIN_NODES {
+        // A `switch` arm's node stays in the arm, whose bindings only the
+        // arm's code sees.
+        if node.in_arm {
             return quote!({ #code });
         }
+        // Small subtrees are inlined always, so that the optimiser sees
+        // their branches in their parent's, as it would hand-written code.
+        let inline = if self.subtree_size(id) < INLINE_ALWAYS_BELOW {
+            quote!(#[inline(always)])
+        } else {
+            quote!(#[inline])
+        };
         let (ctx, ty) = (self.ctx(), &self.tree.context);
         let f = format_ident!("__bt_tick_{}", id);
         let (params, clause) = self.method_generics(true);
         self.methods.borrow_mut().insert(
             id,
             quote! {
-                #[inline]
+                #inline
                 fn #f #params (&mut self, #ctx: &mut #ty, __bt_obs: &mut O, __bt_wake: &mut bool) -> ::bt::Status #clause {
                     #code
                 }
@@ -91,7 +127,8 @@ impl Emitter<'_> {
         let enter = quote!(__bt::enter(__bt_obs, #n));
         match &node.kind {
             // An `if`, so that a condition that is not a `bool` is rustc's
-            // plain type error at the user's expression.
+            // plain type error at the user's expression (an argument's would
+            // point into the runtime too).
             Kind::Condition(expr) => {
                 Some(quote!(#enter.done(if #expr { __BtSuccess } else { __BtFailure })))
             }

@@ -12,6 +12,7 @@ mod sequences;
 
 use super::Emitter;
 use super::state::Field;
+use super::tick::Body;
 use crate::lower::Kind;
 use bt_grammar::Control;
 use proc_macro2::TokenStream;
@@ -38,17 +39,15 @@ impl Emitter<'_> {
     pub(super) fn kind_tick(&self, id: usize) -> TokenStream {
         match &self.node(id).kind {
             Kind::Control(c) => match *c {
-                Control::Sequence => self.sequence(id, true),
-                Control::Fallback => self.sequence(id, false),
-                Control::SequenceWithMemory => self.sequence_with_memory(id),
+                Control::Sequence
+                | Control::Fallback
+                | Control::SequenceWithMemory
+                | Control::Parallel { .. }
+                | Control::ParallelAll { .. } => {
+                    unreachable!("a flat body: kind_body")
+                }
                 Control::ReactiveSequence => self.reactive(id, true),
                 Control::ReactiveFallback => self.reactive(id, false),
-                Control::Parallel {
-                    success,
-                    failure,
-                    success_relative,
-                } => self.parallel(id, success, failure, success_relative),
-                Control::ParallelAll { max_failures } => self.parallel_all(id, max_failures),
                 Control::IfThenElse => self.if_then_else(id),
                 Control::WhileDoElse => self.while_do_else(id),
             },
@@ -56,6 +55,26 @@ impl Emitter<'_> {
             Kind::Switch { expr, patterns } => self.switch(id, expr, patterns),
             Kind::Custom { .. } => self.custom_tick(id),
             _ => self.leaf(id),
+        }
+    }
+
+    /// What node `id` does when ticked as a flat [`Body`], for the kinds
+    /// written that way; the others are one block, from [`Self::kind_tick`].
+    pub(super) fn kind_body(&self, id: usize) -> Option<Body> {
+        match &self.node(id).kind {
+            Kind::Control(Control::Sequence) => Some(self.sequence(id, true)),
+            Kind::Control(Control::Fallback) => Some(self.sequence(id, false)),
+            Kind::Control(Control::SequenceWithMemory) => Some(self.sequence_with_memory(id)),
+            Kind::Control(Control::Parallel {
+                success,
+                failure,
+                success_relative,
+            }) => Some(self.parallel(id, *success, *failure, *success_relative)),
+            Kind::Control(Control::ParallelAll { max_failures }) => {
+                Some(self.parallel_all(id, *max_failures))
+            }
+
+            _ => None,
         }
     }
 

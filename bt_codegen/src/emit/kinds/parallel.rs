@@ -4,8 +4,9 @@
 //! (the runtime's `Masks`) record each child and decide; the generated code
 //! only ticks the children and halts the running ones once, at the end.
 
+use crate::emit::Emitter;
 use crate::emit::state::{Field, mask_type};
-use crate::emit::{Emitter, block_label};
+use crate::emit::tick::Body;
 use crate::lower::Runs;
 use proc_macro2::{Literal, TokenStream};
 use quote::quote;
@@ -53,106 +54,71 @@ impl Emitter<'_> {
             .collect()
     }
 
-    /// Ticks each child not yet completed, recording it in `__bt_m`;
-    /// `check` follows each child ticked. A child completed earlier in the
-    /// activation changes nothing the check reads: the masks are as the
-    /// last check (or the last tick, which returned running) left them.
-    fn parallel_children(&self, id: usize, check: &TokenStream) -> TokenStream {
-        self.node(id)
+    /// One `||` chain of the children, each ticked unless it completed
+    /// earlier in the activation, decided by the runtime's `Parallel`
+    /// (`init` builds it); a result halts the running children once and
+    /// clears the masks, otherwise they are stored.
+    fn parallel_body(&self, id: usize, init: TokenStream, init_args: TokenStream) -> Body {
+        let node = self.node(id);
+        let children = node.children.iter().enumerate().map(|(i, &c)| {
+            let child = self.tick(c);
+            let bit = Literal::u32_unsuffixed(i as u32);
+            quote!(__bt_m.at(#bit) && __bt_m.go(#child))
+        });
+        let halts = node
             .children
             .iter()
             .enumerate()
+            .filter(|(_, c)| self.node(**c).runs != Runs::Never)
             .map(|(i, &c)| {
-                let child = self.tick(c);
                 let bit = Literal::u32_unsuffixed(i as u32);
-                quote! {
-                    if __bt_m.pending(#bit) {
-                        let __bt_c = #child;
-                        __bt_skipped += __bt_m.record(#bit, __bt_c);
-                        #check
-                    }
-                }
-            })
-            .collect()
+                let halt = self.halt_child(c);
+                quote!(if __bt_m.halts(#bit) { #halt })
+            });
+        let (f, ty) = (self.field(id), self.masks_type(id));
+        let get = Self::get_slot(&f, &ty);
+        Body {
+            stmts: quote! {
+                let mut __bt_m = #get.#init(#init_args);
+                let __bt_stop = #(#children)||*;
+                __bt_m.end(__bt_stop);
+                #(#halts)*
+            },
+            value: quote!(__bt_m.store(&mut self.#f)),
+        }
     }
 
     /// PAR-2: the thresholds are checked after each child. As in BT.CPP, a
     /// threshold written negative counts the children skipped in this tick
     /// toward success as soon as they are seen, so the node never starts a
     /// child it would halt in the same pass; only when every child was
-    /// skipped does it return skipped instead (DIV-2).
+    /// skipped does it return skipped instead (DIV-2). DIV-3: with a
+    /// positive threshold, skipped children count as neither; the node
+    /// fails once even every running child succeeding is not enough.
     pub(super) fn parallel(
         &self,
         id: usize,
         success: usize,
         failure: usize,
         relative: bool,
-    ) -> TokenStream {
-        let l = block_label("", id);
+    ) -> Body {
         let n = Literal::usize_unsuffixed(self.node(id).children.len());
         let (success, failure) = (
             Literal::usize_unsuffixed(success),
             Literal::usize_unsuffixed(failure),
         );
-        let check = quote! {
-            if let __BtSome(__bt_r) = __bt_m.verdict(#n, #success, #failure, #relative, __bt_skipped) {
-                break #l __bt_r;
-            }
-        };
-        let children = self.parallel_children(id, &check);
-        // DIV-3: with a positive threshold, skipped children count as
-        // neither; fail once even every running child succeeding is not enough.
-        let unreachable =
-            (!relative).then(|| quote!(if __bt_m.unreachable(#success) { break #l __BtFailure; }));
-        self.masks_block(id, children, unreachable.unwrap_or_default())
+        self.parallel_body(
+            id,
+            quote!(parallel),
+            quote!(#n, #success, #failure, #relative),
+        )
     }
 
     /// PALL-1: every child not yet completed is ticked each tick; the node
     /// finishes once every child has completed or been skipped.
-    pub(super) fn parallel_all(&self, id: usize, max_failures: usize) -> TokenStream {
-        let l = block_label("", id);
+    pub(super) fn parallel_all(&self, id: usize, max_failures: usize) -> Body {
         let n = Literal::usize_unsuffixed(self.node(id).children.len());
         let max_failures = Literal::usize_unsuffixed(max_failures);
-        let children = self.parallel_children(id, &TokenStream::new());
-        let finish = quote! {
-            if let __BtSome(__bt_r) = __bt_m.all_done(#n, #max_failures, __bt_skipped) {
-                break #l __bt_r;
-            }
-        };
-        self.masks_block(id, children, finish)
-    }
-
-    /// The code both parallel nodes share: read the masks, tick the
-    /// children, skip when every child skipped, then `finish` (which may
-    /// break out with a result), else run. A result halts the running
-    /// children once and clears the masks; otherwise they are stored.
-    fn masks_block(&self, id: usize, children: TokenStream, finish: TokenStream) -> TokenStream {
-        let l = block_label("", id);
-        let n = Literal::usize_unsuffixed(self.node(id).children.len());
-        let (f, ty) = (self.field(id), self.masks_type(id));
-        let get = Self::get_slot(&f, &ty);
-        let store = Self::set_slot(&f, &ty, quote!(__bt_m));
-        let clear = Self::set_slot(&f, &ty, quote!(__bt::Zero::ZERO));
-        let halt = self.halt_masked(id);
-        quote! {{
-            let mut __bt_m = #get;
-            let __bt_r = #l: {
-                let mut __bt_skipped = 0;
-                #children
-                if __bt_skipped == #n {
-                    break #l __BtSkipped;
-                }
-                #finish
-                __BtRunning
-            };
-            match __bt_r {
-                __BtSuccess | __BtFailure => {
-                    #halt
-                    #clear
-                }
-                _ => { #store }
-            }
-            __bt_r
-        }}
+        self.parallel_body(id, quote!(all), quote!(#n, #max_failures))
     }
 }

@@ -2,10 +2,11 @@
 //! `Running` paths behind children that cannot run fold away.
 
 use crate::emit::state::{CHILD_RUNNING, Field};
+use crate::emit::tick::Body;
 use crate::emit::{Emitter, block_label, status};
 use crate::lower::Runs;
 use bt_grammar::Control;
-use proc_macro2::TokenStream;
+use proc_macro2::{Literal, TokenStream};
 use quote::quote;
 
 impl Emitter<'_> {
@@ -46,52 +47,39 @@ impl Emitter<'_> {
     }
 
     /// `sequence` (SEQ-1) and its mirror `fallback` (FB-1): with `seq`, a
-    /// success moves on and a failure stops; mirrored otherwise.
-    pub(super) fn sequence(&self, id: usize, seq: bool) -> TokenStream {
+    /// success moves on and a failure stops; mirrored otherwise. One `||`
+    /// chain of the children, a line each, decided by the runtime's `Steps`;
+    /// the cursor holds the running child plus one, 0 when idle, so that the
+    /// node itself knows whether it is running.
+    pub(super) fn sequence(&self, id: usize, seq: bool) -> Body {
         let node = self.node(id);
-        let l = block_label("", id);
         let cursor = node.runs != Runs::Never;
-        let go = status(seq);
-        let f = self.field(id);
-        // The cursor holds the running child plus one, 0 when idle, so that
-        // the node itself knows whether it is running.
+        let steps = if seq {
+            quote!(__bt::Sequence)
+        } else {
+            quote!(__bt::Fallback)
+        };
         let children = node.children.iter().enumerate().map(|(i, &c)| {
             let child = self.tick(c);
-            let mark = self.index(id, i + 1);
-            let stop = if cursor {
-                quote!(__bt::stop(&mut self.#f, __bt_c, #mark))
-            } else {
-                quote!(__bt_c)
-            };
-            let arm = quote! {
-                let __bt_c = #child;
-                if __bt::stops(__bt_c, #go, &mut __bt_skipped) {
-                    break #l #stop;
-                }
-            };
             if cursor {
-                quote!(if __bt_from <= #mark { #arm })
+                let mark = proc_macro2::Literal::usize_unsuffixed(i + 1);
+                quote!(__bt_k.at(#mark) && __bt_k.go(#child))
             } else {
-                arm
+                quote!(__bt_k.go(#child))
             }
         });
-        let get = self.get(id);
-        // A resumed sequence has seen its earlier children finish, so it is
-        // not "all skipped".
-        let (from, skipped) = if cursor {
-            (quote!(let __bt_from = #get;), quote!(__bt_from <= 1))
+        let f = self.field(id);
+        let (from, cell) = if cursor {
+            (self.get(id), quote!(&mut self.#f))
         } else {
-            (TokenStream::new(), quote!(true))
+            (quote!(0u8), quote!(&mut __bt::Off))
         };
-        let done = cursor.then(|| self.set(id, quote!(0)));
-        quote! {
-            #l: {
-                #from
-                let mut __bt_skipped = #skipped;
-                #(#children)*
-                #done
-                if __bt_skipped { __BtSkipped } else { #go }
-            }
+        Body {
+            stmts: quote! {
+                let mut __bt_k = #steps::new(#from);
+                let _ = #(#children)||*;
+            },
+            value: quote!(__bt_k.end(#cell)),
         }
     }
 
@@ -100,47 +88,36 @@ impl Emitter<'_> {
     /// succeeded synchronously while more remain. The runtime's `Memory`
     /// decides each step; the place (and the running child's flag, in a
     /// node that yields) is stored once, as the node returns.
-    pub(super) fn sequence_with_memory(&self, id: usize) -> TokenStream {
+    pub(super) fn sequence_with_memory(&self, id: usize) -> Body {
         let node = self.node(id);
-        let l = block_label("", id);
         let f = self.field(id);
         let yields = crate::lower::yields(node);
         let flag = self.field_of(id, CHILD_RUNNING);
         let last = node.children.len() - 1;
         let children = node.children.iter().enumerate().map(|(i, &c)| {
             let child = self.tick(c);
-            let (idx, next) = (self.index(id, i), self.index(id, i + 1));
-            let yields_here = yields && i < last;
-            // `<= 0` of an unsigned place is `== 0`, which says it plainly.
-            let from = if i == 0 { quote!(==) } else { quote!(<=) };
-            quote! {
-                if __bt_from #from #idx {
-                    let __bt_c = #child;
-                    if let __BtSome(__bt_r) = __bt_k.step(__bt_c, #idx, #next, #yields_here, __bt_wake) {
-                        break #l __bt_r;
-                    }
-                }
+            let idx = Literal::usize_unsuffixed(i);
+            if yields && i < last {
+                quote!(__bt_k.at(#idx) && __bt_k.yields(#child, __bt_wake))
+            } else {
+                quote!(__bt_k.at(#idx) && __bt_k.go(#child))
             }
         });
-        let (resumed, store_flag) = if yields {
+        let (resumed, cell) = if yields {
             (
                 Self::get_slot(&flag, &quote!(bool)),
-                Self::set_slot(&flag, &quote!(bool), quote!(__bt_k.running)),
+                quote!(&mut self.#flag),
             )
         } else {
-            (quote!(false), TokenStream::new())
+            (quote!(false), quote!(&mut __bt::Off))
         };
-        quote! {{
-            let __bt_from = self.#f;
-            let mut __bt_k = __bt::Memory::new(__bt_from, #resumed);
-            let __bt_r = #l: {
-                #(#children)*
-                __bt_k.done()
-            };
-            self.#f = __bt_k.place;
-            #store_flag
-            __bt_r
-        }}
+        Body {
+            stmts: quote! {
+                let mut __bt_k = __bt::Memory::new(self.#f, #resumed);
+                let __bt_stop = #(#children)||*;
+            },
+            value: quote!(__bt_k.end(__bt_stop, &mut self.#f, #cell)),
+        }
     }
 
     /// `reactive_sequence` (RSEQ-1, RSEQ-2) and `reactive_fallback` (RFB-1):
