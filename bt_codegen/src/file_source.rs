@@ -14,6 +14,9 @@ pub struct FileSource {
     /// The file's absolute path, for `include_str!`.
     path: PathBuf,
     text: String,
+    /// The byte offset each line after the first starts at, so that a
+    /// node's line is a binary search rather than a scan of the text.
+    line_starts: Vec<usize>,
     /// The `bt_file!` argument: every error and fragment points here.
     span: Span,
     /// Whether fragments are wrapped so that rustc's errors name their
@@ -28,6 +31,7 @@ impl FileSource {
         FileSource {
             shown: shown.to_owned(),
             path: PathBuf::from(shown),
+            line_starts: line_starts(text),
             text: text.to_owned(),
             span: Span::call_site(),
             locate_fragments: false,
@@ -53,6 +57,7 @@ impl FileSource {
         let file = FileSource {
             shown,
             path,
+            line_starts: line_starts(&text),
             text,
             span: lit.span(),
             locate_fragments: true,
@@ -152,10 +157,8 @@ impl Source for FileSource {
     }
 
     fn line(&self, offset: usize) -> u32 {
-        self.text[..offset.min(self.text.len())]
-            .matches('\n')
-            .count() as u32
-            + 1
+        // The lines that start at or before `offset`, the first included.
+        self.line_starts.partition_point(|&start| start <= offset) as u32 + 1
     }
 
     fn error(&self, range: Range, message: &str) -> syn::Error {
@@ -168,6 +171,11 @@ impl Source for FileSource {
     fn fragment_error(&self, range: Range, e: syn::Error) -> syn::Error {
         self.error(range, &e.to_string())
     }
+}
+
+/// The byte offset after each newline of `text`.
+fn line_starts(text: &str) -> Vec<usize> {
+    text.match_indices('\n').map(|(i, _)| i + 1).collect()
 }
 
 /// Gives lexed tokens the macro call's span: tokens lexed from a string
@@ -186,4 +194,19 @@ pub(crate) fn respan(tokens: TokenStream, span: Span) -> TokenStream {
             t
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::FileSource;
+    use crate::source_map::Source;
+
+    #[test]
+    fn lines_count_the_newlines_before_an_offset() {
+        let file = FileSource::from_text("t.bt", "ab\ncd\n\nef");
+        let lines: Vec<u32> = (0..=12).map(|offset| file.line(offset)).collect();
+        // Offsets 0-2 are line 1 (2 is its newline), 3-5 line 2, 6 line 3,
+        // 7 on line 4, and past the end stays on the last line.
+        assert_eq!(lines, [1, 1, 1, 2, 2, 2, 3, 4, 4, 4, 4, 4, 4]);
+    }
 }
