@@ -768,9 +768,24 @@ macro_rules! typed_slots {
 }
 typed_slots!(get_bool set_bool bool, get_u8 set_u8 u8, get_u16 set_u16 u16);
 
-/// The idle value of any slot, usable in `const fn new`.
+/// A state slot's idle value, whether the slot holds its value or is
+/// compiled out: `new` names no type.
+pub trait Idle {
+    /// The idle value.
+    const IDLE: Self;
+}
+
+impl<T: Zero> Idle for T {
+    const IDLE: Self = T::ZERO;
+}
+
+impl Idle for Off {
+    const IDLE: Self = Off;
+}
+
+/// The idle value of any slot, its type inferred, usable in `const fn new`.
 #[inline]
-pub const fn idle<T, C: Cell<T>>() -> C {
+pub const fn idle<C: Idle>() -> C {
     C::IDLE
 }
 

@@ -60,6 +60,6 @@ mod tests {
         let expected = format!("__private_{}", env!("CARGO_PKG_VERSION").replace('.', "_"));
         assert_eq!(stringify!(__private_0_1_0), expected);
         // The generator writes the same name.
-        let _ = crate::__private_0_1_0::idle::<u8, u8>;
+        let _ = crate::__private_0_1_0::idle::<u8>;
     }
 }

@@ -223,7 +223,7 @@ impl Surface<'_> {
         let shown = self.fields.iter().map(|(f, ty, kind)| {
             let label = f.to_string();
             match kind {
-                FieldKind::Runtime => quote!(::bt::__private_0_1_0::show(&mut s, #label, &self.#f);),
+                FieldKind::Runtime => quote!(__bt_show(&mut s, #label, &self.#f);),
                 FieldKind::Task => quote!(if self.#f.running() { s.field(#label, &self.#f); }),
                 FieldKind::Subtree => quote! {
                     if self.#f != <#ty as ::core::default::Default>::default() { s.field(#label, &self.#f); }
@@ -274,6 +274,8 @@ impl Surface<'_> {
             impl #own ::core::fmt::Debug for #name #own #debug_where {
                 #[allow(unused_mut)]
                 fn fmt(&self, f: &mut ::core::fmt::Formatter<'_>) -> ::core::fmt::Result {
+                    #[allow(unused_imports)]
+                    use ::bt::__private_0_1_0::show as __bt_show;
                     let mut s = f.debug_struct(::core::stringify!(#name));
                     #(#shown)*
                     s.finish_non_exhaustive()

@@ -52,7 +52,7 @@ impl Field {
         Field {
             name,
             ty: quote!(::bt::__private_0_1_0::Slot<#int, #gate>),
-            init: quote!(::bt::__private_0_1_0::idle::<#int, _>()),
+            init: quote!(::bt::__private_0_1_0::idle()),
             held_while_idle: false,
             kind: FieldKind::Runtime,
         }

@@ -19,6 +19,17 @@ pub(super) struct Body {
     pub value: TokenStream,
 }
 
+impl Body {
+    /// A node's code that is one block: bound, so that its status is a
+    /// value that reads no observer.
+    pub(super) fn block(code: TokenStream) -> Body {
+        Body {
+            stmts: quote!(let __bt_s = #code;),
+            value: quote!(__bt_s),
+        }
+    }
+}
+
 impl Emitter<'_> {
     /// How many nodes the subtree at `id` has, itself included: nodes are
     /// numbered in pre-order, so the subtree ends at its last descendant.
@@ -39,31 +50,21 @@ impl Emitter<'_> {
             return leaf;
         }
         let n = Literal::usize_unsuffixed(id);
-        let code = match self.kind_body(id) {
-            // A flat body's statements stand in the node's own code, and its
-            // value reads no observer, so it can be the report's argument.
-            Some(Body { stmts, value })
-                if !self.node(id).hooks.has_guards()
-                    && !self.node(id).hooks.has_completion_hooks() =>
-            {
-                quote! {
-                    __bt_obs.on_enter(#n);
-                    #stmts
-                    __bt::leave(__bt_obs, #n, #value)
-                }
+        let Body { stmts, value } = self.kind_tick(id);
+        let hooks = &node.hooks;
+        let code = if !hooks.has_guards() && !hooks.has_completion_hooks() {
+            quote! {
+                __bt_obs.on_enter(#n);
+                #stmts
+                __bt::leave(__bt_obs, #n, #value)
             }
-            body => {
-                let body = match body {
-                    Some(Body { stmts, value }) => quote!({ #stmts #value }),
-                    None => self.kind_tick(id),
-                };
-                let body = self.guarded(id, body);
-                quote! {
-                    __bt_obs.on_enter(#n);
-                    let __bt_s = #body;
-                    __bt_obs.on_result(#n, __bt_s);
-                    __bt_s
-                }
+        } else {
+            let body = self.guarded(id, quote!({ #stmts #value }));
+            quote! {
+                __bt_obs.on_enter(#n);
+                let __bt_s = #body;
+                __bt_obs.on_result(#n, __bt_s);
+                __bt_s
             }
         };
         // A `switch` arm's node stays in the arm, whose bindings only the

@@ -35,46 +35,30 @@ impl Emitter<'_> {
         }
     }
 
-    /// What node `id` does when ticked, without its guards or hooks.
-    pub(super) fn kind_tick(&self, id: usize) -> TokenStream {
+    /// What node `id` does when ticked, without its guards or hooks: the
+    /// families written as statements and a status give their [`Body`],
+    /// the others one block.
+    pub(super) fn kind_tick(&self, id: usize) -> Body {
         match &self.node(id).kind {
             Kind::Control(c) => match *c {
-                Control::Sequence
-                | Control::Fallback
-                | Control::SequenceWithMemory
-                | Control::Parallel { .. }
-                | Control::ParallelAll { .. } => {
-                    unreachable!("a flat body: kind_body")
-                }
-                Control::ReactiveSequence => self.reactive(id, true),
-                Control::ReactiveFallback => self.reactive(id, false),
-                Control::IfThenElse => self.if_then_else(id),
-                Control::WhileDoElse => self.while_do_else(id),
+                Control::Sequence => self.sequence(id, true),
+                Control::Fallback => self.sequence(id, false),
+                Control::SequenceWithMemory => self.sequence_with_memory(id),
+                Control::ReactiveSequence => Body::block(self.reactive(id, true)),
+                Control::ReactiveFallback => Body::block(self.reactive(id, false)),
+                Control::Parallel {
+                    success,
+                    failure,
+                    success_relative,
+                } => self.parallel(id, success, failure, success_relative),
+                Control::ParallelAll { max_failures } => self.parallel_all(id, max_failures),
+                Control::IfThenElse => Body::block(self.if_then_else(id)),
+                Control::WhileDoElse => Body::block(self.while_do_else(id)),
             },
-            Kind::Decorator(d) => self.decorator(id, *d),
-            Kind::Switch { expr, patterns } => self.switch(id, expr, patterns),
-            Kind::Custom { .. } => self.custom_tick(id),
-            _ => self.leaf(id),
-        }
-    }
-
-    /// What node `id` does when ticked as a flat [`Body`], for the kinds
-    /// written that way; the others are one block, from [`Self::kind_tick`].
-    pub(super) fn kind_body(&self, id: usize) -> Option<Body> {
-        match &self.node(id).kind {
-            Kind::Control(Control::Sequence) => Some(self.sequence(id, true)),
-            Kind::Control(Control::Fallback) => Some(self.sequence(id, false)),
-            Kind::Control(Control::SequenceWithMemory) => Some(self.sequence_with_memory(id)),
-            Kind::Control(Control::Parallel {
-                success,
-                failure,
-                success_relative,
-            }) => Some(self.parallel(id, *success, *failure, *success_relative)),
-            Kind::Control(Control::ParallelAll { max_failures }) => {
-                Some(self.parallel_all(id, *max_failures))
-            }
-
-            _ => None,
+            Kind::Decorator(d) => Body::block(self.decorator(id, *d)),
+            Kind::Switch { expr, patterns } => Body::block(self.switch(id, expr, patterns)),
+            Kind::Custom { .. } => Body::block(self.custom_tick(id)),
+            _ => Body::block(self.leaf(id)),
         }
     }
 
