@@ -121,6 +121,28 @@ impl Emitter<'_> {
         }
     }
 
+    /// The `match` arm halting child `c` where the match gives `pattern`;
+    /// none for a child that cannot run.
+    pub(super) fn halt_arm(&self, pattern: TokenStream, c: usize) -> TokenStream {
+        self.halt_call(c)
+            .map(|call| quote!(#pattern => #call,))
+            .unwrap_or_default()
+    }
+
+    /// `match scrutinee` over `arms` with a catch-all that does nothing; no
+    /// code at all when there is no arm.
+    pub(super) fn halt_match(scrutinee: TokenStream, arms: TokenStream) -> TokenStream {
+        if arms.is_empty() {
+            return TokenStream::new();
+        }
+        quote! {
+            match #scrutinee {
+                #arms
+                _ => {}
+            }
+        }
+    }
+
     /// Halts child `c`, which the caller knows is running.
     pub(super) fn halt_child(&self, c: usize) -> TokenStream {
         self.halt_call(c)

@@ -5,7 +5,7 @@ use crate::emit::state::Field;
 use crate::emit::{Emitter, block_label};
 use crate::lower::{Kind, Runs};
 use proc_macro2::{Literal, TokenStream};
-use quote::quote;
+use quote::{ToTokens, quote};
 
 /// The state byte of `while_do_else`: the low two bits name the running
 /// branch, one more bit says the condition is running.
@@ -44,42 +44,43 @@ impl Emitter<'_> {
     /// ITE-2: the slot names the child being ticked (0 the condition).
     pub(super) fn halt_if_then_else(&self, id: usize) -> TokenStream {
         let f = self.field(id);
-        let arms = self.node(id).children.iter().enumerate().map(|(i, &c)| {
-            let i = Literal::u8_unsuffixed(i as u8);
-            let halt = self.halt_child(c);
-            quote!(#i => { #halt })
-        });
+        let arms: TokenStream = (self.node(id).children.iter().enumerate())
+            .map(|(i, &c)| self.halt_arm(Literal::u8_unsuffixed(i as u8).into_token_stream(), c))
+            .collect();
         let get = Self::get_slot(&f, &quote!(u8));
         let reset = Self::set_slot(&f, &quote!(u8), quote!(0));
-        quote! {
-            match #get {
-                #(#arms)*
-                _ => {}
-            }
-            #reset
-        }
+        let halt = Self::halt_match(get, arms);
+        quote!(#halt #reset)
     }
 
     /// WDE-1: the state byte says which of the condition and the branches run.
     pub(super) fn halt_while_do_else(&self, id: usize) -> TokenStream {
         let (f, children) = (self.field(id), &self.node(id).children);
         let cond = self.halt_child(children[0]);
-        let body = self.halt_child(children[1]);
-        let otherwise = children.get(2).map(|&c| self.halt_child(c));
         let get = Self::get_slot(&f, &quote!(u8));
         let reset = Self::set_slot(&f, &quote!(u8), quote!(0));
-        let (branch, doing, other, condition) = wde::literals();
+        let (branch, _, _, condition) = wde::literals();
         let cond = (!cond.is_empty()).then(|| quote!(if __bt_st & #condition != 0 { #cond }));
+        let branches = self.halt_branches(id, quote!(__bt_st & #branch));
         quote! {
             let __bt_st: u8 = #get;
             #cond
-            match __bt_st & #branch {
-                #doing => { #body }
-                #other => { #otherwise }
-                _ => {}
-            }
+            #branches
             #reset
         }
+    }
+
+    /// WDE-1: halts whichever branch of `while_do_else` `id` the branch
+    /// bits (`branch`) say runs.
+    fn halt_branches(&self, id: usize, branch: TokenStream) -> TokenStream {
+        let (_, doing, other, _) = wde::literals();
+        let children = &self.node(id).children;
+        let arms = [Some(children[1]), children.get(2).copied()]
+            .into_iter()
+            .zip([doing, other])
+            .filter_map(|(c, at)| c.map(|c| self.halt_arm(at.into_token_stream(), c)))
+            .collect();
+        Self::halt_match(branch, arms)
     }
 
     /// The slot holds 0 while the condition is being ticked, else the
@@ -138,6 +139,7 @@ impl Emitter<'_> {
             .map(|&e| self.halt_child(e))
             .unwrap_or_default();
         let reset = Self::set_slot(&f, &ty, quote!(0));
+        let halt_branches = self.halt_branches(id, quote!(__bt_branch));
         // Halting a branch that cannot run is nothing, so no test for it.
         let halt_if = |at: &Literal, halt: &TokenStream| {
             (!halt.is_empty()).then(|| quote!(if __bt_branch == #at { #halt }))
@@ -169,11 +171,7 @@ impl Emitter<'_> {
                         break #l __BtRunning;
                     }
                     __BtSkipped => {
-                        match __bt_branch {
-                            #doing => { #halt_do }
-                            #other => { #halt_else }
-                            _ => {}
-                        }
+                        #halt_branches
                         #reset
                         break #l __BtSkipped;
                     }
