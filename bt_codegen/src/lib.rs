@@ -312,29 +312,52 @@ fn warning(source: &dyn Source, f: &lints::Finding, message: &str) -> TokenStrea
 /// A tree generic over types cannot name its actions in a constant; its
 /// lints are those the text decides.
 fn typed_lints(source: &dyn Source, tree: &lower::Tree, report: &lints::Report) -> TokenStream {
+    use bt_nodes::analysis::RECORD;
     use quote::{format_ident, quote, quote_spanned};
     let n = tree.nodes.len();
     if report.sites.is_empty()
         || tree.generics.has_types
         || tree.generics.carries()
-        || n != report.shape.len() / bt_nodes::analysis::RECORD
+        || n != report.shape.len() / RECORD
     {
         return TokenStream::new();
     }
     let name = &tree.name;
-    let actions = report.actions.iter().map(|&id| match &tree.nodes[id].kind {
-        lower::Kind::Action { inline: false, .. } => {
-            let f = format_ident!("__bt_action_{}", id);
-            quote!(__bt::results(&#name::#f))
+    let windows = lint_windows(tree, report);
+    let constants = windows.iter().map(|&(root, end)| {
+        let actions: Vec<usize> = (report.actions.iter().copied())
+            .filter(|a| (root..end).contains(a))
+            .collect();
+        let first = report.actions.iter().position(|&a| a >= root).unwrap_or(0);
+        let mut shape = report.shape[root * RECORD..end * RECORD].to_vec();
+        // The actions' indices, counted from the window's first.
+        for record in shape.chunks_mut(RECORD) {
+            if record[0] == bt_nodes::analysis::ACTION {
+                let at = usize::from(u16::from_le_bytes([record[4], record[5]])) - first;
+                record[4..6].copy_from_slice(&(at as u16).to_le_bytes());
+            }
         }
-        _ => quote!(15),
+        let actions = actions.iter().map(|&id| match &tree.nodes[id].kind {
+            lower::Kind::Action { inline: false, .. } => {
+                let f = format_ident!("__bt_action_{}", id);
+                quote!(__bt::results(&#name::#f))
+            }
+            _ => quote!(15),
+        });
+        let shape = proc_macro2::Literal::byte_string(&shape);
+        let lints = format_ident!("__BT_LINTS_{}", root);
+        let n = proc_macro2::Literal::usize_unsuffixed(end - root);
+        quote!(const #lints: [u8; #n] = __bt::findings::<#n>(#shape, &[#(#actions),*]);)
     });
-    let shape = proc_macro2::Literal::byte_string(&report.shape);
     let sites = report.sites.iter().map(|site| {
         let span = source.span_at(site.span.start);
-        let node = proc_macro2::Literal::usize_unsuffixed(site.node);
+        let &(root, _) = (windows.iter())
+            .find(|(root, end)| (*root..*end).contains(&site.node))
+            .expect("every site is in a window");
+        let lints = format_ident!("__BT_LINTS_{}", root);
+        let node = proc_macro2::Literal::usize_unsuffixed(site.node - root);
         let bit = proc_macro2::Literal::u8_unsuffixed(site.bit);
-        let found = quote!(__BT_LINTS[#node] & #bit != 0);
+        let found = quote!(#lints[#node] & #bit != 0);
         let lint = format_ident!("{}", site.lint.name, span = span);
         let message = format!(
             "bt::{0}: {1} (`#[allow({0})]` on the node or the tree silences it)",
@@ -365,14 +388,44 @@ fn typed_lints(source: &dyn Source, tree: &lower::Tree, report: &lints::Report) 
             quote_spanned!(span=> __bt::Lint::<{ #found }>::#lint();)
         }
     });
-    let n = proc_macro2::Literal::usize_unsuffixed(n);
     quote! {
         const _: () = {
             use ::bt::__private_0_1_0 as __bt;
-            const __BT_LINTS: [u8; #n] = __bt::findings::<#n>(#shape, &[#(#actions),*]);
+            #(#constants)*
             #(#sites)*
         };
     }
+}
+
+/// The parts of the tree the typed lint sites depend on, as pre-order
+/// ranges `(root, end)`: the analysis works bottom-up, so a site's finding
+/// depends only on its node's subtree (its parent's, for a child found never
+/// ticked). Each range is such a subtree not inside another, analysed by a
+/// constant of its own: rustc evaluates constants slowly, and the sites of
+/// a large tree are few and in small parts of it.
+fn lint_windows(tree: &lower::Tree, report: &lints::Report) -> Vec<(usize, usize)> {
+    fn end(tree: &lower::Tree, id: usize) -> usize {
+        tree.nodes[id]
+            .children
+            .last()
+            .map_or(id + 1, |&last| end(tree, last))
+    }
+    let mut roots: Vec<usize> = (report.sites.iter())
+        .map(|site| match site.bit {
+            bt_nodes::analysis::UNREACHABLE => tree.nodes[site.node].parent.unwrap_or(0),
+            _ => site.node,
+        })
+        .collect();
+    roots.sort_unstable();
+    roots.dedup();
+    let mut windows: Vec<(usize, usize)> = Vec::new();
+    for root in roots {
+        // In pre-order, a root inside the last window belongs to it.
+        if windows.last().is_none_or(|&(_, last)| root >= last) {
+            windows.push((root, end(tree, root)));
+        }
+    }
+    windows
 }
 
 /// The message of a lint found through the leaves' types, for `.bt` files
