@@ -123,16 +123,29 @@ impl Surface<'_> {
         self.fields.iter().all(|f| f.2 == FieldKind::Runtime)
     }
 
+    /// Whether the state is plain data and the struct has no parameters:
+    /// `Clone` is then a copy and `Eq` an empty impl, which rustc checks
+    /// faster than the derives' assertions on every field.
+    fn plain_copy(&self) -> bool {
+        self.plain_data() && self.generics.own_params().is_empty()
+    }
+
     /// The derives the struct carries.
     pub(crate) fn derives(&self) -> TokenStream {
-        let std = self.plain_data().then(|| {
-            quote! {
-                #[derive(
-                    ::core::clone::Clone, ::core::marker::Copy, ::core::cmp::PartialEq,
-                    ::core::cmp::Eq, ::core::hash::Hash,
-                )]
-            }
-        });
+        let std = if self.plain_copy() {
+            Some(quote! {
+                #[derive(::core::marker::Copy, ::core::cmp::PartialEq, ::core::hash::Hash)]
+            })
+        } else {
+            self.plain_data().then(|| {
+                quote! {
+                    #[derive(
+                        ::core::clone::Clone, ::core::marker::Copy, ::core::cmp::PartialEq,
+                        ::core::cmp::Eq, ::core::hash::Hash,
+                    )]
+                }
+            })
+        };
         let serde = cfg!(feature = "serde").then(|| self.serde_derives());
         quote!(#std #serde)
     }
@@ -231,8 +244,20 @@ impl Surface<'_> {
             }
         });
         // A state of the runtime's types only derives them, as rustc builds
-        // derives faster than written impls.
-        let data = if self.plain_data() {
+        // derives faster than written impls, except for the two a copy
+        // makes trivial.
+        let data = if self.plain_copy() {
+            quote! {
+                impl ::core::clone::Clone for #name {
+                    #[inline]
+                    fn clone(&self) -> Self {
+                        *self
+                    }
+                }
+
+                impl ::core::cmp::Eq for #name {}
+            }
+        } else if self.plain_data() {
             TokenStream::new()
         } else {
             quote! {
