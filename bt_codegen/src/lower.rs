@@ -180,6 +180,7 @@ pub fn lower(tree: &ast::Tree, root: &ast::Node, map: &dyn Source) -> syn::Resul
         map,
         nodes: Vec::new(),
         errors: None,
+        lexed: Default::default(),
     };
     lowering.node(root, None);
     lowering.decide_runs(&crate::lints::never_running(tree));
@@ -236,9 +237,23 @@ struct Lowering<'a> {
     map: &'a dyn Source,
     nodes: Vec<Node>,
     errors: Option<syn::Error>,
+    /// Each fragment's tokens, lexed once: a node's label and its code
+    /// both read them.
+    lexed: std::cell::RefCell<std::collections::HashMap<(usize, usize), TokenStream>>,
 }
 
 impl Lowering<'_> {
+    /// The tokens of `range`, from the source the first time.
+    fn tokens(&self, range: ast::Span) -> TokenStream {
+        let key = (range.start, range.end);
+        if let Some(tokens) = self.lexed.borrow().get(&key) {
+            return tokens.clone();
+        }
+        let tokens = self.map.tokens(range);
+        self.lexed.borrow_mut().insert(key, tokens.clone());
+        tokens
+    }
+
     /// Splits the header's generics by what the state's types mention, and
     /// reports a parameter that neither the context nor the state uses.
     fn generics(&mut self, tree: &ast::Tree, context: &TokenStream) -> crate::generics::Split {
@@ -441,17 +456,17 @@ impl Lowering<'_> {
                 | ast::NodeKind::Task(f)
                 | ast::NodeKind::CustomControl(f, _)
                 | ast::NodeKind::CustomDecorator(f, _),
-            ) => tidy(&self.map.tokens(f.inner)),
-            (None, ast::NodeKind::Subtree { tree, .. }) => tidy(&self.map.tokens(tree.span)),
+            ) => tidy(&self.tokens(f.inner)),
+            (None, ast::NodeKind::Subtree { tree, .. }) => tidy(&self.tokens(tree.span)),
             (None, ast::NodeKind::Switch { expr, .. }) => {
-                format!("switch({})", tidy(&self.map.tokens(expr.inner)))
+                format!("switch({})", tidy(&self.tokens(expr.inner)))
             }
             (None, _) => {
                 // The keyword with its parameters, as written: `repeat(3)`, `timeout(2s)`.
                 let kw = node.keyword.start;
                 let rest = &self.map.text()[kw..node.span.end];
                 let head = rest[..rest.find('{').unwrap_or(rest.len())].trim_end();
-                tidy(&self.map.tokens(bt_grammar::Span::new(kw, kw + head.len())))
+                tidy(&self.tokens(bt_grammar::Span::new(kw, kw + head.len())))
             }
         }
     }
@@ -512,7 +527,7 @@ impl Lowering<'_> {
     /// A Rust expression, checked by syn, as the user's tokens in an invisible
     /// group so it keeps its precedence wherever it is pasted.
     fn expr(&mut self, f: ast::Fragment) -> TokenStream {
-        let tokens = self.map.tokens(f.inner);
+        let tokens = self.tokens(f.inner);
         if let Err(e) = syn::parse2::<syn::Expr>(tokens.clone()) {
             let e = self.map.fragment_error(f.inner, e);
             self.error(e);
@@ -529,7 +544,7 @@ impl Lowering<'_> {
 
     /// A `match` arm's pattern, with its `if` guard, checked by syn.
     fn pattern(&mut self, range: ast::Span) -> TokenStream {
-        let tokens = self.map.tokens(range);
+        let tokens = self.tokens(range);
         let parsed = syn::parse::Parser::parse2(
             |input: syn::parse::ParseStream| {
                 syn::Pat::parse_multi_with_leading_vert(input)?;
@@ -554,7 +569,7 @@ impl Lowering<'_> {
     /// The type of the value a `task`, `control` or `decorator` expression
     /// builds, read off the expression: `Type::new(..)`, `Type { .. }`, `Type`.
     fn value_type(&mut self, f: ast::Fragment, keyword: &str) -> TokenStream {
-        let tokens = self.map.tokens(f.inner);
+        let tokens = self.tokens(f.inner);
         let Ok(expr) = syn::parse2::<syn::Expr>(tokens.clone()) else {
             return quote::quote!(());
         };
@@ -589,7 +604,7 @@ impl Lowering<'_> {
     }
 
     fn path(&mut self, range: ast::Span) -> TokenStream {
-        let tokens = self.map.tokens(range);
+        let tokens = self.tokens(range);
         if let Err(e) = syn::parse2::<syn::Path>(tokens.clone()) {
             let e = self.map.fragment_error(range, e);
             self.error(e);
