@@ -9,14 +9,12 @@
 # previous build's work, which is not what a changed tree costs).
 #   bash bench/compile_time.sh                   # as a new user's crate builds
 #   bash bench/compile_time.sh --optimised-macro # with the macro itself optimised
+#   bash bench/compile_time.sh --setup           # only write the crate (in target/compile_time)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
 work=target/compile_time
 mkdir -p "$work/src"
-cargo build -q --release -p bt-compiled-cli
-lines=$(target/release/btc expand bench/trees/generated.bt | wc -l)
-nodes=$(grep -cE '^\s*(sequence|fallback|reactive_sequence|reactive_fallback|sequence_with_memory|parallel|parallel_all|if_then_else|while_do_else|inverter|force_success|force_failure|retry|run_once|condition|action)\b' bench/trees/generated.bt)
 cp bench/trees/generated.bt "$work/generated.bt"
 cat > "$work/Cargo.toml" <<TOML
 [package]
@@ -42,6 +40,11 @@ fi
   echo '/// One decision and a halt: what a game or robot calls.'
   echo 'pub fn decide(tree: &mut Generated, g: &mut Gen) -> bt::Status { let s = tree.tick(g); tree.halt(g); s }'
 } > "$work/src/lib.rs"
+# `--setup` only writes the crate, for `bench/compile_cost.sh`.
+[ "${1:-}" = --setup ] && exit 0
+cargo build -q --release -p bt-compiled-cli
+lines=$(target/release/btc expand bench/trees/generated.bt | wc -l)
+nodes=$(grep -cE '^\s*(sequence|fallback|reactive_sequence|reactive_fallback|sequence_with_memory|parallel|parallel_all|if_then_else|while_do_else|inverter|force_success|force_failure|retry|run_once|condition|action)\b' bench/trees/generated.bt)
 best() { # profile flag... -> seconds
   local best=
   (cd "$work" && CARGO_INCREMENTAL=0 CARGO_TARGET_DIR=target cargo build -q "$@")

@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# What the 1,015-node benchmark tree costs rustc, in instructions: the
+# compile of the crate `bench/compile_time.sh` sets up (the tree, its
+# context and one caller), run under callgrind. Unlike build times on a
+# shared machine, which vary by a fifth and more from run to run, the count
+# repeats to within a tenth of a percent, so it can tell a change of a few
+# percent. The count includes the macro itself (built unoptimised, as cargo
+# builds proc macros by default).
+#   bash bench/compile_cost.sh            # front end only (--emit=metadata): the macro,
+#                                         #   name resolution, type and borrow checking,
+#                                         #   constant evaluation (about 1.5 minutes)
+#   bash bench/compile_cost.sh --debug    # the whole debug build, code generation too
+#                                         #   (about 4 minutes)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+command -v valgrind >/dev/null || { echo "compile_cost.sh needs valgrind" >&2; exit 1; }
+bash bench/compile_time.sh --setup
+work=target/compile_time
+emit=metadata
+[ "${1:-}" = --debug ] && emit=link
+cd "$work"
+CARGO_INCREMENTAL=0 CARGO_TARGET_DIR=target cargo build -q
+touch src/lib.rs
+# The crate's own rustc command, as cargo runs it.
+cmd=$(CARGO_INCREMENTAL=0 CARGO_TARGET_DIR=target cargo build -v 2>&1 |
+  sed -n 's/^ *Running `\(.*--crate-name bt_compile_time.*\)`$/\1/p' | tail -1)
+[ -n "$cmd" ] || { echo "compile_cost.sh: cargo did not rebuild the crate" >&2; exit 1; }
+out=$(mktemp -d)
+cmd=$(printf '%s' "$cmd" |
+  sed "s/--emit=[^ ]*/--emit=$emit/; s/--error-format=json //; s/--json=[^ ]* //; s|--out-dir [^ ]*|--out-dir $out|")
+# Cargo passes the manifest's folder in the environment: `bt_file!` reads it.
+CARGO_MANIFEST_DIR=$(pwd) valgrind --tool=callgrind --cache-sim=no --trace-children=yes \
+  --callgrind-out-file="$out/callgrind.%p" bash -c "$cmd" >/dev/null 2>"$out/valgrind.log" ||
+  { tail -20 "$out/valgrind.log" >&2; exit 1; }
+cat "$out"/callgrind.* | awk -v emit="$emit" \
+  '/^totals:/ { s += $2 } END { printf "rustc instructions (--emit=%s): %.0f M\n", emit, s / 1e6 }'
+rm -rf "$out"
