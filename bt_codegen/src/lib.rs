@@ -322,33 +322,8 @@ fn typed_lints(source: &dyn Source, tree: &lower::Tree, report: &lints::Report) 
     {
         return TokenStream::new();
     }
-    let name = &tree.name;
     let windows = lint_windows(tree, report);
-    let constants = windows.iter().map(|&(root, end)| {
-        let actions: Vec<usize> = (report.actions.iter().copied())
-            .filter(|a| (root..end).contains(a))
-            .collect();
-        let first = report.actions.iter().position(|&a| a >= root).unwrap_or(0);
-        let mut shape = report.shape[root * RECORD..end * RECORD].to_vec();
-        // The actions' indices, counted from the window's first.
-        for record in shape.chunks_mut(RECORD) {
-            if record[0] == bt_nodes::analysis::ACTION {
-                let at = usize::from(u16::from_le_bytes([record[4], record[5]])) - first;
-                record[4..6].copy_from_slice(&(at as u16).to_le_bytes());
-            }
-        }
-        let actions = actions.iter().map(|&id| match &tree.nodes[id].kind {
-            lower::Kind::Action { inline: false, .. } => {
-                let f = format_ident!("__bt_action_{}", id);
-                quote!(__bt::results(&#name::#f))
-            }
-            _ => quote!(15),
-        });
-        let shape = proc_macro2::Literal::byte_string(&shape);
-        let lints = format_ident!("__BT_LINTS_{}", root);
-        let n = proc_macro2::Literal::usize_unsuffixed(end - root);
-        quote!(const #lints: [u8; #n] = __bt::findings::<#n>(#shape, &[#(#actions),*]);)
-    });
+    let constants = (windows.iter()).map(|&(root, end)| lint_constant(tree, report, root, end));
     let sites = report.sites.iter().map(|site| {
         let span = source.span_at(site.span.start);
         let &(root, _) = (windows.iter())
@@ -395,6 +370,42 @@ fn typed_lints(source: &dyn Source, tree: &lower::Tree, report: &lints::Report) 
             #(#sites)*
         };
     }
+}
+
+/// The constant that runs the lint analysis over the subtree `root..end`
+/// (pre-order), the actions it asks the types of numbered from its first.
+fn lint_constant(
+    tree: &lower::Tree,
+    report: &lints::Report,
+    root: usize,
+    end: usize,
+) -> TokenStream {
+    use bt_nodes::analysis::RECORD;
+    use quote::{format_ident, quote};
+    let name = &tree.name;
+    let actions: Vec<usize> = (report.actions.iter().copied())
+        .filter(|a| (root..end).contains(a))
+        .collect();
+    let first = report.actions.iter().position(|&a| a >= root).unwrap_or(0);
+    let mut shape = report.shape[root * RECORD..end * RECORD].to_vec();
+    // The actions' indices, counted from the window's first.
+    for record in shape.chunks_mut(RECORD) {
+        if record[0] == bt_nodes::analysis::ACTION {
+            let at = usize::from(u16::from_le_bytes([record[4], record[5]])) - first;
+            record[4..6].copy_from_slice(&(at as u16).to_le_bytes());
+        }
+    }
+    let actions = actions.iter().map(|&id| match &tree.nodes[id].kind {
+        lower::Kind::Action { inline: false, .. } => {
+            let f = format_ident!("__bt_action_{}", id);
+            quote!(__bt::results(&#name::#f))
+        }
+        _ => quote!(15),
+    });
+    let shape = proc_macro2::Literal::byte_string(&shape);
+    let lints = format_ident!("__BT_LINTS_{}", root);
+    let n = proc_macro2::Literal::usize_unsuffixed(end - root);
+    quote!(const #lints: [u8; #n] = __bt::findings::<#n>(#shape, &[#(#actions),*]);)
 }
 
 /// The parts of the tree the typed lint sites depend on, as pre-order
