@@ -388,13 +388,7 @@ fn lint_constant(
         .collect();
     let first = report.actions.iter().position(|&a| a >= root).unwrap_or(0);
     let mut shape = report.shape[root * RECORD..end * RECORD].to_vec();
-    // The actions' indices, counted from the window's first.
-    for record in shape.chunks_mut(RECORD) {
-        if record[0] == bt_nodes::analysis::ACTION {
-            let at = usize::from(u16::from_le_bytes([record[4], record[5]])) - first;
-            record[4..6].copy_from_slice(&(at as u16).to_le_bytes());
-        }
-    }
+    bt_nodes::analysis::renumber_actions(&mut shape, first);
     let actions = actions.iter().map(|&id| match &tree.nodes[id].kind {
         lower::Kind::Action { inline: false, .. } => {
             let f = format_ident!("__bt_action_{}", id);
@@ -415,12 +409,6 @@ fn lint_constant(
 /// constant of its own: rustc evaluates constants slowly, and the sites of
 /// a large tree are few and in small parts of it.
 fn lint_windows(tree: &lower::Tree, report: &lints::Report) -> Vec<(usize, usize)> {
-    fn end(tree: &lower::Tree, id: usize) -> usize {
-        tree.nodes[id]
-            .children
-            .last()
-            .map_or(id + 1, |&last| end(tree, last))
-    }
     let mut roots: Vec<usize> = (report.sites.iter())
         .map(|site| match site.bit {
             bt_nodes::analysis::UNREACHABLE => tree.nodes[site.node].parent.unwrap_or(0),
@@ -433,7 +421,7 @@ fn lint_windows(tree: &lower::Tree, report: &lints::Report) -> Vec<(usize, usize
     for root in roots {
         // In pre-order, a root inside the last window belongs to it.
         if windows.last().is_none_or(|&(_, last)| root >= last) {
-            windows.push((root, end(tree, root)));
+            windows.push((root, tree.subtree_end(root)));
         }
     }
     windows

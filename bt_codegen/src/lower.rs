@@ -128,6 +128,16 @@ pub enum Runs {
 }
 
 impl Tree {
+    /// The id after the last node of the subtree at `id`: nodes are
+    /// numbered in pre-order, so the subtree ends at its last descendant.
+    pub fn subtree_end(&self, id: usize) -> usize {
+        let mut last = id;
+        while let Some(&c) = self.nodes[last].children.last() {
+            last = c;
+        }
+        last + 1
+    }
+
     /// The `subtree` nodes, in pre-order.
     pub fn subtrees(&self) -> impl Iterator<Item = &Node> {
         self.nodes

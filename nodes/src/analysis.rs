@@ -135,6 +135,17 @@ pub const fn record(op: u8, flags: u8, kids: u16, a: u16, b: u16) -> [u8; RECORD
     [op, flags, k[0], k[1], a[0], a[1], b[0], b[1]]
 }
 
+/// Counts the actions of a part of a shape from its first: each action's
+/// index in the actions' results, less `first`.
+pub fn renumber_actions(shape: &mut [u8], first: usize) {
+    for record in shape.chunks_mut(RECORD) {
+        if record[0] == ACTION {
+            let at = word(record, 4) - first;
+            record[4..6].copy_from_slice(&(at as u16).to_le_bytes());
+        }
+    }
+}
+
 const fn word(shape: &[u8], at: usize) -> usize {
     shape[at] as usize | (shape[at + 1] as usize) << 8
 }

@@ -132,20 +132,11 @@ impl Surface<'_> {
 
     /// The derives the struct carries.
     pub(crate) fn derives(&self) -> TokenStream {
-        let std = if self.plain_copy() {
-            Some(quote! {
-                #[derive(::core::marker::Copy, ::core::cmp::PartialEq, ::core::hash::Hash)]
-            })
-        } else {
-            self.plain_data().then(|| {
-                quote! {
-                    #[derive(
-                        ::core::clone::Clone, ::core::marker::Copy, ::core::cmp::PartialEq,
-                        ::core::cmp::Eq, ::core::hash::Hash,
-                    )]
-                }
-            })
-        };
+        let std = self.plain_data().then(|| {
+            // Without parameters, `Clone` and `Eq` are written (`std_impls`).
+            let derived = (!self.plain_copy()).then(|| quote!(::core::clone::Clone, ::core::cmp::Eq,));
+            quote!(#[derive(#derived ::core::marker::Copy, ::core::cmp::PartialEq, ::core::hash::Hash)])
+        });
         let serde = cfg!(feature = "serde").then(|| self.serde_derives());
         quote!(#std #serde)
     }

@@ -31,16 +31,6 @@ impl Body {
 }
 
 impl Emitter<'_> {
-    /// How many nodes the subtree at `id` has, itself included: nodes are
-    /// numbered in pre-order, so the subtree ends at its last descendant.
-    fn subtree_size(&self, id: usize) -> usize {
-        let mut last = id;
-        while let Some(&c) = self.node(last).children.last() {
-            last = c;
-        }
-        last - id + 1
-    }
-
     /// The expression that ticks node `id` and evaluates to its status: a
     /// call of the node's own method, or for a plain leaf (and inside a
     /// `switch` arm, whose bindings only the arm's code sees) the code itself.
@@ -74,7 +64,7 @@ impl Emitter<'_> {
         }
         // Small subtrees are inlined always, so that the optimiser sees
         // their branches in their parent's, as it would hand-written code.
-        let inline = if self.subtree_size(id) < INLINE_ALWAYS_BELOW {
+        let inline = if self.tree.subtree_end(id) - id < INLINE_ALWAYS_BELOW {
             quote!(#[inline(always)])
         } else {
             quote!(#[inline])
