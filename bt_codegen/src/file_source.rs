@@ -72,10 +72,16 @@ impl FileSource {
     }
 
     /// The line and column of byte `offset`, both 1-based.
+    /// A binary search of `line_starts`: every fragment of a file is
+    /// located, so a scan from the file's start would be quadratic.
     fn line_col(&self, offset: usize) -> (usize, usize) {
         let start = offset.min(self.text.len());
-        let line_start = self.text[..start].rfind('\n').map_or(0, |i| i + 1);
-        let line = self.text[..start].matches('\n').count() + 1;
+        let line = self.line(start) as usize;
+        let line_start = if line == 1 {
+            0
+        } else {
+            self.line_starts[line - 2]
+        };
         (line, self.text[line_start..start].chars().count() + 1)
     }
 
@@ -208,5 +214,23 @@ mod tests {
         // Offsets 0-2 are line 1 (2 is its newline), 3-5 line 2, 6 line 3,
         // 7 on line 4, and past the end stays on the last line.
         assert_eq!(lines, [1, 1, 1, 2, 2, 2, 3, 4, 4, 4, 4, 4, 4]);
+    }
+
+    #[test]
+    fn columns_count_characters_from_the_line_start() {
+        let text = "ab\n\u{e9}d\n\nef";
+        let file = FileSource::from_text("t.bt", text);
+        let places: Vec<_> = text
+            .char_indices()
+            .map(|(offset, _)| file.line_col(offset))
+            .collect();
+        // The grammar's locator scans the text; the file's looks its lines up.
+        let scanned: Vec<_> = text
+            .char_indices()
+            .map(|(offset, _)| bt_grammar::line_col(text, offset))
+            .collect();
+        assert_eq!(places, scanned);
+        assert_eq!(places[4], (2, 2), "`d` follows the two-byte `\u{e9}`");
+        assert_eq!(file.line_col(text.len()), (4, 3));
     }
 }
