@@ -255,18 +255,7 @@ fn generate_allowing(
                 let report = lints::report(tree, allowed);
                 out.extend(typed_lints(source, &t, &report));
                 trees.push(t);
-                for f in report.known {
-                    let message = format!(
-                        "bt::{}: {} (`#[allow({})]` on the node or the tree silences it)",
-                        f.lint.name, f.message, f.lint.name
-                    );
-                    if f.lint.deny {
-                        errors.push(source.error(f.span, &message));
-                    } else {
-                        out.extend(warning(source, &f, &message));
-                        warnings.push(source.error(f.span, &message).to_string());
-                    }
-                }
+                out.extend(findings(source, report.known, &mut errors, &mut warnings));
             }
             Some(Err(e)) => {
                 errors.extend(e);
@@ -288,6 +277,30 @@ fn generate_allowing(
         warnings,
         trees,
     }
+}
+
+/// The lints found without types: a denied one is an error, any other a
+/// warning, whose code is returned (and whose text `warnings` gets).
+fn findings(
+    source: &dyn Source,
+    known: Vec<lints::Finding>,
+    errors: &mut Vec<syn::Error>,
+    warnings: &mut Vec<String>,
+) -> TokenStream {
+    let mut out = TokenStream::new();
+    for f in known {
+        let message = format!(
+            "bt::{}: {} (`#[allow({})]` on the node or the tree silences it)",
+            f.lint.name, f.message, f.lint.name
+        );
+        if f.lint.deny {
+            errors.push(source.error(f.span, &message));
+        } else {
+            out.extend(warning(source, &f, &message));
+            warnings.push(source.error(f.span, &message).to_string());
+        }
+    }
+    out
 }
 
 /// A lint's warning as rustc shows one on stable: the use, at the node, of

@@ -9,7 +9,10 @@ use super::types::{Ty, Types, Var};
 use crate::error::{Errors, Pos};
 use crate::expr;
 use crate::remap::{self, Call, Maps};
-use std::collections::{BTreeMap, HashMap};
+use std::collections::{BTreeMap, HashMap, HashSet};
+
+/// Ports by `(ID, port)`.
+pub type Ports = HashSet<(String, String)>;
 
 /// The result: fields, their types, and how each tree names them.
 pub struct Analysis {
@@ -22,10 +25,10 @@ pub struct Analysis {
     /// The ports, by `(ID, port)`, whose Rust arguments are `Option`s: a
     /// leaf's that some node leaves unset with no default, and a custom
     /// node's without a default.
-    pub optional: std::collections::HashSet<(String, String)>,
+    pub optional: Ports,
     /// The input ports of custom nodes whose type is the user's: their
     /// constructors take an accessor (`Input<T>`) that reads a key.
-    pub keyed: std::collections::HashSet<(String, String)>,
+    pub keyed: Ports,
 }
 
 impl Analysis {
@@ -64,6 +67,25 @@ pub fn analyze(
     if errors.len() > 0 {
         return None;
     }
+    let (maps, locals) = remapped(trees, errors);
+    let fields = fields(trees, &maps, &locals, errors);
+    if errors.len() > 0 {
+        return None;
+    }
+    let (keys, ports) = infer(trees, used, decls, &maps, &fields, errors)?;
+    let (optional, keyed) = optional_and_keyed(trees, decls, &ports);
+    Some(Analysis {
+        maps,
+        keys,
+        ports,
+        optional,
+        keyed,
+    })
+}
+
+/// Each tree's local keys (where each is first used), and how subtree
+/// remappings make them another tree's.
+fn remapped(trees: &[Tree], errors: &mut Errors) -> (Maps, Vec<BTreeMap<String, Pos>>) {
     let index: HashMap<&str, usize> = trees
         .iter()
         .enumerate()
@@ -80,11 +102,23 @@ pub fn analyze(
     }
     let relevant = |tree: usize, local: &str, _: &str| locals[tree].contains_key(local);
     let maps = remap::resolve(trees.len(), &calls, &relevant, errors);
+    (maps, locals)
+}
+
+/// The context's fields, each where it is first used: every tree's keys
+/// after remapping, which must be Rust identifiers and must not meet in one
+/// tree.
+fn fields(
+    trees: &[Tree],
+    maps: &Maps,
+    locals: &[BTreeMap<String, Pos>],
+    errors: &mut Errors,
+) -> BTreeMap<String, Pos> {
     let mut fields: BTreeMap<String, Pos> = BTreeMap::new();
     for (i, t) in trees.iter().enumerate() {
         let mut seen: HashMap<String, &str> = HashMap::new();
         for (k, &pos) in &locals[i] {
-            let g = global(&maps, i, k);
+            let g = global(maps, i, k);
             if crate::names::rust_ident(&g).is_none() {
                 errors.push(pos, format!("blackboard key `{g}` is not a Rust identifier, which a field of the context must be"));
             }
@@ -94,12 +128,18 @@ pub fn analyze(
             fields.entry(g).or_insert(pos);
         }
     }
-    if errors.len() > 0 {
-        return None;
-    }
-    let (keys, ports) = infer(trees, used, decls, &maps, &fields, errors)?;
-    let mut optional = std::collections::HashSet::new();
-    let mut keyed = std::collections::HashSet::new();
+    fields
+}
+
+/// The ports, by `(ID, port)`, whose arguments are `Option`s, and the
+/// custom nodes' inputs read through an accessor (see [`Analysis`]).
+fn optional_and_keyed(
+    trees: &[Tree],
+    decls: &BTreeMap<String, LeafDecl>,
+    ports: &HashMap<(String, String), Ty>,
+) -> (Ports, Ports) {
+    let mut optional = HashSet::new();
+    let mut keyed = HashSet::new();
     for t in trees.iter() {
         let Some(root) = &t.root else { continue };
         visit(root, &mut |n| {
@@ -136,13 +176,7 @@ pub fn analyze(
             }
         });
     }
-    Some(Analysis {
-        maps,
-        keys,
-        ports,
-        optional,
-        keyed,
-    })
+    (optional, keyed)
 }
 
 /// Puts leaves' and hook decorators' ports in their model's order, filling

@@ -173,6 +173,33 @@ fn import_sources(
     if docs.len() < sources.len() {
         return errors.finish(Imported::default());
     }
+    let (mut parts, main_attr) = read_roots(&docs, files, &mut errors);
+    if errors.len() > 0 {
+        return errors.finish(Imported::default());
+    }
+    for (id, decl) in models.decls() {
+        parts
+            .decls
+            .entry(id.clone())
+            .or_insert_with(|| decl.clone());
+    }
+    let (trees, decls, errors) = read_trees(&docs, parts, main_attr, errors);
+    if errors.len() > 0 {
+        return errors.finish(Imported::default());
+    }
+    emit(opts, trees, &decls, errors)
+}
+
+/// A parsed document and the file it came from.
+type Doc<'p, 'input> = (Option<&'p std::path::Path>, Document<'input>);
+
+/// Every document's `<root>`: its trees (unread) and models, and the main
+/// document's `main_tree_to_execute`.
+fn read_roots<'a, 'input>(
+    docs: &'a [Doc<'_, 'input>],
+    files: bool,
+    errors: &mut Errors,
+) -> (RootParts<'a, 'input>, Option<(String, Pos)>) {
     let mut parts = RootParts {
         decls: BTreeMap::new(),
         trees: Vec::new(),
@@ -193,23 +220,25 @@ fn import_sources(
             );
         } else {
             // An included document's `main_tree_to_execute` is not the import's.
-            let main = root_attributes(root, &pos, &mut errors);
+            let main = root_attributes(root, &pos, errors);
             if i == 0 {
                 main_attr = main;
             }
-            parts.read(i, root, &pos, files, &mut errors);
+            parts.read(i, root, &pos, files, errors);
         }
         errors.in_file(before, *path);
     }
-    if errors.len() > 0 {
-        return errors.finish(Imported::default());
-    }
-    for (id, decl) in models.decls() {
-        parts
-            .decls
-            .entry(id.clone())
-            .or_insert_with(|| decl.clone());
-    }
+    (parts, main_attr)
+}
+
+/// Reads every `<BehaviorTree>` of `parts`, the main one first; returns
+/// them with the models they use and the errors so far.
+fn read_trees(
+    docs: &[Doc<'_, '_>],
+    parts: RootParts<'_, '_>,
+    main_attr: Option<(String, Pos)>,
+    mut errors: Errors,
+) -> (Vec<ir::Tree>, BTreeMap<String, model::LeafDecl>, Errors) {
     if parts.trees.is_empty() {
         let before = errors.len();
         errors.push(
@@ -234,10 +263,7 @@ fn import_sources(
     let before = errors.len();
     main_first(&mut trees, main_attr, &mut errors);
     errors.in_file(before, docs[0].0);
-    if errors.len() > 0 {
-        return errors.finish(Imported::default());
-    }
-    emit(opts, trees, &decls, errors)
+    (trees, decls, errors)
 }
 
 /// The line and column of a byte offset of `doc`'s text.
