@@ -10,14 +10,23 @@
 #                                         #   name resolution, type and borrow checking,
 #                                         #   constant evaluation (about 1.5 minutes)
 #   bash bench/compile_cost.sh --debug    # the whole debug build, code generation too
-#                                         #   (about 4 minutes)
+#                                         #   (about 2.5 minutes)
+#   bash bench/compile_cost.sh --optimised-macro  # with the macro built optimised, as a
+#                                         #   project can ask (`build-override`); with
+#                                         #   --debug or without
 set -euo pipefail
 cd "$(dirname "$0")/.."
 command -v valgrind >/dev/null || { echo "compile_cost.sh needs valgrind" >&2; exit 1; }
-bash bench/compile_time.sh --setup
+emit=metadata setup=(--setup)
+for arg in "$@"; do
+  case $arg in
+    --debug) emit=link ;;
+    --optimised-macro) setup+=(--optimised-macro) ;;
+    *) echo "compile_cost.sh: unknown argument $arg" >&2; exit 1 ;;
+  esac
+done
+bash bench/compile_time.sh "${setup[@]}"
 work=target/compile_time
-emit=metadata
-[ "${1:-}" = --debug ] && emit=link
 cd "$work"
 CARGO_INCREMENTAL=0 CARGO_TARGET_DIR=target cargo build -q
 touch src/lib.rs

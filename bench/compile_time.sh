@@ -10,7 +10,16 @@
 #   bash bench/compile_time.sh                   # as a new user's crate builds
 #   bash bench/compile_time.sh --optimised-macro # with the macro itself optimised
 #   bash bench/compile_time.sh --setup           # only write the crate (in target/compile_time)
+#                                                # (with --optimised-macro too: that crate)
 set -euo pipefail
+optimised=false setup=false
+for arg in "$@"; do
+  case $arg in
+    --optimised-macro) optimised=true ;;
+    --setup) setup=true ;;
+    *) echo "compile_time.sh: unknown argument $arg" >&2; exit 1 ;;
+  esac
+done
 cd "$(dirname "$0")/.."
 root=$(pwd)
 work=target/compile_time
@@ -28,7 +37,7 @@ bt = { package = "bt-compiled", path = "$root" }
 
 [workspace]
 TOML
-if [ "${1:-}" = --optimised-macro ]; then
+if $optimised; then
   # Cargo builds proc macros unoptimised by default, in release builds too.
   printf '\n[profile.dev.build-override]\nopt-level = 3\n[profile.release.build-override]\nopt-level = 3\n' >> "$work/Cargo.toml"
 fi
@@ -41,7 +50,7 @@ fi
   echo 'pub fn decide(tree: &mut Generated, g: &mut Gen) -> bt::Status { let s = tree.tick(g); tree.halt(g); s }'
 } > "$work/src/lib.rs"
 # `--setup` only writes the crate, for `bench/compile_cost.sh`.
-[ "${1:-}" = --setup ] && exit 0
+$setup && exit 0
 cargo build -q --release -p bt-compiled-cli
 lines=$(target/release/btc expand bench/trees/generated.bt | wc -l)
 nodes=$(grep -cE '^\s*(sequence|fallback|reactive_sequence|reactive_fallback|sequence_with_memory|parallel|parallel_all|if_then_else|while_do_else|inverter|force_success|force_failure|retry|run_once|condition|action)\b' bench/trees/generated.bt)
