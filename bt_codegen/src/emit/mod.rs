@@ -138,6 +138,20 @@ impl Emitter<'_> {
 
     /// Whether any child of `id` can run, as a constant expression.
     fn children_gate(&self, id: usize) -> TokenStream {
+        self.children_gate_inlining(id, None)
+    }
+
+    /// [`children_gate`](Self::children_gate), for the gate constant of
+    /// node `id` when `read` holds the gates the code outside the constants
+    /// reads: the gate of each child action not among them is written out
+    /// (`__bt::can_run(..)`) rather than named, since a constant that only
+    /// its parent's reads costs rustc a body to check and evaluate for
+    /// nothing.
+    fn children_gate_inlining(
+        &self,
+        id: usize,
+        read: Option<&std::collections::BTreeSet<usize>>,
+    ) -> TokenStream {
         let children = &self.node(id).children;
         // One child that always can run decides it, without reading the rest.
         if children.iter().any(|&c| self.node(c).runs == Runs::Always) {
@@ -146,7 +160,12 @@ impl Emitter<'_> {
         let gates: Vec<TokenStream> = children
             .iter()
             .filter(|&&c| self.node(c).runs != Runs::Never)
-            .map(|&c| self.gate(c))
+            .map(|&c| match &self.node(c).kind {
+                Kind::Action { inline: false, .. } if read.is_some_and(|r| !r.contains(&c)) => {
+                    self.can_run(c)
+                }
+                _ => self.gate(c),
+            })
             .collect();
         if gates.is_empty() {
             quote!(false)
@@ -434,12 +453,13 @@ impl Emitter<'_> {
     /// function of each action, whose return type decides its gate.
     fn run_gates(&self) -> Vec<TokenStream> {
         let Tree {
-            name,
             binding: ctx,
             context: ty,
             ..
         } = self.tree;
         let mut items = Vec::new();
+        // The gates the code outside these constants reads.
+        let read = self.used_gates.borrow().clone();
         // In pre-order: a parent's constant reads its children's, so marks
         // them used before they are reached.
         for node in &self.tree.nodes {
@@ -465,7 +485,8 @@ impl Emitter<'_> {
                         }
                     });
                     if used {
-                        items.push(quote!(const #gate: bool = __bt::can_run(&#name::#f);));
+                        let can_run = self.can_run(node.id);
+                        items.push(quote!(const #gate: bool = #can_run;));
                     }
                 }
                 (_, _) if !used => {}
@@ -475,12 +496,18 @@ impl Emitter<'_> {
                 // A node that always can run is `true` wherever it is asked.
                 (_, Runs::Always) => {}
                 (_, _) => {
-                    let any = self.children_gate(node.id);
+                    let any = self.children_gate_inlining(node.id, Some(&read));
                     items.push(quote!(const #gate: bool = #any;));
                 }
             }
         }
         items
+    }
+
+    /// Whether action `id` can run, from its function's return type.
+    fn can_run(&self, id: usize) -> TokenStream {
+        let (name, f) = (&self.tree.name, format_ident!("__bt_action_{}", id));
+        quote!(__bt::can_run(&#name::#f))
     }
 
     /// Actions as functions (so their return type gives `CAN_RUN` at compile
