@@ -460,8 +460,9 @@ impl Emitter<'_> {
         let mut items = Vec::new();
         // The gates the code outside these constants reads.
         let read = self.used_gates.borrow().clone();
-        // In pre-order: a parent's constant reads its children's, so marks
-        // them used before they are reached.
+        // In pre-order: a parent's constant names the gates of its children
+        // that have constants (marking them used before they are reached)
+        // and writes out the others.
         for node in &self.tree.nodes {
             let gate = format_ident!("__BT_RUNS_{}", node.id);
             let used = self.used_gates.borrow().contains(&node.id);
@@ -523,9 +524,14 @@ impl Emitter<'_> {
             .nodes
             .iter()
             .filter(|n| matches!(n.kind, Kind::Switch { .. }) && self.arms_can_run(n.id))
-            .map(|n| self.halt_others_method(n.id));
+            .map(|n| self.halt_others_method(n.id))
+            .collect::<Vec<_>>();
         let (meta, holder) = self.nodes_tables();
-        let subtrees = self.tree.subtrees().map(|s| self.subtree_method(s.id));
+        let subtrees: Vec<_> = self
+            .tree
+            .subtrees()
+            .map(|s| self.subtree_method(s.id))
+            .collect();
         let (can_run, yields) = (self.gate(0), self.yields());
         // Read by parent trees, which cannot name this tree's context.
         let flags = quote! {
@@ -534,7 +540,9 @@ impl Emitter<'_> {
             #[doc(hidden)]
             pub const __BT_YIELDS: bool = #yields;
         };
-        // Last, once every reader of a gate has been written.
+        // Last, once every reader of a gate has been written: a gate that
+        // only its parent's constant reads is written into it (`run_gates`),
+        // so nothing may ask for one afterwards.
         let items = self.run_gates();
         let allowed = allowed_lints();
         let (own, own_where) = (
