@@ -71,9 +71,9 @@ impl FileSource {
         quote_spanned!(self.span=> const _: &str = ::core::include_str!(#path);)
     }
 
-    /// The line and column of byte `offset`, both 1-based.
-    /// A binary search of `line_starts`: every fragment of a file is
-    /// located, so a scan from the file's start would be quadratic.
+    /// The line and column of byte `offset`, both 1-based, by binary search
+    /// of `line_starts`: every fragment of a file is located, so a scan from
+    /// the file's start would be quadratic.
     fn line_col(&self, offset: usize) -> (usize, usize) {
         let start = offset.min(self.text.len());
         let line = self.line(start) as usize;
@@ -83,34 +83,6 @@ impl FileSource {
             self.line_starts[line - 2]
         };
         (line, self.text[line_start..start].chars().count() + 1)
-    }
-
-    /// `path:line:col`, the line, and a caret under the range.
-    fn locate(&self, range: Range) -> String {
-        let start = range.start.min(self.text.len());
-        let line_start = self.text[..start].rfind('\n').map_or(0, |i| i + 1);
-        let line_end = self.text[start..]
-            .find('\n')
-            .map_or(self.text.len(), |i| start + i);
-        let (line, col) = self.line_col(start);
-        let source_line = &self.text[line_start..line_end];
-        let width = self.text[start..range.end.clamp(start, line_end)]
-            .chars()
-            .count()
-            .max(1);
-        let pad: String = source_line
-            .chars()
-            .take(col - 1)
-            .map(|c| if c == '\t' { '\t' } else { ' ' })
-            .collect();
-        format!(
-            "{}:{line}:{col}\n{:>w$} |\n{line} | {source_line}\n{:>w$} | {pad}{}",
-            self.shown,
-            "",
-            "",
-            "^".repeat(width),
-            w = line.to_string().len()
-        )
     }
 }
 
@@ -170,7 +142,10 @@ impl Source for FileSource {
     fn error(&self, range: Range, message: &str) -> syn::Error {
         syn::Error::new(
             self.span,
-            format!("{message}\n  --> {}", self.locate(range)),
+            format!(
+                "{message}\n  --> {}",
+                bt_grammar::locate(&self.text, &self.shown, range)
+            ),
         )
     }
 

@@ -404,7 +404,7 @@ fn lint_constant(
     bt_nodes::analysis::renumber_actions(&mut shape, first);
     let actions = actions.iter().map(|&id| match &tree.nodes[id].kind {
         lower::Kind::Action { inline: false, .. } => {
-            let f = format_ident!("__bt_action_{}", id);
+            let f = emit::action_fn(id);
             quote!(__bt::results(&#name::#f))
         }
         _ => quote!(15),

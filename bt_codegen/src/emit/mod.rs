@@ -97,6 +97,12 @@ fn typed_slot(ty: &TokenStream) -> Option<&'static str> {
     }
 }
 
+/// The function holding action `id`'s expression: its return type decides
+/// whether the node can run (`__bt::can_run`) and what it can return.
+pub(crate) fn action_fn(id: usize) -> Ident {
+    format_ident!("__bt_action_{}", id)
+}
+
 /// A labelled block's lifetime, so a node's code can `break` out with its status.
 fn block_label(prefix: &str, id: usize) -> syn::Lifetime {
     syn::Lifetime::new(
@@ -475,7 +481,7 @@ impl Emitter<'_> {
                     },
                     _,
                 ) => {
-                    let f = format_ident!("__bt_action_{}", node.id);
+                    let f = action_fn(node.id);
                     let span = crate::lower::first_span(expr);
                     let ret = quote_spanned!(span=> impl ::bt::IntoStatus);
                     let (params, clause) = self.method_generics(false);
@@ -507,7 +513,7 @@ impl Emitter<'_> {
 
     /// Whether action `id` can run, from its function's return type.
     fn can_run(&self, id: usize) -> TokenStream {
-        let (name, f) = (&self.tree.name, format_ident!("__bt_action_{}", id));
+        let (name, f) = (&self.tree.name, action_fn(id));
         quote!(__bt::can_run(&#name::#f))
     }
 

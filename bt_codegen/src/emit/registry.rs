@@ -10,7 +10,7 @@ use super::Emitter;
 use crate::lower::Kind;
 use bt_grammar::Builtin;
 use proc_macro2::TokenStream;
-use quote::{format_ident, quote};
+use quote::quote;
 
 impl Emitter<'_> {
     /// The `registry()` method, or nothing for a tree over a context with
@@ -154,7 +154,7 @@ impl Emitter<'_> {
             // An action's function is already there (its opaque result
             // borrows the context, hence the status).
             Kind::Action { inline: false, .. } => {
-                let f = format_ident!("__bt_action_{}", n.id);
+                let f = crate::emit::action_fn(n.id);
                 out.actions
                     .add(k, || quote!(#k, |#ctx| __bt::status(Self::#f(#ctx))));
             }

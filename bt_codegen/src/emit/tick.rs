@@ -124,7 +124,7 @@ impl Emitter<'_> {
                 Some(quote!(#enter.done(if #expr { __BtSuccess } else { __BtFailure })))
             }
             Kind::Action { inline: false, .. } => {
-                let (f, ctx) = (format_ident!("__bt_action_{}", id), self.ctx());
+                let (f, ctx) = (crate::emit::action_fn(id), self.ctx());
                 Some(quote!(#enter.act(Self::#f(#ctx))))
             }
             _ => None,

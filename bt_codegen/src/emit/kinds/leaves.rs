@@ -68,7 +68,7 @@ impl Emitter<'_> {
                 quote_spanned!(crate::lower::first_span(expr)=> ::bt::IntoStatus::into_status(#expr))
             }
             Kind::Action { inline: false, .. } => {
-                let f = format_ident!("__bt_action_{}", id);
+                let f = crate::emit::action_fn(id);
                 quote!(::bt::IntoStatus::into_status(Self::#f(#ctx)))
             }
             Kind::Task { expr, .. } => self.run_task(id, expr, false),
