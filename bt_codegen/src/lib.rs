@@ -402,12 +402,13 @@ fn lint_constant(
     let first = report.actions.iter().position(|&a| a >= root).unwrap_or(0);
     let mut shape = report.shape[root * RECORD..end * RECORD].to_vec();
     bt_nodes::analysis::renumber_actions(&mut shape, first);
-    let actions = actions.iter().map(|&id| match &tree.nodes[id].kind {
-        lower::Kind::Action { inline: false, .. } => {
-            let f = emit::action_fn(id);
-            quote!(__bt::results(&#name::#f))
+    let typed = tree.typed_actions();
+    let actions = actions.iter().map(|&id| match typed[id] {
+        Some(n) => {
+            let (types, bit) = emit::action_bit(n);
+            quote!(#name::#types.results(#bit))
         }
-        _ => quote!(15),
+        None => quote!(15),
     });
     let shape = proc_macro2::Literal::byte_string(&shape);
     let lints = format_ident!("__BT_LINTS_{}", root);

@@ -116,6 +116,9 @@ pub enum Kind {
     },
 }
 
+/// How many actions one generated function types: a bit each in a `u128`.
+pub const ACTIONS_PER_FUNCTION: u32 = 128;
+
 /// Whether a node can return `Running`.
 #[derive(Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Debug)]
 pub enum Runs {
@@ -143,6 +146,24 @@ impl Tree {
         self.nodes
             .iter()
             .filter(|n| matches!(n.kind, Kind::Subtree { .. }))
+    }
+
+    /// The number of each action whose type decides something (whether the
+    /// nodes above it can run, what the typed lints find), by node id:
+    /// numbered in pre-order, [`ACTIONS_PER_FUNCTION`] to a generated
+    /// function that returns their types. A tree generic over types has
+    /// none (stable Rust allows no generic expression in a type).
+    pub fn typed_actions(&self) -> Vec<Option<u32>> {
+        let mut next = 0;
+        (self.nodes.iter())
+            .map(|n| match n.kind {
+                Kind::Action { inline: false, .. } if n.runs == Runs::Typed => {
+                    next += 1;
+                    Some(next - 1)
+                }
+                _ => None,
+            })
+            .collect()
     }
 
     /// The `task` nodes, in pre-order.

@@ -366,17 +366,9 @@ pub fn leave<O: Observer>(obs: &mut O, id: NodeId, status: Status) -> Status {
     status
 }
 
-/// Whether the action behind `f` can ever return `Running`, from its return type.
-#[inline]
-pub const fn can_run<A, T: IntoStatus, F: FnOnce(A) -> T>(_: &F) -> bool {
-    T::CAN_RUN
-}
-
-/// Every status the action behind `f` can return, from its return type.
-#[inline]
-pub const fn results<A, T: IntoStatus, F: FnOnce(A) -> T>(_: &F) -> u8 {
-    T::RESULTS.0
-}
+pub use crate::action_types::{
+    ActionTypes, Actions, ByFallback, ByType, Typed, Untyped, Value, action_types, value,
+};
 
 pub use bt_nodes::analysis::findings;
 

@@ -22,6 +22,7 @@ extern crate std;
 pub mod btlog;
 
 mod action;
+mod action_types;
 mod clock;
 mod custom;
 mod node;

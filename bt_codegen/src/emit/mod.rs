@@ -25,6 +25,7 @@ pub fn tree(tree: &Tree) -> TokenStream {
         methods: Default::default(),
         fields: Default::default(),
         used_gates: Default::default(),
+        typed: tree.typed_actions(),
     };
     let state = e.state_struct();
     let holder = e.table_holder_struct();
@@ -56,6 +57,8 @@ pub(crate) struct Emitter<'a> {
     /// The nodes whose `__BT_RUNS_{id}` constant some code reads, so that
     /// only those are defined (the run gates are emitted last).
     used_gates: std::cell::RefCell<std::collections::BTreeSet<usize>>,
+    /// Each typed action's number, by node id (`Tree::typed_actions`).
+    typed: Vec<Option<u32>>,
 }
 
 /// A completed status as tokens: the pass's short name for it, which is
@@ -97,10 +100,26 @@ fn typed_slot(ty: &TokenStream) -> Option<&'static str> {
     }
 }
 
-/// The function holding action `id`'s expression: its return type decides
-/// whether the node can run (`__bt::can_run`) and what it can return.
-pub(crate) fn action_fn(id: usize) -> Ident {
-    format_ident!("__bt_action_{}", id)
+/// The function that returns the types of typed actions `128 * n` on
+/// (never called), and the constant that reads them.
+pub(crate) fn action_types(n: u32) -> (Ident, Ident) {
+    (
+        format_ident!("__bt_action_types_{}", n),
+        format_ident!("__BT_ACTION_TYPES_{}", n),
+    )
+}
+
+/// An action's status, converted where the tick (and the registry) use it:
+/// a value that is no `bt::IntoStatus` is reported at the expression, the
+/// same error at each copy, which rustc prints once.
+pub(crate) fn action_status(expr: &TokenStream) -> TokenStream {
+    quote_spanned!(crate::lower::first_span(expr)=> ::bt::IntoStatus::into_status(#expr))
+}
+
+/// Typed action `number`'s [`action_types`] constant and bit in it.
+pub(crate) fn action_bit(number: u32) -> (Ident, u32) {
+    let per = crate::lower::ACTIONS_PER_FUNCTION;
+    (action_types(number / per).1, number % per)
 }
 
 /// A labelled block's lifetime, so a node's code can `break` out with its status.
@@ -163,16 +182,18 @@ impl Emitter<'_> {
         if children.iter().any(|&c| self.node(c).runs == Runs::Always) {
             return quote!(true);
         }
-        let gates: Vec<TokenStream> = children
-            .iter()
+        let mut written = Vec::new();
+        let mut gates: Vec<TokenStream> = (children.iter())
             .filter(|&&c| self.node(c).runs != Runs::Never)
-            .map(|&c| match &self.node(c).kind {
-                Kind::Action { inline: false, .. } if read.is_some_and(|r| !r.contains(&c)) => {
-                    self.can_run(c)
+            .filter_map(|&c| match self.typed[c] {
+                Some(n) if read.is_some_and(|r| !r.contains(&c)) => {
+                    written.push(n);
+                    None
                 }
-                _ => self.gate(c),
+                _ => Some(self.gate(c)),
             })
             .collect();
+        gates.splice(0..0, self.can_run(&written));
         if gates.is_empty() {
             quote!(false)
         } else {
@@ -455,15 +476,10 @@ impl Emitter<'_> {
         }
     }
 
-    /// Each node's `__BT_RUNS_{id}` gate (whether it can run), with the
-    /// function of each action, whose return type decides its gate.
+    /// Each node's `__BT_RUNS_{id}` gate (whether it can run), after the
+    /// functions whose return types decide the actions' gates.
     fn run_gates(&self) -> Vec<TokenStream> {
-        let Tree {
-            binding: ctx,
-            context: ty,
-            ..
-        } = self.tree;
-        let mut items = Vec::new();
+        let mut items = self.action_type_functions();
         // The gates the code outside these constants reads.
         let read = self.used_gates.borrow().clone();
         // In pre-order: a parent's constant names the gates of its children
@@ -474,29 +490,12 @@ impl Emitter<'_> {
             let used = self.used_gates.borrow().contains(&node.id);
             match (&node.kind, node.runs) {
                 (_, Runs::Never) => {}
-                (
-                    Kind::Action {
-                        expr,
-                        inline: false,
-                    },
-                    _,
-                ) => {
-                    let f = action_fn(node.id);
-                    let span = crate::lower::first_span(expr);
-                    let ret = quote_spanned!(span=> impl ::bt::IntoStatus);
-                    let (params, clause) = self.method_generics(false);
-                    items.push(quote! {
-                        #[inline(always)]
-                        fn #f #params (#ctx: &mut #ty) -> #ret #clause {
-                            #expr
-                        }
-                    });
-                    if used {
-                        let can_run = self.can_run(node.id);
-                        items.push(quote!(const #gate: bool = #can_run;));
-                    }
-                }
                 (_, _) if !used => {}
+                (Kind::Action { inline: false, .. }, _) if self.typed[node.id].is_some() => {
+                    let n = self.typed[node.id].into_iter().collect::<Vec<_>>();
+                    let can_run = self.can_run(&n);
+                    items.push(quote!(const #gate: bool = #(#can_run)||*;));
+                }
                 (Kind::Subtree { tree, .. }, _) => {
                     items.push(quote!(const #gate: bool = <#tree>::__BT_CAN_RUN;));
                 }
@@ -511,14 +510,71 @@ impl Emitter<'_> {
         items
     }
 
-    /// Whether action `id` can run, from its function's return type.
-    fn can_run(&self, id: usize) -> TokenStream {
-        let (name, f) = (&self.tree.name, action_fn(id));
-        quote!(__bt::can_run(&#name::#f))
+    /// Whether any of the typed actions `numbers` can run, read off their
+    /// types' constants: one test a constant.
+    fn can_run(&self, numbers: &[u32]) -> Vec<TokenStream> {
+        let mut masks = std::collections::BTreeMap::<Ident, u128>::new();
+        for &n in numbers {
+            let (types, bit) = action_bit(n);
+            *masks.entry(types).or_default() |= 1 << bit;
+        }
+        let name = &self.tree.name;
+        (masks.into_iter())
+            .map(|(types, mask)| {
+                let mask = proc_macro2::Literal::u128_suffixed(mask);
+                quote!(#name::#types.running & #mask != 0)
+            })
+            .collect()
     }
 
-    /// Actions as functions (so their return type gives `CAN_RUN` at compile
-    /// time), the run gates, subtree bases and the halt methods.
+    /// The functions that return the typed actions' types (each action's
+    /// expression once more, never run), a function per
+    /// [`ACTIONS_PER_FUNCTION`](crate::lower::ACTIONS_PER_FUNCTION), and
+    /// the constants that read them.
+    fn action_type_functions(&self) -> Vec<TokenStream> {
+        let Tree {
+            binding: ctx,
+            context: ty,
+            name,
+            ..
+        } = self.tree;
+        let typed: Vec<&TokenStream> = (self.tree.nodes.iter())
+            .filter(|n| self.typed[n.id].is_some())
+            .filter_map(|n| match &n.kind {
+                Kind::Action { expr, .. } => Some(expr),
+                _ => None,
+            })
+            .collect();
+        let (params, clause) = self.method_generics(false);
+        let per = crate::lower::ACTIONS_PER_FUNCTION as usize;
+        (typed.chunks(per).zip(0..))
+            .map(|(actions, n)| {
+                // Tuples of at most 12, which `__bt::Actions` is implemented for.
+                let groups = actions.chunks(12).map(|group| {
+                    let values = group.iter().map(|expr| {
+                        let span = crate::lower::first_span(expr);
+                        quote_spanned!(span=> (&__bt::value(#expr)).typed())
+                    });
+                    quote!((#(#values,)*))
+                });
+                let (f, types) = action_types(n);
+                // The borrow decides which `typed` method lookup picks.
+                quote! {
+                    #[allow(clippy::needless_borrow)]
+                    fn #f #params (#ctx: &mut #ty) -> impl __bt::Actions #clause {
+                        // Only a value that is no `IntoStatus` needs the fallback.
+                        #[allow(unused_imports)]
+                        use __bt::{ByFallback as _, ByType as _};
+                        (#(#groups,)*)
+                    }
+                    const #types: __bt::ActionTypes = __bt::action_types(&#name::#f);
+                }
+            })
+            .collect()
+    }
+
+    /// The actions' types (so that their return types give `CAN_RUN` at
+    /// compile time), the run gates, subtree bases and the methods.
     fn hidden(&self, tree_impl: TokenStream) -> TokenStream {
         let name = &self.tree.name;
         // First: the children's code they hold registers methods and gates.

@@ -151,19 +151,12 @@ impl Emitter<'_> {
             Kind::Condition(e) => out
                 .conditions
                 .add(k, || quote!(#k, |#ctx| if #e { true } else { false })),
-            // An action's function is already there (its opaque result
-            // borrows the context, hence the status).
-            Kind::Action { inline: false, .. } => {
-                let f = crate::emit::action_fn(n.id);
-                out.actions
-                    .add(k, || quote!(#k, |#ctx| __bt::status(Self::#f(#ctx))));
-            }
             // One in a `switch` arm may use the arm's bindings, which a
             // registry cannot give it: it is there only where no arm around
             // it binds a name.
-            Kind::Action { expr, inline: true } if !self.in_binding_arm(n.id) => {
-                out.actions
-                    .add(k, || quote!(#k, |#ctx| __bt::status(#expr)));
+            Kind::Action { expr, inline } if !*inline || !self.in_binding_arm(n.id) => {
+                let status = crate::emit::action_status(expr);
+                out.actions.add(k, || quote!(#k, |#ctx| #status));
             }
             Kind::Task { expr, ty: task } => out
                 .others

@@ -123,9 +123,9 @@ impl Emitter<'_> {
             Kind::Condition(expr) => {
                 Some(quote!(#enter.done(if #expr { __BtSuccess } else { __BtFailure })))
             }
-            Kind::Action { inline: false, .. } => {
-                let (f, ctx) = (crate::emit::action_fn(id), self.ctx());
-                Some(quote!(#enter.act(Self::#f(#ctx))))
+            Kind::Action { expr, .. } => {
+                let status = crate::emit::action_status(expr);
+                Some(quote!(#enter.done(#status)))
             }
             _ => None,
         }

@@ -64,13 +64,7 @@ impl Emitter<'_> {
             Kind::Condition(expr) => quote! {
                 if #expr { __BtSuccess } else { __BtFailure }
             },
-            Kind::Action { expr, inline: true } => {
-                quote_spanned!(crate::lower::first_span(expr)=> ::bt::IntoStatus::into_status(#expr))
-            }
-            Kind::Action { inline: false, .. } => {
-                let f = crate::emit::action_fn(id);
-                quote!(::bt::IntoStatus::into_status(Self::#f(#ctx)))
-            }
+            Kind::Action { expr, .. } => crate::emit::action_status(expr),
             Kind::Task { expr, .. } => self.run_task(id, expr, false),
             Kind::Builtin(Builtin::AlwaysSuccess) => quote!(__BtSuccess),
             Kind::Builtin(Builtin::AlwaysFailure) => quote!(__BtFailure),
