@@ -288,6 +288,8 @@ impl Surface<'_> {
             #data
 
             impl #own ::core::fmt::Debug for #name #own #debug_where {
+                // Inline, so that it is compiled only where a state is shown.
+                #[inline]
                 #[allow(unused_mut)]
                 fn fmt(&self, f: &mut ::core::fmt::Formatter<'_>) -> ::core::fmt::Result {
                     #[allow(unused_imports)]
