@@ -5,7 +5,7 @@
 //! build, which does not optimise, calls them rather than copying each into
 //! every node that uses it, and builds a large tree about a third faster.
 
-use crate::{IntoStatus, NodeId, Observer, Status};
+use crate::{NodeId, Observer, Status};
 use core::time::Duration;
 
 pub use core;
@@ -345,12 +345,6 @@ pub fn enter<O: Observer>(obs: &mut O, id: NodeId) -> Entered<'_, O> {
 }
 
 impl<O: Observer> Entered<'_, O> {
-    /// An action's result, from whatever its expression returned (LEAF-2).
-    #[inline]
-    pub fn act<T: IntoStatus>(self, value: T) -> Status {
-        self.done(value.into_status())
-    }
-
     /// Reports and returns the leaf's `status`.
     #[inline]
     pub fn done(self, status: Status) -> Status {
