@@ -86,3 +86,30 @@ fn hook_1_on_halted_runs_only_for_halted_running_nodes() {
     t.halt();
     calls!(t, ["halt b", "halt seq"]);
 }
+
+/// A context whose actions borrow it mutably in temporaries that live to the
+/// end of their expression (a `Drain` is dropped only then).
+pub struct Inbox {
+    pub messages: Vec<u8>,
+}
+
+bt::bt! {
+    tree Drains(inbox: Inbox) {
+        sequence {
+            action(inbox.messages.drain(..).next().is_some())
+            action(inbox.messages.drain(..).next().is_some())
+        }
+    }
+}
+
+// LEAF-2: each action's expression is evaluated on its own, so two that
+// each hold a mutable borrow of the context until their end compile, and
+// the second sees what the first left (the first drained everything).
+#[test]
+fn leaf_2_actions_borrowing_the_context_in_temporaries() {
+    let mut inbox = Inbox {
+        messages: vec![1, 2],
+    };
+    assert_eq!(Drains::new().tick(&mut inbox), F);
+    assert!(inbox.messages.is_empty());
+}

@@ -169,7 +169,7 @@ impl Emitter<'_> {
     /// [`children_gate`](Self::children_gate), for the gate constant of
     /// node `id` when `read` holds the gates the code outside the constants
     /// reads: the gate of each child action not among them is written out
-    /// (`__bt::can_run(..)`) rather than named, since a constant that only
+    /// (a test of its bit in `__BT_ACTION_TYPES_{n}`) rather than named, since a constant that only
     /// its parent's reads costs rustc a body to check and evaluate for
     /// nothing.
     fn children_gate_inlining(
@@ -549,14 +549,18 @@ impl Emitter<'_> {
         let per = crate::lower::ACTIONS_PER_FUNCTION as usize;
         (typed.chunks(per).zip(0..))
             .map(|(actions, n)| {
-                // Tuples of at most 12, which `__bt::Actions` is implemented for.
-                let groups = actions.chunks(12).map(|group| {
-                    let values = group.iter().map(|expr| {
-                        let span = crate::lower::first_span(expr);
-                        quote_spanned!(span=> (&__bt::value(#expr)).typed())
-                    });
-                    quote!((#(#values,)*))
+                // A statement each, so that an expression's temporaries (a
+                // borrow of the context in a `Drain`, say) end with it.
+                let names: Vec<Ident> = (0..actions.len())
+                    .map(|i| format_ident!("__bt_t{}", i))
+                    .collect();
+                let values = actions.iter().zip(&names).map(|(expr, name)| {
+                    let span = crate::lower::first_span(expr);
+                    let typed = quote_spanned!(span=> (&__bt::value(#expr)).typed());
+                    quote!(let #name = #typed;)
                 });
+                // Tuples of at most 12, which `__bt::Actions` is implemented for.
+                let groups = names.chunks(12).map(|group| quote!((#(#group,)*)));
                 let (f, types) = action_types(n);
                 // The borrow decides which `typed` method lookup picks.
                 quote! {
@@ -565,6 +569,7 @@ impl Emitter<'_> {
                         // Only a value that is no `IntoStatus` needs the fallback.
                         #[allow(unused_imports)]
                         use __bt::{ByFallback as _, ByType as _};
+                        #(#values)*
                         (#(#groups,)*)
                     }
                     const #types: __bt::ActionTypes = __bt::action_types(&#name::#f);
