@@ -9,7 +9,7 @@
 //! it is (autoref specialisation, decided at the call, where `T` is known).
 
 use crate::Registry;
-use bt_runtime::{Clock, Control, Decorator, IntoStatus, Status, Task, Tree};
+use bt_runtime::{Clock, Control, Decorator, Status, Task, Tree};
 use core::marker::PhantomData;
 
 /// Conditions under the canonical texts of their expressions.
@@ -39,12 +39,6 @@ pub fn hooks<C: ?Sized + 'static>(r: Registry<C>, all: &Hooks<C>) -> Registry<C>
 /// Registers the `switch` selectors `all`, by their keys.
 pub fn switches<C: ?Sized + 'static>(r: Registry<C>, all: &Switches<C>) -> Registry<C> {
     all.iter().fold(r, |r, &(key, f)| r.switch(key, f))
-}
-
-/// An action's value as a status.
-#[inline(always)]
-pub fn status<S: IntoStatus>(value: S) -> Status {
-    value.into_status()
 }
 
 /// Marks `C` and `T` without owning either.

@@ -488,20 +488,20 @@ impl Emitter<'_> {
         for node in &self.tree.nodes {
             let gate = format_ident!("__BT_RUNS_{}", node.id);
             let used = self.used_gates.borrow().contains(&node.id);
-            match (&node.kind, node.runs) {
-                (_, Runs::Never) => {}
-                (_, _) if !used => {}
-                (Kind::Action { inline: false, .. }, _) if self.typed[node.id].is_some() => {
-                    let n = self.typed[node.id].into_iter().collect::<Vec<_>>();
-                    let can_run = self.can_run(&n);
+            match (&node.kind, node.runs, self.typed[node.id]) {
+                (_, Runs::Never, _) => {}
+                (_, _, _) if !used => {}
+                // A typed action's gate is its bit.
+                (_, _, Some(n)) => {
+                    let can_run = self.can_run(&[n]);
                     items.push(quote!(const #gate: bool = #(#can_run)||*;));
                 }
-                (Kind::Subtree { tree, .. }, _) => {
+                (Kind::Subtree { tree, .. }, _, _) => {
                     items.push(quote!(const #gate: bool = <#tree>::__BT_CAN_RUN;));
                 }
                 // A node that always can run is `true` wherever it is asked.
-                (_, Runs::Always) => {}
-                (_, _) => {
+                (_, Runs::Always, _) => {}
+                (_, _, None) => {
                     let any = self.children_gate_inlining(node.id, Some(&read));
                     items.push(quote!(const #gate: bool = #any;));
                 }
