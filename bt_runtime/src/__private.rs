@@ -476,19 +476,6 @@ pub fn stop<T: Zero, C: Cell<T>>(cursor: &mut C, status: Status, at: T) -> Statu
     status
 }
 
-/// A sequence's or fallback's child result (SEQ-1, FB-1): whether the node
-/// stops at it. A `go` result (success in a sequence, failure in a
-/// fallback) moves on and means not every child was skipped.
-#[inline]
-pub fn stops(status: Status, go: Status, skipped: &mut bool) -> bool {
-    if status == go {
-        *skipped = false;
-        false
-    } else {
-        !matches!(status, Status::Skipped)
-    }
-}
-
 /// A sequence's or fallback's pass over its children (SEQ-1, FB-1), which
 /// the generated code writes as one `||` chain, a child a line:
 /// `k.at(2) && k.go(child)` ticks child 2 unless the cursor resumed past it,
@@ -570,12 +557,88 @@ impl<T: Copy + PartialOrd + Zero + From<u8>, const SEQ: bool> Steps<T, SEQ> {
     }
 }
 
-/// A reactive node stopping at child `at`: remembers which child stopped it
-/// and returns that child's `status`.
-#[inline]
-pub fn at<T>(stopped: &mut T, status: Status, at: T) -> Status {
-    *stopped = at;
-    status
+/// A reactive node's pass over its children (RSEQ-1, RSEQ-2, RFB-1), which
+/// the generated code writes as one `||` chain, a child a line:
+/// `k.go(2, child)` is true where child 2 stops the node, which ends the
+/// chain there. Every pass starts at the first child; the cursor (the child
+/// left running plus one, 0 when none) only says which child to halt when
+/// another one stops the node. `SEQ` is a reactive sequence (success moves
+/// on); a reactive fallback otherwise.
+#[derive(Clone, Copy, Debug)]
+pub struct Reactive<T, const SEQ: bool> {
+    /// The child left running by the last pass (plus one).
+    running: T,
+    /// The child that stopped the node (plus one), 0 while none has.
+    at: T,
+    /// The cursor to store, as in [`Steps`]: written where a child stops
+    /// the node running, so that each stop writes its own constant.
+    cursor: T,
+    /// The node's result so far, as in [`Steps`].
+    status: Status,
+}
+
+/// A reactive sequence's pass (RSEQ-1).
+pub type ReactiveSequence<T> = Reactive<T, true>;
+/// A reactive fallback's pass (RFB-1).
+pub type ReactiveFallback<T> = Reactive<T, false>;
+
+impl<T: Copy + PartialOrd + Zero, const SEQ: bool> Reactive<T, SEQ> {
+    const GO: Status = if SEQ {
+        Status::Success
+    } else {
+        Status::Failure
+    };
+
+    /// A pass after one that left child `running` (plus one) running.
+    #[inline]
+    pub fn new(running: T) -> Self {
+        Reactive {
+            running,
+            at: T::ZERO,
+            cursor: T::ZERO,
+            status: Status::Skipped,
+        }
+    }
+
+    /// Child `mark`'s `status`: whether it stops the node.
+    #[inline]
+    pub fn go(&mut self, mark: T, status: Status) -> bool {
+        if status == Self::GO {
+            self.status = status;
+            return false;
+        }
+        if matches!(status, Status::Skipped) {
+            return false;
+        }
+        self.status = status;
+        self.at = mark;
+        if matches!(status, Status::Running) {
+            self.cursor = mark;
+        }
+        true
+    }
+
+    /// The child to halt (plus one), 0 for none: the one left running by
+    /// the last pass where a child before it stopped the node this time,
+    /// so that it was not ticked (RSEQ-2). A child that was ticked again
+    /// either stopped the node itself or finished.
+    #[inline]
+    pub fn halts(&self) -> T {
+        if self.at != T::ZERO && self.running > self.at {
+            self.running
+        } else {
+            T::ZERO
+        }
+    }
+
+    /// The node's result, its cursor stored: the stopping child's status
+    /// (the cursor kept while it runs); else skipped when every child
+    /// skipped, or the status that moves on.
+    #[inline]
+    pub fn end<C: Cell<T>>(self, cursor: &mut C) -> Status {
+        cursor.set(self.cursor);
+        self.status
+    }
 }
 
 /// A `sequence_with_memory` while it ticks (SEQM-1 to SEQM-3): where it

@@ -260,6 +260,25 @@ fn rfb_1_earlier_running_child_halts_the_later_one() {
     calls!(t, ["a", "b", "c"]);
 }
 
+// RFB-1: the running child ticked again and finishing is not halted, whether
+// the node then ends with every child done or that child stops it.
+#[test]
+fn rfb_1_running_child_that_finishes_is_not_halted() {
+    let mut t = Twin::<RFb3>::new(TREES);
+    t.plan("a", &[F, F, F, F])
+        .plan("b", &[R, F, R, S])
+        .plan("c", &[F]);
+    assert_eq!(t.tick(), R);
+    calls!(t, ["a", "b"]);
+    assert_eq!(t.tick(), F);
+    calls!(t, ["a", "b", "c"]);
+    assert_eq!(t.tick(), R);
+    calls!(t, ["a", "b"]);
+    assert_eq!(t.tick(), S);
+    calls!(t, ["a", "b"]);
+    t.assert_plans_used();
+}
+
 // RFB-1: all skipped returns K.
 #[test]
 fn rfb_1_all_skipped() {

@@ -563,7 +563,10 @@ impl Emitter<'_> {
                 let groups = names.chunks(12).map(|group| quote!((#(#group,)*)));
                 let (f, types) = action_types(n);
                 // The borrow decides which `typed` method lookup picks.
+                // `#[inline]`: never called, so that it is never compiled to
+                // machine code either (only type-checked).
                 quote! {
+                    #[inline]
                     #[allow(clippy::needless_borrow)]
                     fn #f #params (#ctx: &mut #ty) -> impl __bt::Actions #clause {
                         // Only a value that is no `IntoStatus` needs the fallback.

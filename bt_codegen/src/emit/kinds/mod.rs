@@ -44,8 +44,8 @@ impl Emitter<'_> {
                 Control::Sequence => self.sequence(id, true),
                 Control::Fallback => self.sequence(id, false),
                 Control::SequenceWithMemory => self.sequence_with_memory(id),
-                Control::ReactiveSequence => Body::block(self.reactive(id, true)),
-                Control::ReactiveFallback => Body::block(self.reactive(id, false)),
+                Control::ReactiveSequence => self.reactive(id, true),
+                Control::ReactiveFallback => self.reactive(id, false),
                 Control::Parallel {
                     success,
                     failure,

@@ -1,9 +1,9 @@
 //! Sequences and fallbacks: SEQ, SEQM, RSEQ, FB, RFB. Cursor reads and
 //! `Running` paths behind children that cannot run fold away.
 
+use crate::emit::Emitter;
 use crate::emit::state::{CHILD_RUNNING, Field};
 use crate::emit::tick::Body;
-use crate::emit::{Emitter, block_label, status};
 use crate::lower::Runs;
 use bt_grammar::Control;
 use proc_macro2::{Literal, TokenStream};
@@ -121,59 +121,37 @@ impl Emitter<'_> {
     }
 
     /// `reactive_sequence` (RSEQ-1, RSEQ-2) and `reactive_fallback` (RFB-1):
-    /// every tick starts at child 0; the slot holds the running child plus
-    /// one. A later child left running is halted once, after the child that
+    /// every tick starts at child 0, in one `||` chain decided by the
+    /// runtime's `Reactive`; the slot holds the running child plus one. A
+    /// later child left running is halted once, after the child that
     /// stopped the node (RSEQ-2's order).
-    pub(super) fn reactive(&self, id: usize, seq: bool) -> TokenStream {
+    pub(super) fn reactive(&self, id: usize, seq: bool) -> Body {
         let node = self.node(id);
-        let l = block_label("", id);
-        let go = status(seq);
-        let typed = node.runs != Runs::Never;
+        let steps = if seq {
+            quote!(__bt::ReactiveSequence)
+        } else {
+            quote!(__bt::ReactiveFallback)
+        };
+        let cursor = node.runs != Runs::Never;
         let children = node.children.iter().enumerate().map(|(i, &c)| {
             let child = self.tick(c);
             let mark = self.index(id, i + 1);
-            let stop = if typed {
-                quote!(__bt::at(&mut __bt_at, __bt_c, #mark))
-            } else {
-                quote!(__bt_c)
-            };
-            // A running child that finished is no longer the one to halt.
-            let finished = (typed && self.node(c).runs != Runs::Never)
-                .then(|| quote!(if __bt_running == #mark { __bt_running = 0; }));
-            quote! {
-                let __bt_c = #child;
-                if __bt::stops(__bt_c, #go, &mut __bt_skipped) {
-                    break #l #stop;
-                }
-                #finished
-            }
+            quote!(__bt_k.go(#mark, #child))
         });
-        if !typed {
-            return quote! {
-                #l: {
-                    let mut __bt_skipped = true;
-                    #(#children)*
-                    if __bt_skipped { __BtSkipped } else { #go }
-                }
-            };
-        }
-        let int = self.int(id);
-        let get = self.get(id);
-        let halt = self.halt_running_child(id, 1, quote!(__bt_running), None);
-        let store = self.set(id, quote!(if __bt_r == __BtRunning { __bt_at } else { 0 }));
-        quote! {{
-            let mut __bt_running: #int = #get;
-            let mut __bt_at: #int = 0;
-            let __bt_r = #l: {
-                let mut __bt_skipped = true;
-                #(#children)*
-                if __bt_skipped { __BtSkipped } else { #go }
-            };
-            if __bt_running != 0 && __bt_running != __bt_at {
+        let f = self.field(id);
+        let (from, cell) = if cursor {
+            (self.get(id), quote!(&mut self.#f))
+        } else {
+            (quote!(0u8), quote!(&mut __bt::Off))
+        };
+        let halt = self.halt_running_child(id, 1, quote!(__bt_k.halts()), None);
+        Body {
+            stmts: quote! {
+                let mut __bt_k = #steps::new(#from);
+                let _ = #(#children)||*;
                 #halt
-            }
-            #store
-            __bt_r
-        }}
+            },
+            value: quote!(__bt_k.end(#cell)),
+        }
     }
 }
