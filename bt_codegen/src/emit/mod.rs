@@ -559,8 +559,16 @@ impl Emitter<'_> {
                     let typed = quote_spanned!(span=> (&__bt::value(#expr)).typed());
                     quote!(let #name = #typed;)
                 });
-                // Tuples of at most 12, which `__bt::Actions` is implemented for.
-                let groups = names.chunks(12).map(|group| quote!((#(#group,)*)));
+                // Tuples of 6 names (a line each when printed), nested in
+                // tuples of at most 12, which `__bt::Actions` is implemented for.
+                let mut groups: Vec<TokenStream> =
+                    names.chunks(6).map(|group| quote!((#(#group,)*))).collect();
+                while groups.len() > 12 {
+                    groups = groups
+                        .chunks(12)
+                        .map(|group| quote!((#(#group,)*)))
+                        .collect();
+                }
                 let (f, types) = action_types(n);
                 // The borrow decides which `typed` method lookup picks.
                 // `#[inline]`: never called, so that it is never compiled to
