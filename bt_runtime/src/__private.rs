@@ -97,6 +97,15 @@ macro_rules! masks {
                 self.running & (1 << i) != 0
             }
 
+            /// Reports leaf `id`, child `i`, halted if it runs: a plain
+            /// action's halt, a line of the parallel node's halt.
+            #[inline]
+            pub fn halt_leaf<O: Observer>(&self, i: u32, obs: &mut O, id: NodeId) {
+                if self.runs(i) {
+                    obs.on_halt(id);
+                }
+            }
+
             /// Records child `i`'s status; 1 if it was skipped, for the count
             /// of children skipped in this tick.
             #[inline]
@@ -261,6 +270,15 @@ macro_rules! parallel {
             #[inline]
             pub fn halts(&self, i: u32) -> bool {
                 matches!(self.status, Status::Success | Status::Failure) && self.masks.runs(i)
+            }
+
+            /// Reports leaf `id`, child `i`, halted if [`Parallel::halts`]
+            /// says so: a plain action's halt, in a line.
+            #[inline]
+            pub fn halt_leaf<O: Observer>(&self, i: u32, obs: &mut O, id: NodeId) {
+                if self.halts(i) {
+                    obs.on_halt(id);
+                }
             }
 
             /// Stores the masks (cleared when the node finished) and returns

@@ -25,6 +25,12 @@ bt! {
             }
         }
     }
+    tree Par(s: Script) {
+        parallel(success = 1) {
+            action(s.run("a"))
+            action(s.run("b"))
+        }
+    }
     tree Yielding(s: Script) {
         sequence_with_memory {
             action(s.run("a"))
@@ -54,6 +60,25 @@ impl Events {
     fn take(&mut self) -> Vec<String> {
         std::mem::take(&mut self.0)
     }
+}
+
+// PAR-2, PAR-3 as events: plain actions left running are reported halted,
+// in order, where the node finishes and where the tree is halted.
+#[test]
+fn par_3_halt_events_of_plain_actions() {
+    let (mut t, mut s, mut ev) = (Par::new(), Script::default(), Events::default());
+    s.plan("a", &[R, S, R]).plan("b", &[R, R]);
+    t.tick_with(&mut s, &mut ev);
+    ev.take();
+    t.tick_with(&mut s, &mut ev);
+    assert_eq!(
+        ev.take(),
+        ["enter 0", "enter 1", "result 1 S", "halt 2", "result 0 S"]
+    );
+    t.tick_with(&mut s, &mut ev);
+    ev.take();
+    t.halt_with(&mut s, &mut ev);
+    assert_eq!(ev.take(), ["halt 1", "halt 2", "halt 0"]);
 }
 
 // RSEQ-2 as events: the earlier child is ticked first, then the later

@@ -156,7 +156,7 @@ impl Emitter<'_> {
     /// child (`inverter`, `force_*`, `run_once`), when neither has a guard or
     /// an `#[on_halted]` hook. The root keeps its method, which the tree's
     /// `halt` calls.
-    fn halted_inline(&self, id: usize) -> bool {
+    pub(super) fn halted_inline(&self, id: usize) -> bool {
         use bt_grammar::Decorator as D;
         let node = self.node(id);
         let passes = matches!(

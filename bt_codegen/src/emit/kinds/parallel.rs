@@ -46,12 +46,20 @@ impl Emitter<'_> {
             .iter()
             .enumerate()
             .filter(|(_, c)| self.node(**c).runs != Runs::Never)
-            .map(|(i, &c)| {
-                let bit = Literal::u32_unsuffixed(i as u32);
-                let halt = self.halt_child(c);
-                quote!(if __bt_m.runs(#bit) { #halt })
-            })
+            .map(|(i, &c)| self.halt_if(i, c, quote!(runs)))
             .collect()
+    }
+
+    /// Halts child `c`, the parallel node's `i`th, where `__bt_m.#test(i)`
+    /// says so; a plain action's halt (only reporting it) in one call.
+    fn halt_if(&self, i: usize, c: usize, test: TokenStream) -> TokenStream {
+        let bit = Literal::u32_unsuffixed(i as u32);
+        if self.is_plain_leaf(c) && self.halted_inline(c) {
+            let n = Literal::usize_unsuffixed(c);
+            return quote!(__bt_m.halt_leaf(#bit, __bt_obs, #n););
+        }
+        let halt = self.halt_child(c);
+        quote!(if __bt_m.#test(#bit) { #halt })
     }
 
     /// One `||` chain of the children, each ticked unless it completed
@@ -70,11 +78,7 @@ impl Emitter<'_> {
             .iter()
             .enumerate()
             .filter(|(_, c)| self.node(**c).runs != Runs::Never)
-            .map(|(i, &c)| {
-                let bit = Literal::u32_unsuffixed(i as u32);
-                let halt = self.halt_child(c);
-                quote!(if __bt_m.halts(#bit) { #halt })
-            });
+            .map(|(i, &c)| self.halt_if(i, c, quote!(halts)));
         let (f, ty) = (self.field(id), self.masks_type(id));
         let get = Self::get_slot(&f, &ty);
         Body {
