@@ -88,6 +88,23 @@ fn subtree_on_a_place() {
     );
 }
 
+#[test]
+fn parallel_halts() {
+    snapshot(
+        "parallel_halts",
+        "A parallel node over plain actions and a sequence: what it halts where it finishes, and where the tree is halted.",
+        quote! {
+            tree Patrol(r: Robot) {
+                parallel(success = 1) {
+                    action(r.drive())
+                    action(r.scan())
+                    sequence { condition(r.clear) action(r.report()) }
+                }
+            }
+        },
+    );
+}
+
 /// Every node, guard and hook (the tree of `examples/every_node.rs`): the
 /// expansion must be valid Rust for syn, so that prettyplease and
 /// cargo-expand can show it.

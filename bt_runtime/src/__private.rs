@@ -694,7 +694,7 @@ impl<T: Copy + PartialEq + Zero> Memory<T> {
     /// before this tick and succeeded within it makes the node yield
     /// (SEQM-3), so the caller can interrupt.
     #[inline]
-    pub fn step(
+    fn step(
         &mut self,
         status: Status,
         i: T,
@@ -785,7 +785,7 @@ impl<T: Copy + PartialEq + Zero> Memory<T> {
 
     /// Every child done: back to the first, and the node's result.
     #[inline]
-    pub fn done(&mut self) -> Status {
+    fn done(&mut self) -> Status {
         self.place = T::ZERO;
         self.running = false;
         if self.skipped {

@@ -90,21 +90,19 @@ impl Emitter<'_> {
 
     /// Halts the running child that `slot` names: child `i` is named by
     /// `i + offset` (cursors store the index, reactive slots the index plus
-    /// one). Children that cannot run have no arm; with `after: Some(i)`,
-    /// only children after `i` do, since no other can be running there.
+    /// one). Children that cannot run have no arm.
     pub(super) fn halt_running_child(
         &self,
         id: usize,
         offset: usize,
         slot: TokenStream,
-        after: Option<usize>,
     ) -> TokenStream {
         let node = self.node(id);
         let arms: Vec<TokenStream> = node
             .children
             .iter()
             .enumerate()
-            .filter(|(i, c)| self.node(**c).runs != Runs::Never && after.is_none_or(|a| *i > a))
+            .filter(|(_, c)| self.node(**c).runs != Runs::Never)
             .filter_map(|(i, &c)| {
                 let idx = self.index(id, i + offset);
                 self.halt_call(c).map(|halt| quote!(#idx => #halt,))

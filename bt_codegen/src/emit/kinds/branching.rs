@@ -243,7 +243,7 @@ impl Emitter<'_> {
     /// Switch `id`'s method halting the running arm (`running`, the arm plus
     /// one, 0 for none) when the arm chosen (`chosen`) is another.
     pub(in crate::emit) fn halt_others_method(&self, id: usize) -> TokenStream {
-        let halt = self.halt_running_child(id, 1, quote!(__bt_running), None);
+        let halt = self.halt_running_child(id, 1, quote!(__bt_running));
         let (ctx, ty, int) = (self.ctx(), &self.tree.context, self.int(id));
         let f = Self::halt_others(id);
         let (params, clause) = self.method_generics(true);

@@ -34,7 +34,7 @@ impl Emitter<'_> {
     /// Halts the child a cursor names (the child plus one) and resets the
     /// cursor: sequences, fallbacks, reactive nodes and `switch`.
     pub(super) fn halt_cursor(&self, id: usize) -> TokenStream {
-        let running = self.halt_running_child(id, 1, self.get(id), None);
+        let running = self.halt_running_child(id, 1, self.get(id));
         let reset = self.set(id, quote!(0));
         quote!(#running #reset)
     }
@@ -42,7 +42,7 @@ impl Emitter<'_> {
     /// SEQM-2: halting keeps the place; the child there is halted if it runs.
     pub(super) fn halt_sequence_with_memory(&self, id: usize) -> TokenStream {
         let f = self.field(id);
-        let halt = self.halt_running_child(id, 0, quote!(self.#f), None);
+        let halt = self.halt_running_child(id, 0, quote!(self.#f));
         self.if_child_running(id, halt)
     }
 
@@ -72,7 +72,7 @@ impl Emitter<'_> {
         let (from, cell) = if cursor {
             (self.get(id), quote!(&mut self.#f))
         } else {
-            (quote!(0u8), quote!(&mut __bt::Off))
+            (self.index(id, 0), quote!(&mut __bt::Off))
         };
         Body {
             stmts: quote! {
@@ -139,12 +139,13 @@ impl Emitter<'_> {
             quote!(__bt_k.go(#mark, #child))
         });
         let f = self.field(id);
+        // Without a cursor, a zero of the marks' type (`u16` past 254 children).
         let (from, cell) = if cursor {
             (self.get(id), quote!(&mut self.#f))
         } else {
-            (quote!(0u8), quote!(&mut __bt::Off))
+            (self.index(id, 0), quote!(&mut __bt::Off))
         };
-        let halt = self.halt_running_child(id, 1, quote!(__bt_k.halts()), None);
+        let halt = self.halt_running_child(id, 1, quote!(__bt_k.halts()));
         Body {
             stmts: quote! {
                 let mut __bt_k = #steps::new(#from);
