@@ -11,16 +11,18 @@
 #                                         #   constant evaluation (about 1.5 minutes)
 #   bash bench/compile_cost.sh --debug    # the whole debug build, code generation too
 #                                         #   (about 2.5 minutes)
+#   bash bench/compile_cost.sh --release  # the whole release build (about 4 minutes)
 #   bash bench/compile_cost.sh --optimised-macro  # with the macro built optimised, as a
 #                                         #   project can ask (`build-override`); with
 #                                         #   --debug or without
 set -euo pipefail
 cd "$(dirname "$0")/.."
 command -v valgrind >/dev/null || { echo "compile_cost.sh needs valgrind" >&2; exit 1; }
-emit=metadata setup=(--setup)
+emit=metadata setup=(--setup) profile=() what="front end"
 for arg in "$@"; do
   case $arg in
-    --debug) emit=link ;;
+    --debug) emit=link what="debug build" ;;
+    --release) emit=link profile=(--release) what="release build" ;;
     --optimised-macro) setup+=(--optimised-macro) ;;
     *) echo "compile_cost.sh: unknown argument $arg" >&2; exit 1 ;;
   esac
@@ -28,10 +30,10 @@ done
 bash bench/compile_time.sh "${setup[@]}"
 work=target/compile_time
 cd "$work"
-CARGO_INCREMENTAL=0 CARGO_TARGET_DIR=target cargo build -q
+CARGO_INCREMENTAL=0 CARGO_TARGET_DIR=target cargo build -q ${profile[@]+"${profile[@]}"}
 touch src/lib.rs
 # The crate's own rustc command, as cargo runs it.
-cmd=$(CARGO_INCREMENTAL=0 CARGO_TARGET_DIR=target cargo build -v 2>&1 |
+cmd=$(CARGO_INCREMENTAL=0 CARGO_TARGET_DIR=target cargo build -v ${profile[@]+"${profile[@]}"} 2>&1 |
   sed -n 's/^ *Running `\(.*--crate-name bt_compile_time.*\)`$/\1/p' | tail -1)
 [ -n "$cmd" ] || { echo "compile_cost.sh: cargo did not rebuild the crate" >&2; exit 1; }
 out=$(mktemp -d)
@@ -41,6 +43,6 @@ cmd=$(printf '%s' "$cmd" |
 CARGO_MANIFEST_DIR=$(pwd) valgrind --tool=callgrind --cache-sim=no --trace-children=yes \
   --callgrind-out-file="$out/callgrind.%p" bash -c "$cmd" >/dev/null 2>"$out/valgrind.log" ||
   { tail -20 "$out/valgrind.log" >&2; exit 1; }
-cat "$out"/callgrind.* | awk -v emit="$emit" \
-  '/^totals:/ { s += $2 } END { printf "rustc instructions (--emit=%s): %.0f M\n", emit, s / 1e6 }'
+cat "$out"/callgrind.* | awk -v emit="$emit" -v what="$what" \
+  '/^totals:/ { s += $2 } END { printf "rustc instructions, %s (--emit=%s): %.0f M\n", what, emit, s / 1e6 }'
 rm -rf "$out"
