@@ -494,6 +494,35 @@ pub fn stop<T: Zero, C: Cell<T>>(cursor: &mut C, status: Status, at: T) -> Statu
     status
 }
 
+/// The status that moves a sequence (`seq`) or a fallback on to its next
+/// child: success or failure.
+const fn moves_on(seq: bool) -> Status {
+    if seq {
+        Status::Success
+    } else {
+        Status::Failure
+    }
+}
+
+/// Child `mark`'s `status` in a sequence's or fallback's pass, plain or
+/// reactive, where `go` moves on: whether it stops the node. `result` is
+/// the node's result so far; a child that stops it running is its `cursor`.
+#[inline]
+fn stops<T>(result: &mut Status, cursor: &mut T, go: Status, mark: T, status: Status) -> bool {
+    if status == go {
+        *result = status;
+        return false;
+    }
+    if matches!(status, Status::Skipped) {
+        return false;
+    }
+    *result = status;
+    if matches!(status, Status::Running) {
+        *cursor = mark;
+    }
+    true
+}
+
 /// A sequence's or fallback's pass over its children (SEQ-1, FB-1), which
 /// the generated code writes as one `||` chain, a child a line:
 /// `k.at(2) && k.go(child)` ticks child 2 unless the cursor resumed past it,
@@ -517,11 +546,7 @@ pub type Sequence<T> = Steps<T, true>;
 pub type Fallback<T> = Steps<T, false>;
 
 impl<T: Copy + PartialOrd + Zero + From<u8>, const SEQ: bool> Steps<T, SEQ> {
-    const GO: Status = if SEQ {
-        Status::Success
-    } else {
-        Status::Failure
-    };
+    const GO: Status = moves_on(SEQ);
 
     /// Resumes at the cursor `from` (the running child plus one, 0 when
     /// idle). A resumed node has seen its earlier children finish, so it is
@@ -551,18 +576,13 @@ impl<T: Copy + PartialOrd + Zero + From<u8>, const SEQ: bool> Steps<T, SEQ> {
     /// The child's `status`: whether it stops the node.
     #[inline]
     pub fn go(&mut self, status: Status) -> bool {
-        if status == Self::GO {
-            self.status = status;
-            return false;
-        }
-        if matches!(status, Status::Skipped) {
-            return false;
-        }
-        self.status = status;
-        if matches!(status, Status::Running) {
-            self.cursor = self.mark;
-        }
-        true
+        stops(
+            &mut self.status,
+            &mut self.cursor,
+            Self::GO,
+            self.mark,
+            status,
+        )
     }
 
     /// The node's result, its cursor stored: the stopping child's status
@@ -601,11 +621,7 @@ pub type ReactiveSequence<T> = Reactive<T, true>;
 pub type ReactiveFallback<T> = Reactive<T, false>;
 
 impl<T: Copy + PartialOrd + Zero, const SEQ: bool> Reactive<T, SEQ> {
-    const GO: Status = if SEQ {
-        Status::Success
-    } else {
-        Status::Failure
-    };
+    const GO: Status = moves_on(SEQ);
 
     /// A pass after one that left child `running` (plus one) running.
     #[inline]
@@ -621,19 +637,11 @@ impl<T: Copy + PartialOrd + Zero, const SEQ: bool> Reactive<T, SEQ> {
     /// Child `mark`'s `status`: whether it stops the node.
     #[inline]
     pub fn go(&mut self, mark: T, status: Status) -> bool {
-        if status == Self::GO {
-            self.status = status;
-            return false;
+        let stops = stops(&mut self.status, &mut self.cursor, Self::GO, mark, status);
+        if stops {
+            self.at = mark;
         }
-        if matches!(status, Status::Skipped) {
-            return false;
-        }
-        self.status = status;
-        self.at = mark;
-        if matches!(status, Status::Running) {
-            self.cursor = mark;
-        }
-        true
+        stops
     }
 
     /// The child to halt (plus one), 0 for none: the one left running by
