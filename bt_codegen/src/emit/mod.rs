@@ -169,9 +169,9 @@ impl Emitter<'_> {
     /// [`children_gate`](Self::children_gate), for the gate constant of
     /// node `id` when `read` holds the gates the code outside the constants
     /// reads: the gate of each child action not among them is written out
-    /// (a test of its bit in `__BT_ACTION_TYPES_{n}`) rather than named, since a constant that only
-    /// its parent's reads costs rustc a body to check and evaluate for
-    /// nothing.
+    /// (a test of its bit in `__BT_ACTION_TYPES_{n}`) rather than named,
+    /// since a constant that only its parent's reads costs rustc a body to
+    /// check and evaluate for nothing.
     fn children_gate_inlining(
         &self,
         id: usize,

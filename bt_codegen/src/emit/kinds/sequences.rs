@@ -68,18 +68,25 @@ impl Emitter<'_> {
                 quote!(__bt_k.go(#child))
             }
         });
-        let f = self.field(id);
-        let (from, cell) = if cursor {
-            (self.get(id), quote!(&mut self.#f))
-        } else {
-            (self.index(id, 0), quote!(&mut __bt::Off))
-        };
+        let (from, cell) = self.cursor_slot(id, cursor);
         Body {
             stmts: quote! {
                 let mut __bt_k = #steps::new(#from);
                 let _ = #(#children)||*;
             },
             value: quote!(__bt_k.end(#cell)),
+        }
+    }
+
+    /// A sequence's, fallback's or reactive node's cursor as its pass reads
+    /// it and the slot it is stored in; without a `cursor` (no child can
+    /// run), a zero of the marks' type (`u16` past 254 children) and `Off`.
+    fn cursor_slot(&self, id: usize, cursor: bool) -> (TokenStream, TokenStream) {
+        if cursor {
+            let f = self.field(id);
+            (self.get(id), quote!(&mut self.#f))
+        } else {
+            (self.index(id, 0), quote!(&mut __bt::Off))
         }
     }
 
@@ -138,13 +145,7 @@ impl Emitter<'_> {
             let mark = self.index(id, i + 1);
             quote!(__bt_k.go(#mark, #child))
         });
-        let f = self.field(id);
-        // Without a cursor, a zero of the marks' type (`u16` past 254 children).
-        let (from, cell) = if cursor {
-            (self.get(id), quote!(&mut self.#f))
-        } else {
-            (self.index(id, 0), quote!(&mut __bt::Off))
-        };
+        let (from, cell) = self.cursor_slot(id, cursor);
         let halt = self.halt_running_child(id, 1, quote!(__bt_k.halts()));
         Body {
             stmts: quote! {
