@@ -15,15 +15,20 @@
 #   bash bench/compile_cost.sh --optimised-macro  # with the macro built optimised, as a
 #                                         #   project can ask (`build-override`); with
 #                                         #   --debug or without
+#   bash bench/compile_cost.sh --release --phases  # and where rustc spends them (with
+#                                         #   any of the above): the macro, type and
+#                                         #   borrow checking, constant evaluation,
+#                                         #   MIR and LLVM optimisation, machine code
 set -euo pipefail
 cd "$(dirname "$0")/.."
 command -v valgrind >/dev/null || { echo "compile_cost.sh needs valgrind" >&2; exit 1; }
-emit=metadata setup=(--setup) profile=() what="front end"
+emit=metadata setup=(--setup) profile=() what="front end" phases=false
 for arg in "$@"; do
   case $arg in
     --debug) emit=link what="debug build" ;;
     --release) emit=link profile=(--release) what="release build" ;;
     --optimised-macro) setup+=(--optimised-macro) ;;
+    --phases) phases=true ;;
     *) echo "compile_cost.sh: unknown argument $arg" >&2; exit 1 ;;
   esac
 done
@@ -45,4 +50,26 @@ CARGO_MANIFEST_DIR=$(pwd) valgrind --tool=callgrind --cache-sim=no --trace-child
   { tail -20 "$out/valgrind.log" >&2; exit 1; }
 cat "$out"/callgrind.* | awk -v emit="$emit" -v what="$what" \
   '/^totals:/ { s += $2 } END { printf "rustc instructions, %s (--emit=%s): %.0f M\n", what, emit, s / 1e6 }'
+if $phases; then
+  # Each phase's instructions with all it calls, from the toolchain's own
+  # function names (a toolchain that renames one prints "-" for it). rustc
+  # computes what a phase needs when it is first asked for, so a phase can
+  # include work of a later one (type checking a constant that borrow
+  # checking evaluates): the rows overlap and do not add up to the total.
+  command -v callgrind_annotate >/dev/null || { echo "--phases needs callgrind_annotate" >&2; exit 1; }
+  callgrind_annotate --inclusive=yes "$out"/callgrind.* 2>/dev/null | grep -v "'2" > "$out/inclusive.txt"
+  while IFS='|' read -r name pattern; do
+    n=$(grep -F -m1 "$pattern" "$out/inclusive.txt" | awk '{ gsub(",", "", $1); printf "%.0f M", $1 / 1e6 }' || true)
+    printf '  %-44s %10s\n' "$name" "${n:--}"
+  done <<'PHASES'
+the macro (bt!, bt_file!)|BangProcMacro as rustc_expand::base::BangProcMacro>::expand
+type checking|rustc_hir_typeck::typeck_with_inspect::{closure#0}
+borrow checking|rustc_borrowck::mir_borrowck [
+constant evaluation|eval_queries::eval_to_allocation_raw_provider
+MIR optimisation|rustc_mir_transform::run_optimization_passes [
+LLVM optimisation (ThinLTO's included)|rustc_codegen_llvm::back::write::llvm_optimize [
+  of which ThinLTO|WriteBackendMethods>::optimize_thin
+machine code|LLVMRustWriteOutputFile
+PHASES
+fi
 rm -rf "$out"
