@@ -15,6 +15,9 @@
 #   bash bench/compile_cost.sh --optimised-macro  # with the macro built optimised, as a
 #                                         #   project can ask (`build-override`); with
 #                                         #   --debug or without
+#   bash bench/compile_cost.sh --release --one-codegen-unit  # the release build in one
+#                                         #   codegen unit (no ThinLTO), as a project
+#                                         #   can ask for the crate holding its trees
 #   bash bench/compile_cost.sh --release --phases  # and where rustc spends them (with
 #                                         #   any of the above): the macro, type and
 #                                         #   borrow checking, constant evaluation,
@@ -27,7 +30,7 @@ for arg in "$@"; do
   case $arg in
     --debug) emit=link what="debug build" ;;
     --release) emit=link profile=(--release) what="release build" ;;
-    --optimised-macro) setup+=(--optimised-macro) ;;
+    --optimised-macro | --one-codegen-unit) setup+=("$arg") ;;
     --phases) phases=true ;;
     *) echo "compile_cost.sh: unknown argument $arg" >&2; exit 1 ;;
   esac

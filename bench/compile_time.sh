@@ -9,13 +9,16 @@
 # previous build's work, which is not what a changed tree costs).
 #   bash bench/compile_time.sh                   # as a new user's crate builds
 #   bash bench/compile_time.sh --optimised-macro # with the macro itself optimised
+#   bash bench/compile_time.sh --one-codegen-unit # the crate's release build in one
+#                                                 # codegen unit, so without ThinLTO
 #   bash bench/compile_time.sh --setup           # only write the crate (in target/compile_time)
 #                                                # (with --optimised-macro too: that crate)
 set -euo pipefail
-optimised=false setup=false
+optimised=false setup=false one_unit=false
 for arg in "$@"; do
   case $arg in
     --optimised-macro) optimised=true ;;
+    --one-codegen-unit) one_unit=true ;;
     --setup) setup=true ;;
     *) echo "compile_time.sh: unknown argument $arg" >&2; exit 1 ;;
   esac
@@ -40,6 +43,11 @@ TOML
 if $optimised; then
   # Cargo builds proc macros unoptimised by default, in release builds too.
   printf '\n[profile.dev.build-override]\nopt-level = 3\n[profile.release.build-override]\nopt-level = 3\n' >> "$work/Cargo.toml"
+fi
+if $one_unit; then
+  # rustc runs ThinLTO between a release build's codegen units, even when
+  # the crate has only one; a single unit skips it.
+  printf '\n[profile.release.package.bt_compile_time]\ncodegen-units = 1\n' >> "$work/Cargo.toml"
 fi
 {
   echo '//! Only the generated benchmark tree and its context.'
