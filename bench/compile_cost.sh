@@ -21,7 +21,8 @@
 #   bash bench/compile_cost.sh --release --phases  # and where rustc spends them (with
 #                                         #   any of the above): the macro, type and
 #                                         #   borrow checking, constant evaluation,
-#                                         #   MIR and LLVM optimisation, machine code
+#                                         #   MIR and LLVM optimisation, ThinLTO,
+#                                         #   machine code
 set -euo pipefail
 cd "$(dirname "$0")/.."
 command -v valgrind >/dev/null || { echo "compile_cost.sh needs valgrind" >&2; exit 1; }
@@ -45,6 +46,7 @@ cmd=$(CARGO_INCREMENTAL=0 CARGO_TARGET_DIR=target cargo build -v ${profile[@]+"$
   sed -n 's/^ *Running `\(.*--crate-name bt_compile_time.*\)`$/\1/p' | tail -1)
 [ -n "$cmd" ] || { echo "compile_cost.sh: cargo did not rebuild the crate" >&2; exit 1; }
 out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
 cmd=$(printf '%s' "$cmd" |
   sed "s/--emit=[^ ]*/--emit=$emit/; s/--error-format=json //; s/--json=[^ ]* //; s|--out-dir [^ ]*|--out-dir $out|")
 # Cargo passes the manifest's folder in the environment: `bt_file!` reads it.
@@ -54,13 +56,16 @@ CARGO_MANIFEST_DIR=$(pwd) valgrind --tool=callgrind --cache-sim=no --trace-child
 cat "$out"/callgrind.* | awk -v emit="$emit" -v what="$what" \
   '/^totals:/ { s += $2 } END { printf "rustc instructions, %s (--emit=%s): %.0f M\n", what, emit, s / 1e6 }'
 if $phases; then
-  # Each phase's instructions with all it calls, from the toolchain's own
-  # function names (a toolchain that renames one prints "-" for it). rustc
-  # computes what a phase needs when it is first asked for, so a phase can
-  # include work of a later one (type checking a constant that borrow
-  # checking evaluates): the rows overlap and do not add up to the total.
+  # Each phase's instructions with all it calls, in rustc's own process (the
+  # linker it starts has a file of its own), from the toolchain's function
+  # names: "-" for a phase that did not run, or whose function a newer
+  # toolchain renamed. rustc computes what a phase needs when it is first
+  # asked for, so a phase can include work of a later one (type checking a
+  # constant that borrow checking evaluates): the rows overlap and do not
+  # add up to the total.
   command -v callgrind_annotate >/dev/null || { echo "--phases needs callgrind_annotate" >&2; exit 1; }
-  callgrind_annotate --inclusive=yes "$out"/callgrind.* 2>/dev/null | grep -v "'2" > "$out/inclusive.txt"
+  rustc_file=$(grep -l -- '^cmd:.*--crate-name bt_compile_time' "$out"/callgrind.* | head -1)
+  callgrind_annotate --inclusive=yes --threshold=100 "$rustc_file" | grep -v "'2" > "$out/inclusive.txt"
   while IFS='|' read -r name pattern; do
     n=$(grep -F -m1 "$pattern" "$out/inclusive.txt" | awk '{ gsub(",", "", $1); printf "%.0f M", $1 / 1e6 }' || true)
     printf '  %-44s %10s\n' "$name" "${n:--}"
@@ -75,4 +80,3 @@ LLVM optimisation (ThinLTO's included)|rustc_codegen_llvm::back::write::llvm_opt
 machine code|LLVMRustWriteOutputFile
 PHASES
 fi
-rm -rf "$out"

@@ -10,9 +10,9 @@
 #   bash bench/compile_time.sh                   # as a new user's crate builds
 #   bash bench/compile_time.sh --optimised-macro # with the macro itself optimised
 #   bash bench/compile_time.sh --one-codegen-unit # the crate's release build in one
-#                                                 # codegen unit, so without ThinLTO
+#                                                # codegen unit, so without ThinLTO
 #   bash bench/compile_time.sh --setup           # only write the crate (in target/compile_time)
-#                                                # (with --optimised-macro too: that crate)
+#                                                # (with either option above: that crate)
 set -euo pipefail
 optimised=false setup=false one_unit=false
 for arg in "$@"; do
