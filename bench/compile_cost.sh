@@ -38,12 +38,13 @@ for arg in "$@"; do
 done
 bash bench/compile_time.sh "${setup[@]}"
 work=target/compile_time
+crate=bt_compile_time # the package compile_time.sh writes
 cd "$work"
 CARGO_INCREMENTAL=0 CARGO_TARGET_DIR=target cargo build -q ${profile[@]+"${profile[@]}"}
 touch src/lib.rs
 # The crate's own rustc command, as cargo runs it.
 cmd=$(CARGO_INCREMENTAL=0 CARGO_TARGET_DIR=target cargo build -v ${profile[@]+"${profile[@]}"} 2>&1 |
-  sed -n 's/^ *Running `\(.*--crate-name bt_compile_time.*\)`$/\1/p' | tail -1)
+  sed -n "s/^ *Running \`\(.*--crate-name $crate.*\)\`\$/\1/p" | tail -1)
 [ -n "$cmd" ] || { echo "compile_cost.sh: cargo did not rebuild the crate" >&2; exit 1; }
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
@@ -64,8 +65,12 @@ if $phases; then
   # constant that borrow checking evaluates): the rows overlap and do not
   # add up to the total.
   command -v callgrind_annotate >/dev/null || { echo "--phases needs callgrind_annotate" >&2; exit 1; }
-  rustc_file=$(grep -l -- '^cmd:.*--crate-name bt_compile_time' "$out"/callgrind.* | head -1)
-  callgrind_annotate --inclusive=yes --threshold=100 "$rustc_file" | grep -v "'2" > "$out/inclusive.txt"
+  rustc_file=$(grep -l -- "^cmd:.*--crate-name $crate" "$out"/callgrind.* | head -1 || true)
+  [ -n "$rustc_file" ] || { echo "--phases: no callgrind file of rustc for $crate" >&2; exit 1; }
+  # Its warnings (Perl's, on some toolchains' symbols) are shown only if it fails.
+  callgrind_annotate --inclusive=yes --threshold=100 "$rustc_file" >"$out/annotated.txt" \
+    2>"$out/annotate.log" || { cat "$out/annotate.log" >&2; exit 1; }
+  grep -v "'2" "$out/annotated.txt" > "$out/inclusive.txt"
   while IFS='|' read -r name pattern; do
     n=$(grep -F -m1 "$pattern" "$out/inclusive.txt" | awk '{ gsub(",", "", $1); printf "%.0f M", $1 / 1e6 }' || true)
     printf '  %-44s %10s\n' "$name" "${n:--}"

@@ -50,10 +50,10 @@ impl Emitter<'_> {
             .collect()
     }
 
-    /// Halts child `c`, the parallel node's `i`th, where `__bt_m.#test(i)`
-    /// says so; a plain action's halt (only reporting it) in one call,
-    /// `halt_leaf`, which both `Masks` (`runs`) and `Parallel` (`halts`)
-    /// implement with their own test, so `test` is not written there.
+    /// Halts child `c`, the parallel node's `i`th, if `__bt_m.#test(i)`.
+    /// A plain action's halt only reports it, so it is one call of
+    /// `__bt_m.halt_leaf`, which `Masks` and `Parallel` each implement with
+    /// the same test as `runs` and `halts`.
     fn halt_if(&self, i: usize, c: usize, test: TokenStream) -> TokenStream {
         let bit = Literal::u32_unsuffixed(i as u32);
         if self.is_plain_leaf(c) && self.halted_inline(c) {
