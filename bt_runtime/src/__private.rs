@@ -362,12 +362,37 @@ pub fn enter<O: Observer>(obs: &mut O, id: NodeId) -> Entered<'_, O> {
     Entered { obs, id }
 }
 
+/// A leaf evaluated where its events are reported elsewhere (around its
+/// guards and hooks) or not at all (in the registry of `bt::dynamic`).
+#[inline]
+pub fn unobserved(none: &mut crate::NoObserver) -> Entered<'_, crate::NoObserver> {
+    Entered { obs: none, id: 0 }
+}
+
 impl<O: Observer> Entered<'_, O> {
     /// Reports and returns the leaf's `status`.
     #[inline]
     pub fn done(self, status: Status) -> Status {
         self.obs.on_result(self.id, status);
         status
+    }
+
+    /// Reports and returns a condition's status: a plain `bool` argument,
+    /// so that any other type is rustc's mismatched-types error at the
+    /// user's expression.
+    #[inline]
+    pub fn cond(self, holds: bool) -> Status {
+        self.done(if holds {
+            Status::Success
+        } else {
+            Status::Failure
+        })
+    }
+
+    /// Reports and returns an action's status (`bt::IntoStatus`).
+    #[inline]
+    pub fn act<S: crate::IntoStatus>(self, status: S) -> Status {
+        self.done(status.into_status())
     }
 }
 

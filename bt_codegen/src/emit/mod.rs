@@ -109,11 +109,24 @@ pub(crate) fn action_types(n: u32) -> (Ident, Ident) {
     )
 }
 
-/// An action's status, converted where the tick (and the registry) use it:
-/// a value that is no `bt::IntoStatus` is reported at the expression, the
-/// same error at each copy, which rustc prints once.
-pub(crate) fn action_status(expr: &TokenStream) -> TokenStream {
-    quote_spanned!(crate::lower::first_span(expr)=> ::bt::IntoStatus::into_status(#expr))
+/// A condition's (`cond`) or an action's (`act`) status, as the runtime's
+/// `Entered` reports it: `entered` is the leaf's `__bt::enter(..)`, or
+/// `__bt::unobserved(..)` where its events are reported elsewhere. Every copy
+/// of a leaf (the tick, a guarded leaf's body, the registry) is written so,
+/// with the expression's span, so that a mistake in it is the same error at
+/// each copy, which rustc prints once.
+pub(crate) fn leaf_status(
+    entered: TokenStream,
+    expr: &TokenStream,
+    condition: bool,
+) -> TokenStream {
+    let span = crate::lower::first_span(expr);
+    let method = if condition {
+        quote_spanned!(span=> cond)
+    } else {
+        quote_spanned!(span=> act)
+    };
+    quote_spanned!(span=> #entered.#method(#expr))
 }
 
 /// Typed action `number`'s [`action_types`] constant and bit in it.

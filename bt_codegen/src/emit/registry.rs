@@ -148,14 +148,23 @@ impl Emitter<'_> {
             return;
         };
         match &n.kind {
-            Kind::Condition(e) => out
-                .conditions
-                .add(k, || quote!(#k, |#ctx| if #e { true } else { false })),
+            Kind::Condition(e) => out.conditions.add(k, || {
+                let status = crate::emit::leaf_status(
+                    quote!(::bt::__private_0_1_0::unobserved(&mut ::bt::NoObserver)),
+                    e,
+                    true,
+                );
+                quote!(#k, |#ctx| #status.is_success())
+            }),
             // One in a `switch` arm may use the arm's bindings, which a
             // registry cannot give it: it is there only where no arm around
             // it binds a name.
             Kind::Action { expr, inline } if !*inline || !self.in_binding_arm(n.id) => {
-                let status = crate::emit::action_status(expr);
+                let status = crate::emit::leaf_status(
+                    quote!(::bt::__private_0_1_0::unobserved(&mut ::bt::NoObserver)),
+                    expr,
+                    false,
+                );
                 out.actions.add(k, || quote!(#k, |#ctx| #status));
             }
             Kind::Task { expr, ty: task } => out

@@ -117,16 +117,8 @@ impl Emitter<'_> {
         let n = Literal::usize_unsuffixed(id);
         let enter = quote!(__bt::enter(__bt_obs, #n));
         match &node.kind {
-            // An `if`, so that a condition that is not a `bool` is rustc's
-            // plain type error at the user's expression (an argument's would
-            // point into the runtime too).
-            Kind::Condition(expr) => {
-                Some(quote!(#enter.done(if #expr { __BtSuccess } else { __BtFailure })))
-            }
-            Kind::Action { expr, .. } => {
-                let status = crate::emit::action_status(expr);
-                Some(quote!(#enter.done(#status)))
-            }
+            Kind::Condition(expr) => Some(crate::emit::leaf_status(enter, expr, true)),
+            Kind::Action { expr, .. } => Some(crate::emit::leaf_status(enter, expr, false)),
             _ => None,
         }
     }
