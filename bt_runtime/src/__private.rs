@@ -365,7 +365,7 @@ pub fn enter<O: Observer>(obs: &mut O, id: NodeId) -> Entered<'_, O> {
 /// A leaf evaluated where its events are reported elsewhere (around its
 /// guards and hooks) or not at all (in the registry of `bt::dynamic`).
 #[inline]
-pub fn unobserved(none: &mut crate::NoObserver) -> Entered<'_, crate::NoObserver> {
+pub fn unobserved(none: &mut ()) -> Entered<'_, ()> {
     Entered { obs: none, id: 0 }
 }
 

@@ -36,6 +36,10 @@ pub struct NoObserver;
 
 impl Observer for NoObserver {}
 
+/// `()` observes nothing too, so that `&mut ()` is a short way to pass no
+/// observer.
+impl Observer for () {}
+
 impl<O: Observer + ?Sized> Observer for &mut O {
     #[inline(always)]
     fn on_tick(&mut self) {

@@ -9,11 +9,13 @@
 //! it is (autoref specialisation, decided at the call, where `T` is known).
 
 use crate::Registry;
+pub use bt_runtime::__private_0_1_0::unobserved;
 use bt_runtime::{Clock, Control, Decorator, Status, Task, Tree};
 use core::marker::PhantomData;
 
-/// Conditions under the canonical texts of their expressions.
-pub type Conditions<'k, C> = [(&'k str, fn(&mut C) -> bool)];
+/// Conditions under the canonical texts of their expressions, each evaluated
+/// to a status as the tree's tick evaluates it (success when it holds).
+pub type Conditions<'k, C> = [(&'k str, fn(&mut C) -> Status)];
 /// Actions under the canonical texts of their expressions.
 pub type Actions<'k, C> = [(&'k str, fn(&mut C) -> Status)];
 /// Hooks under the canonical texts of their expressions.
@@ -21,9 +23,21 @@ pub type Hooks<'k, C> = [(&'k str, fn(&mut C))];
 /// `switch` selectors under the canonical texts of their expressions.
 pub type Switches<'k, C> = [(&'k str, fn(&mut C) -> &'static str)];
 
+/// A guard's condition as a status, as the conditions are registered.
+#[inline]
+pub const fn holds(holds: bool) -> Status {
+    if holds {
+        Status::Success
+    } else {
+        Status::Failure
+    }
+}
+
 /// Registers the conditions `all`, by their keys.
 pub fn conditions<C: ?Sized + 'static>(r: Registry<C>, all: &Conditions<C>) -> Registry<C> {
-    all.iter().fold(r, |r, &(key, f)| r.condition_mut(key, f))
+    all.iter().fold(r, |r, &(key, f)| {
+        r.condition_mut(key, move |c| f(c).is_success())
+    })
 }
 
 /// Registers the actions `all`, by their keys.

@@ -129,6 +129,13 @@ pub(crate) fn leaf_status(
     quote_spanned!(span=> #entered.#method(#expr))
 }
 
+/// A leaf whose events are not reported where it is evaluated: the pass's
+/// `__bt` (the runtime's private module) and the registry's (`bt::dynamic`'s
+/// `generated`) both have `unobserved`.
+pub(crate) fn unobserved() -> TokenStream {
+    quote!(__bt::unobserved(&mut ()))
+}
+
 /// Typed action `number`'s [`action_types`] constant and bit in it.
 pub(crate) fn action_bit(number: u32) -> (Ident, u32) {
     let per = crate::lower::ACTIONS_PER_FUNCTION;

@@ -132,9 +132,11 @@ impl Emitter<'_> {
                 _ => &None,
             };
             if let Some(e) = guard {
-                // The tick's own shape, so a mistake in it is one error.
-                out.conditions
-                    .add(k, || quote!(#k, |#ctx| if #e { true } else { false }));
+                // The tick's own shape (an `if`), so a mistake in it is one error.
+                out.conditions.add(
+                    k,
+                    || quote!(#k, |#ctx| __bt::holds(if #e { true } else { false })),
+                );
             }
             if let Some(e) = hook {
                 out.hooks.add(k, || quote!(#k, |#ctx| { let _ = #e; }));
@@ -149,22 +151,14 @@ impl Emitter<'_> {
         };
         match &n.kind {
             Kind::Condition(e) => out.conditions.add(k, || {
-                let status = crate::emit::leaf_status(
-                    quote!(::bt::__private_0_1_0::unobserved(&mut ::bt::NoObserver)),
-                    e,
-                    true,
-                );
-                quote!(#k, |#ctx| #status.is_success())
+                let status = crate::emit::leaf_status(crate::emit::unobserved(), e, true);
+                quote!(#k, |#ctx| #status)
             }),
             // One in a `switch` arm may use the arm's bindings, which a
             // registry cannot give it: it is there only where no arm around
             // it binds a name.
             Kind::Action { expr, inline } if !*inline || !self.in_binding_arm(n.id) => {
-                let status = crate::emit::leaf_status(
-                    quote!(::bt::__private_0_1_0::unobserved(&mut ::bt::NoObserver)),
-                    expr,
-                    false,
-                );
+                let status = crate::emit::leaf_status(crate::emit::unobserved(), expr, false);
                 out.actions.add(k, || quote!(#k, |#ctx| #status));
             }
             Kind::Task { expr, ty: task } => out

@@ -8,11 +8,6 @@ use bt_grammar::Builtin;
 use proc_macro2::TokenStream;
 use quote::{format_ident, quote, quote_spanned};
 
-/// A leaf evaluated without reporting its events.
-fn unobserved() -> TokenStream {
-    quote!(__bt::unobserved(&mut ::bt::NoObserver))
-}
-
 impl Emitter<'_> {
     /// A `sleep`'s start, a task object, a subtree's own state; the other
     /// leaves keep nothing.
@@ -67,8 +62,12 @@ impl Emitter<'_> {
         let ctx = self.ctx();
         match &node.kind {
             // The node's events are reported around its guards and hooks.
-            Kind::Condition(expr) => crate::emit::leaf_status(unobserved(), expr, true),
-            Kind::Action { expr, .. } => crate::emit::leaf_status(unobserved(), expr, false),
+            Kind::Condition(expr) => {
+                crate::emit::leaf_status(crate::emit::unobserved(), expr, true)
+            }
+            Kind::Action { expr, .. } => {
+                crate::emit::leaf_status(crate::emit::unobserved(), expr, false)
+            }
             Kind::Task { expr, .. } => self.run_task(id, expr, false),
             Kind::Builtin(Builtin::AlwaysSuccess) => quote!(__BtSuccess),
             Kind::Builtin(Builtin::AlwaysFailure) => quote!(__BtFailure),
