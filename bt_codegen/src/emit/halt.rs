@@ -33,17 +33,13 @@ impl Emitter<'_> {
                     .as_ref()
                     .map(|e| quote_spanned!(crate::lower::first_span(e)=> #e;));
                 let n = Literal::usize_unsuffixed(node.id);
-                // Whether the node can run is known at compile time: the
-                // check makes the whole method vanish when it cannot.
-                let gate = (node.runs == Runs::Typed).then(|| {
-                    let gate = self.gate(node.id);
-                    quote!(if !#gate { return; })
-                });
+                // No check of the node's run gate: its callers halt only a
+                // child their state records as running, which a node whose
+                // types never let it run never is.
                 let (params, clause) = self.method_generics(true);
                 quote! {
                     #[inline]
                     fn #name #params (&mut self, #ctx: &mut #ty, __bt_obs: &mut O) #clause {
-                        #gate
                         #body
                         #guard
                         #hook
