@@ -349,7 +349,8 @@ pub fn force(status: Status, forced: Status) -> Status {
     }
 }
 
-/// A leaf being ticked: its `on_enter` is reported, its result will be.
+/// A leaf being evaluated. From [`enter`], its `on_enter` has been reported
+/// and its result will be; from [`unobserved`], nothing is.
 pub struct Entered<'a, O> {
     obs: &'a mut O,
     id: NodeId,
@@ -362,8 +363,10 @@ pub fn enter<O: Observer>(obs: &mut O, id: NodeId) -> Entered<'_, O> {
     Entered { obs, id }
 }
 
-/// A leaf evaluated where its events are reported elsewhere (around its
-/// guards and hooks) or not at all (in the registry of `bt::dynamic`).
+/// An [`Entered`] that reports nothing, for a leaf whose events are
+/// reported elsewhere (around its guards and hooks) or not at all (in the
+/// registry of `bt::dynamic`): `none` only lends the borrow, and the id is
+/// never reported.
 #[inline]
 pub fn unobserved(none: &mut ()) -> Entered<'_, ()> {
     Entered { obs: none, id: 0 }
@@ -377,9 +380,9 @@ impl<O: Observer> Entered<'_, O> {
         status
     }
 
-    /// Reports and returns a condition's status: a plain `bool` argument,
-    /// so that any other type is rustc's mismatched-types error at the
-    /// user's expression.
+    /// Reports and returns a condition's status: success if it `holds`,
+    /// else failure. A plain `bool` argument, so that any other type is
+    /// rustc's mismatched-types error at the user's expression.
     #[inline]
     pub fn cond(self, holds: bool) -> Status {
         self.done(if holds {
@@ -389,7 +392,8 @@ impl<O: Observer> Entered<'_, O> {
         })
     }
 
-    /// Reports and returns an action's status (`bt::IntoStatus`).
+    /// Reports and returns an action's status, converted by
+    /// [`IntoStatus::into_status`](crate::IntoStatus::into_status).
     #[inline]
     pub fn act<S: crate::IntoStatus>(self, status: S) -> Status {
         self.done(status.into_status())

@@ -23,14 +23,13 @@ pub type Hooks<'k, C> = [(&'k str, fn(&mut C))];
 /// `switch` selectors under the canonical texts of their expressions.
 pub type Switches<'k, C> = [(&'k str, fn(&mut C) -> &'static str)];
 
-/// A guard's condition as a status, as the conditions are registered.
+/// A guard's condition as a status, as the conditions are registered:
+/// success if `b`, else failure (as `Entered::cond` gives a leaf's). The
+/// generated code passes it an `if` over the guard, the tick's own shape, so
+/// that a guard that is not a `bool` is the same error in both.
 #[inline]
-pub const fn holds(holds: bool) -> Status {
-    if holds {
-        Status::Success
-    } else {
-        Status::Failure
-    }
+pub const fn holds(b: bool) -> Status {
+    if b { Status::Success } else { Status::Failure }
 }
 
 /// Registers the conditions `all`, by their keys.

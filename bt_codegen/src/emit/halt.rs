@@ -33,9 +33,12 @@ impl Emitter<'_> {
                     .as_ref()
                     .map(|e| quote_spanned!(crate::lower::first_span(e)=> #e;));
                 let n = Literal::usize_unsuffixed(node.id);
-                // No check of the node's run gate: its callers halt only a
-                // child their state records as running, which a node whose
-                // types never let it run never is.
+                // No check of the node's run gate: a node is halted only
+                // while it runs, which one whose types never let it run never
+                // does. Its callers halt a child their state records as
+                // running, or (a pass-through decorator, `timeout`,
+                // `if_then_else` deciding its condition, a node that does not
+                // yield) the one child that runs whenever they do.
                 let (params, clause) = self.method_generics(true);
                 quote! {
                     #[inline]

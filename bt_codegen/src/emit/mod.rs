@@ -109,29 +109,36 @@ pub(crate) fn action_types(n: u32) -> (Ident, Ident) {
     )
 }
 
-/// A condition's (`cond`) or an action's (`act`) status, as the runtime's
-/// `Entered` reports it: `entered` is the leaf's `__bt::enter(..)`, or
-/// `__bt::unobserved(..)` where its events are reported elsewhere. Every copy
-/// of a leaf (the tick, a guarded leaf's body, the registry) is written so,
-/// with the expression's span, so that a mistake in it is the same error at
-/// each copy, which rustc prints once.
-pub(crate) fn leaf_status(
-    entered: TokenStream,
-    expr: &TokenStream,
-    condition: bool,
-) -> TokenStream {
+/// A condition's status through the runtime's `Entered::cond`, where
+/// `entered` is the leaf's `__bt::enter(..)` or [`unobserved`]. Every copy
+/// of a leaf (the tick, a guarded leaf's body, the registry) is written
+/// through the same method with the expression's span, so that a mistake in
+/// it is the same error at each copy, which rustc prints once. The method's
+/// `bool` argument makes a condition of another type rustc's mismatched-types
+/// error at the expression; an `if` would say it without the note on `cond`,
+/// but prettyplease prints an `if` over five lines or more, and leaves are
+/// most of a tree's lines.
+pub(crate) fn condition_status(entered: TokenStream, expr: &TokenStream) -> TokenStream {
+    leaf_call(entered, "cond", expr)
+}
+
+/// An action's status through the runtime's `Entered::act`, which converts
+/// it with `bt::IntoStatus` (so a value of another type is that trait's
+/// error at the expression): as [`condition_status`], for every copy.
+pub(crate) fn action_status(entered: TokenStream, expr: &TokenStream) -> TokenStream {
+    leaf_call(entered, "act", expr)
+}
+
+/// `entered.method(expr)`, the call spanned at the expression.
+fn leaf_call(entered: TokenStream, method: &str, expr: &TokenStream) -> TokenStream {
     let span = crate::lower::first_span(expr);
-    let method = if condition {
-        quote_spanned!(span=> cond)
-    } else {
-        quote_spanned!(span=> act)
-    };
+    let method = Ident::new(method, span);
     quote_spanned!(span=> #entered.#method(#expr))
 }
 
-/// A leaf whose events are not reported where it is evaluated: the pass's
-/// `__bt` (the runtime's private module) and the registry's (`bt::dynamic`'s
-/// `generated`) both have `unobserved`.
+/// The receiver for a leaf whose events are not reported where it is
+/// evaluated: the pass's `__bt` (the runtime's private module) and the
+/// registry's (`bt::dynamic`'s `generated`) both have `unobserved`.
 pub(crate) fn unobserved() -> TokenStream {
     quote!(__bt::unobserved(&mut ()))
 }
@@ -155,8 +162,6 @@ impl Emitter<'_> {
         &self.tree.nodes[id]
     }
 
-    /// The constant that says whether node `id` can run: `false` when it
-    /// never can, `true` when it always can, else its `__BT_RUNS_{id}` gate.
     /// The generics of a method taking the context: the header's
     /// parameters the struct does not carry, then an observer's `O` if
     /// `observer`; and their where clause.
@@ -170,6 +175,8 @@ impl Emitter<'_> {
         (g.method_params(extra), g.method_where())
     }
 
+    /// The constant that says whether node `id` can run: `false` when it
+    /// never can, `true` when it always can, else its `__BT_RUNS_{id}` gate.
     fn gate(&self, id: usize) -> TokenStream {
         match self.node(id).runs {
             Runs::Never => return quote!(false),

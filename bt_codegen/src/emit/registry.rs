@@ -151,14 +151,14 @@ impl Emitter<'_> {
         };
         match &n.kind {
             Kind::Condition(e) => out.conditions.add(k, || {
-                let status = crate::emit::leaf_status(crate::emit::unobserved(), e, true);
+                let status = crate::emit::condition_status(crate::emit::unobserved(), e);
                 quote!(#k, |#ctx| #status)
             }),
             // One in a `switch` arm may use the arm's bindings, which a
             // registry cannot give it: it is there only where no arm around
             // it binds a name.
             Kind::Action { expr, inline } if !*inline || !self.in_binding_arm(n.id) => {
-                let status = crate::emit::leaf_status(crate::emit::unobserved(), expr, false);
+                let status = crate::emit::action_status(crate::emit::unobserved(), expr);
                 out.actions.add(k, || quote!(#k, |#ctx| #status));
             }
             Kind::Task { expr, ty: task } => out

@@ -117,8 +117,8 @@ impl Emitter<'_> {
         let n = Literal::usize_unsuffixed(id);
         let enter = quote!(__bt::enter(__bt_obs, #n));
         match &node.kind {
-            Kind::Condition(expr) => Some(crate::emit::leaf_status(enter, expr, true)),
-            Kind::Action { expr, .. } => Some(crate::emit::leaf_status(enter, expr, false)),
+            Kind::Condition(expr) => Some(crate::emit::condition_status(enter, expr)),
+            Kind::Action { expr, .. } => Some(crate::emit::action_status(enter, expr)),
             _ => None,
         }
     }

@@ -62,11 +62,9 @@ impl Emitter<'_> {
         let ctx = self.ctx();
         match &node.kind {
             // The node's events are reported around its guards and hooks.
-            Kind::Condition(expr) => {
-                crate::emit::leaf_status(crate::emit::unobserved(), expr, true)
-            }
+            Kind::Condition(expr) => crate::emit::condition_status(crate::emit::unobserved(), expr),
             Kind::Action { expr, .. } => {
-                crate::emit::leaf_status(crate::emit::unobserved(), expr, false)
+                crate::emit::action_status(crate::emit::unobserved(), expr)
             }
             Kind::Task { expr, .. } => self.run_task(id, expr, false),
             Kind::Builtin(Builtin::AlwaysSuccess) => quote!(__BtSuccess),
