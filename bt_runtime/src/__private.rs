@@ -408,7 +408,7 @@ pub fn leave<O: Observer>(obs: &mut O, id: NodeId, status: Status) -> Status {
 }
 
 pub use crate::action_types::{
-    ActionTypes, Actions, ByFallback, ByType, Typed, Untyped, Value, action_types, value,
+    ActionTypes, Actions, ByFallback, ByType, Typed, Untyped, Value, action_types, runs, value,
 };
 
 pub use bt_nodes::analysis::findings;

@@ -41,6 +41,19 @@ impl ActionTypes {
     }
 }
 
+/// Whether any of the actions `from..to` of `types` can be running: a run
+/// gate of the generated code (a subtree's actions are numbered in a row).
+#[inline]
+pub const fn runs(types: ActionTypes, from: u32, to: u32) -> bool {
+    let width = to - from;
+    let ones = if width >= 128 {
+        u128::MAX
+    } else {
+        (1 << width) - 1
+    };
+    types.running & (ones << from) != 0
+}
+
 /// The types behind `f`, the generated function that returns every
 /// action's [`Typed`] (it is never called).
 pub const fn action_types<A, R: Actions, F: FnOnce(A) -> R>(_: &F) -> ActionTypes {
@@ -177,5 +190,19 @@ mod tests {
             [15, 3, 1, 15]
         );
         assert_eq!(T.results(4), 0);
+    }
+
+    // A run gate reads exactly its range of actions: 0 and 3 can run here.
+    #[test]
+    fn a_run_gate_reads_its_range_of_actions() {
+        const T: ActionTypes = action_types(&types);
+        assert!(runs(T, 0, 1) && runs(T, 3, 4) && runs(T, 1, 4));
+        assert!(!runs(T, 1, 3) && !runs(T, 4, 128));
+        assert!(runs(T, 0, 128));
+        let last = ActionTypes {
+            running: 1 << 127,
+            ..T
+        };
+        assert!(runs(last, 127, 128) && runs(last, 0, 128) && !runs(last, 0, 127));
     }
 }

@@ -12,7 +12,7 @@ mod state;
 mod tick;
 
 use crate::lower::{Kind, Node, Runs, Tree};
-use proc_macro2::{Ident, TokenStream};
+use proc_macro2::{Ident, Literal, TokenStream};
 use quote::{format_ident, quote, quote_spanned};
 
 pub(crate) use api::Surface;
@@ -538,18 +538,23 @@ impl Emitter<'_> {
     }
 
     /// Whether any of the typed actions `numbers` can run, read off their
-    /// types' constants: one test a constant.
+    /// types' constants: one test a run of consecutive actions (a subtree's
+    /// are consecutive).
     fn can_run(&self, numbers: &[u32]) -> Vec<TokenStream> {
-        let mut masks = std::collections::BTreeMap::<Ident, u128>::new();
-        for &n in numbers {
+        let mut runs: Vec<(Ident, u32, u32)> = Vec::new();
+        let mut numbers = numbers.to_vec();
+        numbers.sort_unstable();
+        for n in numbers {
             let (types, bit) = action_bit(n);
-            *masks.entry(types).or_default() |= 1 << bit;
+            match runs.last_mut() {
+                Some((t, _, end)) if *t == types && *end == bit => *end = bit + 1,
+                _ => runs.push((types, bit, bit + 1)),
+            }
         }
-        let name = &self.tree.name;
-        (masks.into_iter())
-            .map(|(types, mask)| {
-                let mask = proc_macro2::Literal::u128_suffixed(mask);
-                quote!(#name::#types.running & #mask != 0)
+        (runs.into_iter())
+            .map(|(types, from, to)| {
+                let (from, to) = (Literal::u32_unsuffixed(from), Literal::u32_unsuffixed(to));
+                quote!(__bt::runs(Self::#types, #from, #to))
             })
             .collect()
     }
