@@ -118,12 +118,15 @@ impl Emitter<'_> {
         } else {
             (quote!(false), quote!(&mut __bt::Off))
         };
+        // The result bound first: written in the report of the node's
+        // result, its three arguments would be printed a line each.
         Body {
             stmts: quote! {
                 let mut __bt_k = __bt::Memory::new(self.#f, #resumed);
                 let __bt_stop = #(#children)||*;
+                let __bt_s = __bt_k.end(__bt_stop, &mut self.#f, #cell);
             },
-            value: quote!(__bt_k.end(__bt_stop, &mut self.#f, #cell)),
+            value: quote!(__bt_s),
         }
     }
 
