@@ -385,11 +385,7 @@ impl<O: Observer> Entered<'_, O> {
     /// rustc's mismatched-types error at the user's expression.
     #[inline]
     pub fn cond(self, holds: bool) -> Status {
-        self.done(if holds {
-            Status::Success
-        } else {
-            Status::Failure
-        })
+        self.done(crate::IntoStatus::into_status(holds))
     }
 
     /// Reports and returns an action's status, converted by

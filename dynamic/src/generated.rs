@@ -24,12 +24,13 @@ pub type Hooks<'k, C> = [(&'k str, fn(&mut C))];
 pub type Switches<'k, C> = [(&'k str, fn(&mut C) -> &'static str)];
 
 /// A guard's condition as a status, as the conditions are registered:
-/// success if `b`, else failure (as `Entered::cond` gives a leaf's). The
-/// generated code passes it an `if` over the guard, the tick's own shape, so
-/// that a guard that is not a `bool` is the same error in both.
+/// success if `b`, else failure (`bool`'s `IntoStatus`, as `Entered::cond`
+/// gives a leaf's). The generated code passes it an `if` over the guard, the
+/// tick's own shape, so that a guard that is not a `bool` is the same error
+/// in both.
 #[inline]
-pub const fn holds(b: bool) -> Status {
-    if b { Status::Success } else { Status::Failure }
+pub fn holds(b: bool) -> Status {
+    bt_runtime::IntoStatus::into_status(b)
 }
 
 /// Registers the conditions `all`, by their keys.
