@@ -27,6 +27,64 @@ pub struct Split {
     pub has_types: bool,
 }
 
+/// A parameter without its bounds and default, and its bounds as a
+/// predicate.
+fn bare(param: &GenericParam) -> (GenericParam, Option<WherePredicate>) {
+    let mut bare = param.clone();
+    let bounds = match &mut bare {
+        GenericParam::Lifetime(l) => {
+            let (lt, bounds) = (&l.lifetime, &l.bounds);
+            let pred = (!bounds.is_empty()).then(|| syn::parse_quote!(#lt: #bounds));
+            l.bounds.clear();
+            l.colon_token = None;
+            pred
+        }
+        GenericParam::Type(t) => {
+            let (id, bounds) = (&t.ident, &t.bounds);
+            let pred = (!bounds.is_empty()).then(|| syn::parse_quote!(#id: #bounds));
+            t.bounds.clear();
+            t.colon_token = None;
+            t.eq_token = None;
+            t.default = None;
+            pred
+        }
+        GenericParam::Const(c) => {
+            c.eq_token = None;
+            c.default = None;
+            None
+        }
+    };
+    (bare, bounds)
+}
+
+/// The predicates that name only the struct's own parameters, and the
+/// methods' others. One bound each, so that `B: Brain + 'w` gives the
+/// struct `B: Brain` even where `'w` is the methods'.
+fn split_predicates(
+    preds: Vec<WherePredicate>,
+    own: &[GenericParam],
+    generics: &Generics,
+) -> (Vec<WherePredicate>, Vec<WherePredicate>) {
+    let preds: Vec<WherePredicate> = preds.into_iter().flat_map(one_bound_each).collect();
+    let own_names: BTreeSet<String> = own.iter().map(param_name).collect();
+    let all_names: BTreeSet<String> = generics.params.iter().map(param_name).collect();
+    let (mut own_where, mut method_where) = (Vec::new(), Vec::new());
+    for p in preds {
+        let mut used = BTreeSet::new();
+        idents(&p.to_token_stream(), &mut used);
+        let only_own = used
+            .iter()
+            .filter(|n| all_names.contains(*n))
+            .all(|n| own_names.contains(n));
+        if only_own && !own.is_empty() {
+            own_where.push(p);
+        } else {
+            method_where.push(p);
+        }
+    }
+    (own_where, method_where)
+}
+
 impl Split {
     /// Splits `generics` (with its where clause); `state` are the tokens of
     /// every field type the tree's struct will have.
@@ -39,37 +97,10 @@ impl Split {
         let (mut own, mut method) = (Vec::new(), Vec::new());
         let mut has_types = false;
         for param in &generics.params {
-            let mut bare = param.clone();
-            let name = match &mut bare {
-                GenericParam::Lifetime(l) => {
-                    if !l.bounds.is_empty() {
-                        let (lt, bounds) = (&l.lifetime, &l.bounds);
-                        preds.push(syn::parse_quote!(#lt: #bounds));
-                    }
-                    l.bounds.clear();
-                    l.colon_token = None;
-                    l.lifetime.to_string()
-                }
-                GenericParam::Type(t) => {
-                    has_types = true;
-                    if !t.bounds.is_empty() {
-                        let (id, bounds) = (&t.ident, &t.bounds);
-                        preds.push(syn::parse_quote!(#id: #bounds));
-                    }
-                    t.bounds.clear();
-                    t.colon_token = None;
-                    t.eq_token = None;
-                    t.default = None;
-                    t.ident.to_string()
-                }
-                GenericParam::Const(c) => {
-                    has_types = true;
-                    c.eq_token = None;
-                    c.default = None;
-                    c.ident.to_string()
-                }
-            };
-            if mentioned.contains(&name) {
+            let (bare, bounds) = bare(param);
+            preds.extend(bounds);
+            has_types |= !matches!(bare, GenericParam::Lifetime(_));
+            if mentioned.contains(&param_name(&bare)) {
                 own.push(bare);
             } else {
                 method.push(bare);
@@ -78,25 +109,7 @@ impl Split {
         if let Some(w) = &generics.where_clause {
             preds.extend(w.predicates.iter().cloned());
         }
-        // One bound each, so that `B: Brain + 'w` gives the struct `B: Brain`
-        // even where `'w` is the methods'.
-        let preds: Vec<WherePredicate> = preds.into_iter().flat_map(one_bound_each).collect();
-        let own_names: BTreeSet<String> = own.iter().map(param_name).collect();
-        let all_names: BTreeSet<String> = generics.params.iter().map(param_name).collect();
-        let (mut own_where, mut method_where) = (Vec::new(), Vec::new());
-        for p in preds {
-            let mut used = BTreeSet::new();
-            idents(&p.to_token_stream(), &mut used);
-            let only_own = used
-                .iter()
-                .filter(|n| all_names.contains(*n))
-                .all(|n| own_names.contains(n));
-            if only_own && !own.is_empty() {
-                own_where.push(p);
-            } else {
-                method_where.push(p);
-            }
-        }
+        let (own_where, method_where) = split_predicates(preds, &own, generics);
         method.sort_by_key(|p| !matches!(p, GenericParam::Lifetime(_)));
         Split {
             own,

@@ -138,7 +138,7 @@ fn ident(pair: Pair<'_, Rule>) -> Ident {
 /// Parses `text` into raw trees, or reports the first syntax error.
 pub(crate) fn parse_raw(text: &str) -> Result<Vec<RawTree>, Error> {
     let mut pairs = Grammar::parse(Rule::file, text).map_err(|e| syntax_error(text, e))?;
-    let file = pairs.next().expect("the file rule always yields one pair");
+    let file = pairs.next().required("a file is one pair");
     Ok(file
         .into_inner()
         .filter(|p| p.as_rule() == Rule::tree)
@@ -520,7 +520,7 @@ fn syntax_error(text: &str, e: pest::error::Error<Rule>) -> Error {
         }
         [] => format!("unexpected {found}"),
         [one] => format!("expected {one}, found {found}"),
-        many => format!("expected {}, found {found}", join_or(many)),
+        [rest @ .., last] => format!("expected {} or {last}, found {found}", rest.join(", ")),
     };
     let error = Error::new(token, message);
     // The seed's Python and most BT libraries separate children with commas.
@@ -555,11 +555,6 @@ fn closing_expected(text: &str, at: usize) -> Option<&'static str> {
         '(' => Some("`)`"),
         _ => Some("`]`"),
     }
-}
-
-fn join_or(items: &[&str]) -> String {
-    let (last, rest) = items.split_last().expect("two or more items");
-    format!("{} or {last}", rest.join(", "))
 }
 
 /// The span of the token that starts at or after `at`.

@@ -183,35 +183,68 @@ impl Surface<'_> {
     fn std_impls(&self) -> TokenStream {
         let name = self.name;
         let (own, own_where) = (self.generics.own_params(), self.generics.own_where());
-        let names: Vec<&Ident> = self.fields.iter().map(|f| &f.0).collect();
-        // `tr` of every task and subtree, and `sub` of every subtree.
-        let bounds = |tr: TokenStream, sub: TokenStream| {
-            let preds: Vec<TokenStream> = self
-                .fields
-                .iter()
-                .filter_map(|(_, ty, kind)| match kind {
-                    FieldKind::Runtime => None,
-                    FieldKind::Task => Some(quote!(for<'__bt> #ty: #tr)),
-                    FieldKind::Subtree => Some(quote!(for<'__bt> #ty: #tr #sub)),
-                })
-                .collect();
-            let own = self.generics.own_predicates();
-            match (own.is_empty(), preds.is_empty()) {
-                (true, true) => TokenStream::new(),
-                _ => quote!(where #(#own,)* #(#preds),*),
+        let data = self.data_impls();
+        let debug = self.debug_impl();
+        quote! {
+            impl #own ::core::default::Default for #name #own #own_where {
+                fn default() -> Self {
+                    Self::new()
+                }
             }
-        };
-        let std = |tr: TokenStream| bounds(tr, TokenStream::new());
+
+            #data
+
+            #debug
+        }
+    }
+
+    /// The where clause of a std trait's impl: the tree's own predicates,
+    /// `tr` of every task and subtree, and `sub` of every subtree.
+    fn bounds(&self, tr: TokenStream, sub: TokenStream) -> TokenStream {
+        let preds: Vec<TokenStream> = self
+            .fields
+            .iter()
+            .filter_map(|(_, ty, kind)| match kind {
+                FieldKind::Runtime => None,
+                FieldKind::Task => Some(quote!(for<'__bt> #ty: #tr)),
+                FieldKind::Subtree => Some(quote!(for<'__bt> #ty: #tr #sub)),
+            })
+            .collect();
+        let own = self.generics.own_predicates();
+        match (own.is_empty(), preds.is_empty()) {
+            (true, true) => TokenStream::new(),
+            _ => quote!(where #(#own,)* #(#preds),*),
+        }
+    }
+
+    /// `Clone`, `Copy`, `PartialEq`, `Eq` and `Hash`. A state of the
+    /// runtime's types only derives them, as rustc builds derives faster
+    /// than written impls, except for the two a copy makes trivial.
+    fn data_impls(&self) -> TokenStream {
+        let name = self.name;
+        if self.plain_copy() {
+            return quote! {
+                impl ::core::clone::Clone for #name {
+                    #[inline]
+                    fn clone(&self) -> Self {
+                        *self
+                    }
+                }
+
+                impl ::core::cmp::Eq for #name {}
+            };
+        }
+        if self.plain_data() {
+            return TokenStream::new();
+        }
+        let own = self.generics.own_params();
+        let names: Vec<&Ident> = self.fields.iter().map(|f| &f.0).collect();
+        let std = |tr: TokenStream| self.bounds(tr, TokenStream::new());
         let clone_where = std(quote!(::core::clone::Clone));
         let copy_where = std(quote!(::core::marker::Copy));
         let eq_where = std(quote!(::core::cmp::PartialEq));
         let full_eq_where = std(quote!(::core::cmp::Eq));
         let hash_where = std(quote!(::core::hash::Hash));
-        // A subtree is shown when it is not idle, which asks for its `==`.
-        let debug_where = bounds(
-            quote!(::core::fmt::Debug),
-            quote!(+ ::core::cmp::PartialEq + ::core::default::Default),
-        );
         let eq = if names.is_empty() {
             quote!(let _ = other; true)
         } else {
@@ -222,36 +255,7 @@ impl Surface<'_> {
         } else {
             quote!(#(::core::hash::Hash::hash(&self.#names, state);)*)
         };
-        // A task or subtree is shown through its own impls, named with its
-        // type, so that the impl's own bounds are what proves them.
-        let shown = self.fields.iter().map(|(f, ty, kind)| {
-            let label = f.to_string();
-            match kind {
-                FieldKind::Runtime => quote!(__bt_show(&mut s, #label, &self.#f);),
-                FieldKind::Task => quote!(if self.#f.running() { s.field(#label, &self.#f); }),
-                FieldKind::Subtree => quote! {
-                    if self.#f != <#ty as ::core::default::Default>::default() { s.field(#label, &self.#f); }
-                },
-            }
-        });
-        // A state of the runtime's types only derives them, as rustc builds
-        // derives faster than written impls, except for the two a copy
-        // makes trivial.
-        let data = if self.plain_copy() {
-            quote! {
-                impl ::core::clone::Clone for #name {
-                    #[inline]
-                    fn clone(&self) -> Self {
-                        *self
-                    }
-                }
-
-                impl ::core::cmp::Eq for #name {}
-            }
-        } else if self.plain_data() {
-            TokenStream::new()
-        } else {
-            quote! {
+        quote! {
             #[allow(clippy::non_canonical_clone_impl)]
             impl #own ::core::clone::Clone for #name #own #clone_where {
                 #[inline]
@@ -276,17 +280,31 @@ impl Surface<'_> {
                     #hash
                 }
             }
+        }
+    }
+
+    /// A `Debug` that shows only the state that is not idle.
+    fn debug_impl(&self) -> TokenStream {
+        let name = self.name;
+        let own = self.generics.own_params();
+        // A subtree is shown when it is not idle, which asks for its `==`.
+        let debug_where = self.bounds(
+            quote!(::core::fmt::Debug),
+            quote!(+ ::core::cmp::PartialEq + ::core::default::Default),
+        );
+        // A task or subtree is shown through its own impls, named with its
+        // type, so that the impl's own bounds are what proves them.
+        let shown = self.fields.iter().map(|(f, ty, kind)| {
+            let label = f.to_string();
+            match kind {
+                FieldKind::Runtime => quote!(__bt_show(&mut s, #label, &self.#f);),
+                FieldKind::Task => quote!(if self.#f.running() { s.field(#label, &self.#f); }),
+                FieldKind::Subtree => quote! {
+                    if self.#f != <#ty as ::core::default::Default>::default() { s.field(#label, &self.#f); }
+                },
             }
-        };
+        });
         quote! {
-            impl #own ::core::default::Default for #name #own #own_where {
-                fn default() -> Self {
-                    Self::new()
-                }
-            }
-
-            #data
-
             impl #own ::core::fmt::Debug for #name #own #debug_where {
                 // Inline, so that it is compiled only where a state is shown.
                 #[inline]

@@ -621,6 +621,18 @@ impl Emitter<'_> {
             .collect()
     }
 
+    /// Whether the tree can run and whether it yields, read by parent
+    /// trees, which cannot name this tree's context.
+    fn flags(&self) -> TokenStream {
+        let (can_run, yields) = (self.gate(0), self.yields());
+        quote! {
+            #[doc(hidden)]
+            pub const __BT_CAN_RUN: bool = #can_run;
+            #[doc(hidden)]
+            pub const __BT_YIELDS: bool = #yields;
+        }
+    }
+
     /// The actions' types (so that their return types give `CAN_RUN` at
     /// compile time), the run gates, subtree bases and the methods.
     fn hidden(&self, tree_impl: TokenStream) -> TokenStream {
@@ -629,27 +641,15 @@ impl Emitter<'_> {
         let kids = self.kids_impls();
         let bases = self.subtree_bases();
         let halts = self.halt_methods();
-        let switches = self
-            .tree
-            .nodes
-            .iter()
+        let switches: Vec<_> = (self.tree.nodes.iter())
             .filter(|n| matches!(n.kind, Kind::Switch { .. }) && self.arms_can_run(n.id))
             .map(|n| self.halt_others_method(n.id))
-            .collect::<Vec<_>>();
+            .collect();
         let (meta, holder) = self.nodes_tables();
-        let subtrees: Vec<_> = self
-            .tree
-            .subtrees()
+        let subtrees: Vec<_> = (self.tree.subtrees())
             .map(|s| self.subtree_method(s.id))
             .collect();
-        let (can_run, yields) = (self.gate(0), self.yields());
-        // Read by parent trees, which cannot name this tree's context.
-        let flags = quote! {
-            #[doc(hidden)]
-            pub const __BT_CAN_RUN: bool = #can_run;
-            #[doc(hidden)]
-            pub const __BT_YIELDS: bool = #yields;
-        };
+        let flags = self.flags();
         // Last, once every reader of a gate has been written: a gate that
         // only its parent's constant reads is written into it (`run_gates`),
         // so nothing may ask for one afterwards.
@@ -661,19 +661,12 @@ impl Emitter<'_> {
         );
         let ticks = self.methods.borrow();
         let ticks = ticks.values();
-        // In an anonymous const, so that the short names (of the statuses,
-        // the node kinds, the runtime's helpers) are in scope for every
-        // method without reaching the user's module.
+        // In an anonymous const, so that the prelude's short names are in
+        // scope for every method without reaching the user's module.
+        let prelude = prelude();
         quote! {
             const _: () = {
-                #[allow(unused_imports)]
-                use ::bt::{NodeKind as __BtKind, __private_0_1_0 as __bt};
-                #[allow(unused_imports)]
-                use ::core::option::Option::Some as __BtSome;
-                #[allow(unused_imports)]
-                use ::bt::Status::{
-                    Failure as __BtFailure, Running as __BtRunning, Skipped as __BtSkipped, Success as __BtSuccess,
-                };
+                #prelude
 
                 #tree_impl
 
@@ -696,6 +689,22 @@ impl Emitter<'_> {
                 }
             };
         }
+    }
+}
+
+/// The short names every method of a tree uses (the statuses, the node
+/// kinds, the runtime's helpers), imported in the anonymous const that
+/// holds them so that they do not reach the user's module.
+fn prelude() -> TokenStream {
+    quote! {
+        #[allow(unused_imports)]
+        use ::bt::{NodeKind as __BtKind, __private_0_1_0 as __bt};
+        #[allow(unused_imports)]
+        use ::core::option::Option::Some as __BtSome;
+        #[allow(unused_imports)]
+        use ::bt::Status::{
+            Failure as __BtFailure, Running as __BtRunning, Skipped as __BtSkipped, Success as __BtSuccess,
+        };
     }
 }
 

@@ -8,7 +8,6 @@
 
 use super::Emitter;
 use crate::lower::Kind;
-use bt_grammar::Builtin;
 use proc_macro2::TokenStream;
 use quote::quote;
 
@@ -22,38 +21,12 @@ impl Emitter<'_> {
             return TokenStream::new();
         }
         let (name, vis, ty) = (&self.tree.name, &self.tree.vis, &self.tree.context);
-        let mut e = Entries::default();
-        for n in &self.tree.nodes {
-            self.entries(n, &mut e);
-        }
-        let Entries {
-            conditions,
-            actions,
-            hooks,
-            switches,
-            others,
-        } = e;
+        let (tables, others) = self.tables();
+        // A timed node (one with a duration parameter) reads the context's clock.
         let timed = self.tree.nodes.iter().any(|n| {
-            matches!(
-                n.kind,
-                Kind::Decorator(
-                    bt_grammar::Decorator::Delay(_) | bt_grammar::Decorator::Timeout(_)
-                ) | Kind::Builtin(Builtin::Sleep(_))
-            )
+            (crate::emit::meta::kind_of(&n.kind).info().params.iter())
+                .any(|p| p.kind == bt_nodes::ParamKind::Duration)
         });
-        let tables = [
-            (quote!(hooks), hooks),
-            (quote!(conditions), conditions),
-            (quote!(actions), actions),
-            (quote!(switches), switches),
-        ];
-        let tables = tables
-            .iter()
-            .filter(|(_, t)| !t.entries.is_empty())
-            .map(|(register, t)| {
-                let all = &t.entries;
-                quote!(let r = __bt::#register::<#ty>(r, &[#((#all),)*]);)
-            });
         let allowed = super::allowed_lints();
         let clock = timed.then(|| quote!(let r = (&&__bt::Probe::<#ty, #ty>::new()).clock(r);));
         quote! {
@@ -94,6 +67,37 @@ impl Emitter<'_> {
         }
     }
 
+    /// The registering of the tree's entries: one table a kind of leaf,
+    /// then the tasks, custom nodes and subtrees, one call each.
+    fn tables(&self) -> (Vec<TokenStream>, Vec<TokenStream>) {
+        let ty = &self.tree.context;
+        let mut e = Entries::default();
+        for n in &self.tree.nodes {
+            self.entries(n, &mut e);
+        }
+        let Entries {
+            conditions,
+            actions,
+            hooks,
+            switches,
+            others,
+        } = e;
+        let tables = [
+            (quote!(hooks), hooks),
+            (quote!(conditions), conditions),
+            (quote!(actions), actions),
+            (quote!(switches), switches),
+        ];
+        let tables = (tables.iter())
+            .filter(|(_, t)| !t.entries.is_empty())
+            .map(|(register, t)| {
+                let all = &t.entries;
+                quote!(let r = __bt::#register::<#ty>(r, &[#((#all),)*]);)
+            })
+            .collect();
+        (tables, others)
+    }
+
     /// Whether node `id` lies in a `switch` arm whose pattern binds a name.
     fn in_binding_arm(&self, id: usize) -> bool {
         let nodes = &self.tree.nodes;
@@ -110,11 +114,10 @@ impl Emitter<'_> {
         false
     }
 
-    /// The registry entries node `n` brings: its guards and hooks, then
-    /// what its kind names.
-    fn entries(&self, n: &crate::lower::Node, out: &mut Entries) {
+    /// Node `n`'s guards (as conditions) and hooks.
+    fn hook_entries(&self, n: &crate::lower::Node, out: &mut Entries) {
         use bt_grammar::HookKind as H;
-        let (ctx, ty) = (&self.tree.binding, &self.tree.context);
+        let ctx = &self.tree.binding;
         let h = &n.hooks;
         for (kind, k) in &n.keys.hooks {
             let guard = match kind {
@@ -142,6 +145,13 @@ impl Emitter<'_> {
                 out.hooks.add(k, || quote!(#k, |#ctx| { let _ = #e; }));
             }
         }
+    }
+
+    /// The registry entries node `n` brings: its guards and hooks, then
+    /// what its kind names.
+    fn entries(&self, n: &crate::lower::Node, out: &mut Entries) {
+        let (ctx, ty) = (&self.tree.binding, &self.tree.context);
+        self.hook_entries(n, out);
         if let Kind::Subtree { tree, place: None } = &n.kind {
             out.others
                 .push(quote!((&&__bt::Probe::<#ty, #tree>::new()).subtree(r)));

@@ -375,7 +375,7 @@ fn share_methods(
                 Var::Port(other.to_owned(), a.name.clone()),
                 Var::Port(id.clone(), b.name.clone()),
             );
-            if let Err(e) = types.union(&va, &vb, d.pos) {
+            if let Err(e) = types.union(&va, &vb) {
                 errors.push(
                     d.pos,
                     format!("`{other}` and `{id}` both call the method `{m}`: {e}"),
@@ -399,11 +399,11 @@ fn infer(
     let mut types = model_types(decls);
     let (hints, switches) = bind_and_hint(trees, maps, &mut types, errors);
     share_methods(used, decls, &mut types, errors);
-    for (h, pos, tree) in &hints {
+    for (h, _, tree) in &hints {
         if let Hint::Same(a, b) = h {
             let (a, b) = (global(maps, *tree, a), global(maps, *tree, b));
             // A clash shows again, with its place, when the script is written.
-            let _ = types.union(&Var::Key(a), &Var::Key(b), *pos);
+            let _ = types.union(&Var::Key(a), &Var::Key(b));
         }
     }
     tree_model_types(trees, decls, maps, &mut types);
@@ -489,7 +489,7 @@ fn bind(
         if let Value::Key(k) = &p.value {
             let key = Var::Key(global(maps, tree, k));
             let port = Var::Port(id.to_owned(), p.name.clone());
-            if let Err(e) = types.union(&port, &key, p.pos) {
+            if let Err(e) = types.union(&port, &key) {
                 errors.push(p.pos, e);
             }
         }

@@ -177,7 +177,7 @@ impl<'a> Reader<'a> {
         let hooks = self.hooks(e);
         let label = e.attribute("name").map(str::to_owned);
         let kind = if tag == "SubTree" {
-            self.no_children(e, id, &kids);
+            self.no_children(id, &kids);
             self.subtree(e, id)
         } else if let Some(b) = builtins::builtin(id) {
             self.builtin(e, id, b, &kids, depth)
@@ -261,9 +261,8 @@ impl<'a> Reader<'a> {
         }
     }
 
-    fn no_children(&mut self, e: X<'_, '_>, id: &str, kids: &[X<'_, '_>]) {
+    fn no_children(&mut self, id: &str, kids: &[X<'_, '_>]) {
         if let Some(first) = kids.first() {
-            let _ = e;
             self.error(
                 self.at(*first),
                 format!("`{id}` is a leaf and takes no children"),

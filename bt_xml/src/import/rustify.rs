@@ -66,10 +66,9 @@ fn ty_of(e: &Expr, env: &Env<'_>) -> Result<ET, String> {
             t @ (ET::IntLit | ET::Ty(Ty::Int | Ty::Double)) => t,
             t => return Err(format!("`-` needs a signed number, not {}", t.describe())),
         },
-        Expr::Binary(o @ ("&&" | "||"), a, b) => {
+        Expr::Binary("&&" | "||", a, b) => {
             want_bool(a, env)?;
             want_bool(b, env)?;
-            let _ = o;
             ET::Ty(Ty::Bool)
         }
         Expr::Binary(o, a, b) if is_comparison(o) => {

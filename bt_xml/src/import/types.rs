@@ -234,7 +234,7 @@ impl Types {
     }
 
     /// Makes `a` and `b` one type; an error if they have different ones.
-    pub fn union(&mut self, a: &Var, b: &Var, pos: Pos) -> Result<(), String> {
+    pub fn union(&mut self, a: &Var, b: &Var) -> Result<(), String> {
         let (i, j) = (self.var(a), self.var(b));
         let (ri, rj) = (self.find(i), self.find(j));
         if ri == rj {
@@ -255,7 +255,6 @@ impl Types {
             (None, Some(t)) => self.ty[ri] = Some(t),
             _ => {}
         }
-        let _ = pos;
         self.parent[rj] = ri;
         Ok(())
     }

@@ -156,25 +156,54 @@ impl Emitter<'_> {
 
     fn kids_impl(&self, id: usize) -> TokenStream {
         let tree = self.tree;
-        let (name, ctx, ty) = (&tree.name, self.ctx(), &tree.context);
+        let (name, ty) = (&tree.name, &tree.context);
         let g = &tree.generics;
         let (impl_params, own, impl_where) = (g.impl_params(), g.own_params(), g.impl_where());
-        let children = &self.node(id).children;
-        let (len, n) = (
-            Literal::usize_unsuffixed(children.len()),
-            Literal::usize_unsuffixed(id),
-        );
+        let len = Literal::usize_unsuffixed(self.node(id).children.len());
+        let n = Literal::usize_unsuffixed(id);
         let label = type_name(&self.node(id).kind).unwrap_or_default();
-        let mask = self.field_of(id, KIDS_RUNNING);
+        let (m, get) = self.kids_mask_read(id);
+        let tick = self.tick_kid(id);
+        let halt = self.halt_kids(id);
+        let allowed = crate::emit::allowed_lints();
+        quote! {
+            #[allow(unused_variables, unused_mut, unused_assignments, unreachable_code)]
+            #allowed
+            impl #impl_params __bt::Kids<#ty, #n> for #name #own #impl_where {
+                const LEN: usize = #len;
+                const NAME: &'static str = #label;
+
+                #tick
+
+                #halt
+
+                #[inline]
+                fn kid_running(&self, __bt_i: usize) -> bool {
+                    let __bt_m: #m = #get;
+                    __bt_m >> __bt_i & 1 != 0
+                }
+            }
+        }
+    }
+
+    /// The type of custom node `id`'s mask of running children, and its read.
+    fn kids_mask_read(&self, id: usize) -> (TokenStream, TokenStream) {
         let m = self.kids_mask(id);
-        let get = Self::get_slot(&mask, &m);
-        let ticks = children.iter().enumerate().map(|(i, &c)| {
+        let get = Self::get_slot(&self.field_of(id, KIDS_RUNNING), &m);
+        (m, get)
+    }
+
+    /// `Kids::tick_kid`: child `i`'s code, its running bit recorded.
+    fn tick_kid(&self, id: usize) -> TokenStream {
+        let (ctx, ty) = (self.ctx(), &self.tree.context);
+        let (m, get) = self.kids_mask_read(id);
+        let ticks = self.node(id).children.iter().enumerate().map(|(i, &c)| {
             let i = Literal::usize_unsuffixed(i);
             let code = self.tick(c);
             quote!(#i => #code,)
         });
         let record = Self::set_slot(
-            &mask,
+            &self.field_of(id, KIDS_RUNNING),
             &m,
             quote!(if __bt_s == __BtRunning {
                 __bt_m | __bt_bit
@@ -182,10 +211,34 @@ impl Emitter<'_> {
                 __bt_m & !__bt_bit
             }),
         );
-        let runs: Vec<(usize, usize)> = children
-            .iter()
-            .copied()
-            .enumerate()
+        quote! {
+            #[inline]
+            fn tick_kid<O: ::bt::Observer>(
+                &mut self,
+                __bt_i: usize,
+                #ctx: &mut #ty,
+                __bt_obs: &mut O,
+                __bt_wake: &mut bool,
+            ) -> ::bt::Status {
+                let __bt_s = match __bt_i {
+                    #(#ticks)*
+                    _ => ::core::unreachable!(),
+                };
+                let (__bt_m, __bt_bit): (#m, #m) = (#get, 1 << __bt_i);
+                #record
+                __bt_s
+            }
+        }
+    }
+
+    /// `Kids::halt_kid` and `Kids::halt_kids`: a running child is halted
+    /// and its bit cleared; a completed custom child is reset, so that its
+    /// next tick starts afresh.
+    fn halt_kids(&self, id: usize) -> TokenStream {
+        let (ctx, ty) = (self.ctx(), &self.tree.context);
+        let mask = self.field_of(id, KIDS_RUNNING);
+        let (m, get) = self.kids_mask_read(id);
+        let runs: Vec<(usize, usize)> = (self.node(id).children.iter().copied().enumerate())
             .filter(|&(_, c)| self.node(c).runs != Runs::Never)
             .collect();
         let halt_arms = runs.iter().map(|&(i, c)| {
@@ -193,18 +246,13 @@ impl Emitter<'_> {
             let halt = self.halt_child(c);
             quote!(#i => { #halt })
         });
-        let bit_of = |i: usize| {
-            let bit = proc_macro2::Literal::u128_unsuffixed(1u128 << i);
-            quote!(#bit)
-        };
         let halt_all = runs.iter().map(|&(i, c)| {
-            let bit = bit_of(i);
+            let bit = Literal::u128_unsuffixed(1u128 << i);
             let halt = self.halt_child(c);
             quote!(if __bt_m & #bit != 0 { #halt })
         });
         let clear = Self::set_slot(&mask, &m, quote!(__bt_m & !__bt_bit));
         let clear_all = Self::set_slot(&mask, &m, quote!(0));
-        // A completed custom child is reset: its next tick starts afresh.
         let reset_arms = self.custom_children(id).map(|(i, c)| {
             let (i, f) = (Literal::usize_unsuffixed(i), self.field(c));
             quote!(#i => __bt::NodeSlot::reset(&mut self.#f),)
@@ -218,55 +266,24 @@ impl Emitter<'_> {
             let f = self.field(c);
             quote!(__bt::NodeSlot::reset(&mut self.#f);)
         });
-        let allowed = crate::emit::allowed_lints();
         quote! {
-            #[allow(unused_variables, unused_mut, unused_assignments, unreachable_code)]
-            #allowed
-            impl #impl_params __bt::Kids<#ty, #n> for #name #own #impl_where {
-                const LEN: usize = #len;
-                const NAME: &'static str = #label;
+            #[inline]
+            fn halt_kid<O: ::bt::Observer>(&mut self, __bt_i: usize, #ctx: &mut #ty, __bt_obs: &mut O) {
+                let (__bt_m, __bt_bit): (#m, #m) = (#get, 1 << __bt_i);
+                if __bt_m & __bt_bit != 0 {
+                    #clear
+                    #halt_one
+                } #reset_one
+            }
 
-                #[inline]
-                fn tick_kid<O: ::bt::Observer>(
-                    &mut self,
-                    __bt_i: usize,
-                    #ctx: &mut #ty,
-                    __bt_obs: &mut O,
-                    __bt_wake: &mut bool,
-                ) -> ::bt::Status {
-                    let __bt_s = match __bt_i {
-                        #(#ticks)*
-                        _ => ::core::unreachable!(),
-                    };
-                    let (__bt_m, __bt_bit): (#m, #m) = (#get, 1 << __bt_i);
-                    #record
-                    __bt_s
+            #[inline]
+            fn halt_kids<O: ::bt::Observer>(&mut self, #ctx: &mut #ty, __bt_obs: &mut O) {
+                let __bt_m: #m = #get;
+                if __bt_m != 0 {
+                    #clear_all
+                    #(#halt_all)*
                 }
-
-                #[inline]
-                fn halt_kid<O: ::bt::Observer>(&mut self, __bt_i: usize, #ctx: &mut #ty, __bt_obs: &mut O) {
-                    let (__bt_m, __bt_bit): (#m, #m) = (#get, 1 << __bt_i);
-                    if __bt_m & __bt_bit != 0 {
-                        #clear
-                        #halt_one
-                    } #reset_one
-                }
-
-                #[inline]
-                fn halt_kids<O: ::bt::Observer>(&mut self, #ctx: &mut #ty, __bt_obs: &mut O) {
-                    let __bt_m: #m = #get;
-                    if __bt_m != 0 {
-                        #clear_all
-                        #(#halt_all)*
-                    }
-                    #(#reset_all)*
-                }
-
-                #[inline]
-                fn kid_running(&self, __bt_i: usize) -> bool {
-                    let __bt_m: #m = #get;
-                    __bt_m >> __bt_i & 1 != 0
-                }
+                #(#reset_all)*
             }
         }
     }

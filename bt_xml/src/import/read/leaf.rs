@@ -12,7 +12,7 @@ impl Reader<'_> {
     ) -> Option<Kind> {
         let pos = self.at(e);
         self.registered(pos, id, tag, kids)?;
-        self.no_children(e, id, kids);
+        self.no_children(id, kids);
         self.leaf_category(pos, id, tag)?;
         let ports = self.port_args(e, id);
         Some(Kind::Leaf {

@@ -22,7 +22,7 @@ impl Reader<'_> {
             Builtin::Kind(info) => self.catalogued(e, id, info, kids, depth),
             Builtin::Script | Builtin::ScriptCondition => {
                 self.only_attributes(e, id, &["code"]);
-                self.no_children(e, id, kids);
+                self.no_children(id, kids);
                 self.script(e, id, b == Builtin::ScriptCondition)
             }
             Builtin::Switch(cases) => self.switch(e, id, cases, kids, depth),
@@ -43,7 +43,7 @@ impl Reader<'_> {
         let ports: Vec<&str> = info.params.iter().map(|p| p.btcpp).collect();
         self.only_attributes(e, id, &ports);
         if info.arity == Arity::Leaf {
-            self.no_children(e, id, kids);
+            self.no_children(id, kids);
             return self.head(e, id, info, 0).map(Kind::Builtin);
         }
         let head = self.head(e, id, info, kids.len())?;
