@@ -266,13 +266,10 @@ fn tree_xml(nodes: &[NodeInfo], uids: &[u16]) -> String {
     xml.push_str("    <TreeNodesModel>\n");
     let mut seen: Vec<(String, &str)> = Vec::new();
     for n in nodes {
-        let kind = match n.kind {
-            NodeKind::Condition => "Condition",
-            NodeKind::Action | NodeKind::Task => "Action",
-            NodeKind::CustomControl => "Control",
-            NodeKind::CustomDecorator => "Decorator",
-            _ => continue,
-        };
+        if !n.kind.is_users() {
+            continue;
+        }
+        let kind = n.kind.info().btcpp;
         let id = element(n);
         if !seen.iter().any(|(s, _)| *s == id) {
             seen.push((id, kind));

@@ -19,6 +19,7 @@
 //! a node that points at that tree instead of a copy of its nodes.
 
 use crate::{NodeId, NodeInfo, NodeKind, Status};
+use bt_nodes::Family;
 use core::fmt::{self, Display, Formatter, Write};
 
 /// The indented tree: `├─`, `│` and `└─`, one node a line.
@@ -329,16 +330,12 @@ impl Display for DotEscaped<'_> {
 }
 
 fn dot_shape(kind: NodeKind) -> &'static str {
-    match kind {
-        NodeKind::Condition => "ellipse",
-        NodeKind::Action
-        | NodeKind::Task
-        | NodeKind::AlwaysSuccess
-        | NodeKind::AlwaysFailure
-        | NodeKind::Sleep => "box, style=\"rounded,filled\"",
-        NodeKind::Subtree => "box3d",
-        k if k.is_decorator() => "diamond",
-        _ => "box",
+    match kind.info().family {
+        Family::Leaf if kind == NodeKind::Condition => "ellipse",
+        Family::Leaf => "box, style=\"rounded,filled\"",
+        Family::Subtree => "box3d",
+        Family::Decorator => "diamond",
+        Family::Control | Family::Conditional => "box",
     }
 }
 

@@ -178,6 +178,12 @@ pub(crate) struct TaskSlot<C: ?Sized> {
     pub running: bool,
 }
 
+/// A `while_do_else`'s state word: the bits of the branch that runs
+/// (1 `do`, 2 `else`), the same layout as the compiled tree's.
+pub(crate) const WDE_BRANCH: u32 = 3;
+/// The bit of a `while_do_else`'s state word that says its condition runs.
+pub(crate) const WDE_CONDITION: u32 = 4;
+
 /// Not active: the next tick starts an activation (CUSTOM-5).
 pub(crate) const IDLE: u8 = 0;
 /// Returned Running on its last tick.

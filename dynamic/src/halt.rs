@@ -4,7 +4,7 @@
 //! `emit/halt.rs` and each kind's `halt_*`). A unit (a tree) halts as the
 //! generated `halt_with` does (TICK-4, CUSTOM-4).
 
-use crate::engine::{Engine, Frame, K, Masks, Op, RUNNING, Step};
+use crate::engine::{Engine, Frame, K, Masks, Op, RUNNING, Step, WDE_BRANCH, WDE_CONDITION};
 use crate::inplace::Ob;
 use bt_grammar::Count;
 
@@ -159,14 +159,14 @@ impl<C: ?Sized> Engine<C> {
         let n = f.node as usize;
         if f.pc == START {
             f.a = self.state[n].a;
-            if f.a & 4 != 0 {
+            if f.a & WDE_CONDITION != 0 {
                 f.pc = P1;
                 return Step::Halt(self.kid(n, 0));
             }
         }
         if f.pc != P2 {
             f.pc = P2;
-            let branch = f.a & 3;
+            let branch = f.a & WDE_BRANCH;
             if branch == 1 || (branch == 2 && self.nodes[n].len == 3) {
                 return Step::Halt(self.kid(n, branch));
             }

@@ -3,7 +3,7 @@
 //! row), cut where it ticks or halts a child: the frame's `pc` says where
 //! to resume, its fields hold the locals the generated code keeps.
 
-use crate::engine::{Engine, F, Frame, K, Kid, Masks, Op, R, S, Step};
+use crate::engine::{Engine, F, Frame, K, Kid, Masks, Op, R, S, Step, WDE_BRANCH, WDE_CONDITION};
 use crate::inplace::Ob;
 use crate::registry::Selector;
 use bt_grammar::Count;
@@ -419,7 +419,7 @@ impl<C: ?Sized> Engine<C> {
         let three = self.nodes[n].len == 3;
         match f.pc {
             BODY => {
-                (f.a, f.pc) = (self.state[n].a & 3, P3);
+                (f.a, f.pc) = (self.state[n].a & WDE_BRANCH, P3);
                 return Step::Tick(self.kid(n, 0));
             }
             P3 => return self.while_do_else_chose(f, input, three),
@@ -448,7 +448,7 @@ impl<C: ?Sized> Engine<C> {
         };
         let to_halt = match input {
             Status::Running => {
-                self.state[n].a = branch | 4;
+                self.state[n].a = branch | WDE_CONDITION;
                 return Step::Done(R);
             }
             Status::Skipped => {

@@ -204,7 +204,10 @@ fn node_kind(mut raw: RawNode, errors: &mut Vec<Error>) -> Option<NodeKind> {
             no_params(&raw, errors);
             match unit_control(kind) {
                 Some(c) => control_node(c, raw, errors),
-                None => decorator_node(unit_decorator(kind)?, raw, errors),
+                None => match unit_decorator(kind) {
+                    Some(d) => decorator_node(d, raw, errors),
+                    None => not_built(kind, &raw, errors),
+                },
             }
         }
     }
@@ -237,6 +240,22 @@ fn unit_decorator(kind: K) -> Option<Decorator> {
     ]
     .into_iter()
     .find(|d| d.kind() == kind)
+}
+
+/// A kind the catalogue has and the AST cannot hold yet. The catalogue's
+/// kind enum is `#[non_exhaustive]`, so no match here can be checked for
+/// completeness: a kind added without its AST shape is reported at the
+/// node, never dropped silently (`every_kind_builds_its_node` keeps this
+/// unreachable).
+fn not_built(kind: K, raw: &RawNode, errors: &mut Vec<Error>) -> Option<NodeKind> {
+    errors.push(Error::new(
+        raw.keyword.span,
+        format!(
+            "`{}` is in the node catalogue but not yet in the grammar's tree (a bug in bt)",
+            kind.keyword()
+        ),
+    ));
+    None
 }
 
 /// An unknown word where a node was expected: suggest the nearest keyword.
@@ -380,7 +399,8 @@ fn builtin(kind: K, raw: &mut RawNode, errors: &mut Vec<Error>) -> Option<NodeKi
     let b = match kind {
         K::Sleep => Builtin::Sleep(Params::of(raw, errors, kind).duration(errors)?),
         K::AlwaysSuccess => Builtin::AlwaysSuccess,
-        _ => Builtin::AlwaysFailure,
+        K::AlwaysFailure => Builtin::AlwaysFailure,
+        _ => return not_built(kind, raw, errors),
     };
     let childless = children(kind, raw, errors);
     if kind.info().params.is_empty() {
@@ -729,7 +749,8 @@ fn decorator_with_params(kind: K, raw: RawNode, errors: &mut Vec<Error>) -> Opti
             then_skip: params.boolean(errors, "then_skip")?,
         },
         K::Delay => Decorator::Delay(params.duration(errors)?),
-        _ => Decorator::Timeout(params.duration(errors)?),
+        K::Timeout => Decorator::Timeout(params.duration(errors)?),
+        _ => return not_built(kind, &raw, errors),
     };
     decorator_node(d, raw, errors)
 }
@@ -993,6 +1014,39 @@ mod tests {
             if unit_decorator(k.kind).is_some() {
                 assert_eq!(k.arity, Arity::One, "{:?}", k.kind);
             }
+        }
+    }
+
+    /// A sample of kind `k`, from the catalogue's example where it has one:
+    /// decorators get one child, other nodes with children two.
+    fn sample(k: &bt_nodes::KindInfo) -> String {
+        let kids = if k.family == Family::Decorator {
+            "{ always_success }"
+        } else {
+            "{ always_success always_success }"
+        };
+        let text = match (k.example, k.family) {
+            (Some(e), _) => e.split(" or ").next().unwrap_or(e).replace("{ ... }", kids),
+            (None, Family::Leaf) if k.keyword.starts_with("always") => k.keyword.to_owned(),
+            (None, Family::Leaf) => format!("{}(ctx.x)", k.keyword),
+            (None, Family::Subtree) => format!("{}(Other)", k.keyword),
+            (None, _) if k.kind == K::Switch => "switch(ctx.x) { _ => always_success }".into(),
+            (None, _) => format!("{} {kids}", k.keyword),
+        };
+        format!("tree T(ctx: C) {{ {text} }} tree Other(ctx: C) {{ always_success }}")
+    }
+
+    /// Every kind of the catalogue parses to a node of that kind: no kind is
+    /// left to `not_built`, whose matches the compiler cannot check.
+    #[test]
+    fn every_kind_builds_its_node() {
+        for k in KINDS {
+            let text = sample(k);
+            let parsed = crate::parse(&text);
+            let messages: Vec<&str> = parsed.errors.iter().map(|e| e.message.as_str()).collect();
+            assert!(messages.is_empty(), "{text}: {messages:?}");
+            let root = parsed.file.trees[0].root.as_ref().expect("a root");
+            assert_eq!(root.keyword_text(), k.keyword, "{text}");
         }
     }
 

@@ -290,6 +290,21 @@ impl NodeKind {
         matches!(self.info().family, Family::Decorator)
     }
 
+    /// True for the kinds whose node is the user's code: conditions,
+    /// actions, tasks and custom nodes. BehaviorTree.CPP describes such
+    /// node types in a tree file's model, under their element
+    /// ([`KindInfo::btcpp`]); it knows every other kind already.
+    pub const fn is_users(self) -> bool {
+        matches!(
+            self,
+            NodeKind::Condition
+                | NodeKind::Action
+                | NodeKind::Task
+                | NodeKind::CustomControl
+                | NodeKind::CustomDecorator
+        )
+    }
+
     /// The kind a DSL keyword or alias names.
     pub fn from_keyword(word: &str) -> Option<NodeKind> {
         KINDS
