@@ -5,6 +5,31 @@
 
 use proc_macro2::{Delimiter, Group, Literal, Spacing, TokenStream, TokenTree};
 
+/// The name of the runtime's module for generated code. It carries the
+/// release's version, as serde's `__private` does, so that code one version
+/// of the macro generated never calls another version's helpers. The
+/// generator writes it only through [`PRIVATE`] and [`private_module`].
+const PRIVATE_MODULE: &str = "__private_0_1_0";
+
+/// The path `::bt::__private_X_Y_Z`, written in `quote!` as `#PRIVATE`.
+pub(crate) struct Private;
+
+/// See [`Private`].
+pub(crate) const PRIVATE: Private = Private;
+
+impl quote::ToTokens for Private {
+    fn to_tokens(&self, tokens: &mut TokenStream) {
+        let module = private_module();
+        tokens.extend(quote::quote!(::bt::#module));
+    }
+}
+
+/// The runtime's module for generated code by its name alone, for a
+/// `use ::bt::{.., NAME as __bt}`.
+pub(crate) fn private_module() -> proc_macro2::Ident {
+    proc_macro2::Ident::new(PRIVATE_MODULE, proc_macro2::Span::call_site())
+}
+
 /// `#![crate = PATH]` at the start of a `bt!` block: the path, and the
 /// rest of the block. Without one, `None` and the block as it was.
 pub fn take_option(input: TokenStream) -> Result<(Option<TokenStream>, TokenStream), syn::Error> {

@@ -27,6 +27,7 @@ pub use source_map::{Source, SourceMap};
 
 pub mod crate_path;
 
+use crate::crate_path::PRIVATE;
 use proc_macro2::TokenStream;
 
 /// Expands the body of a `bt! { ... }` invocation into Rust items.
@@ -378,7 +379,7 @@ fn typed_lints(source: &dyn Source, tree: &lower::Tree, report: &lints::Report) 
     });
     quote! {
         const _: () = {
-            use ::bt::__private_0_1_0 as __bt;
+            use #PRIVATE as __bt;
             #(#constants)*
             #(#sites)*
         };
@@ -470,6 +471,7 @@ mod tests {
     fn generated_code_names_the_runtime_of_its_own_version() {
         let rust = super::expand_text("tree T(c: C) { always_success }", "t.bt").to_string();
         let module = format!("__private_{}", env!("CARGO_PKG_VERSION").replace('.', "_"));
+        assert_eq!(crate::crate_path::private_module(), module);
         assert!(rust.contains(&module), "{rust}");
         assert!(!rust.contains("__private ::"), "{rust}");
     }

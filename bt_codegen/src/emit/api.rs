@@ -3,6 +3,7 @@
 //! one mistake in a tree is one error however much code uses it.
 
 use super::state::FieldKind;
+use crate::crate_path::PRIVATE;
 use crate::generics::Split;
 use proc_macro2::{Ident, TokenStream};
 use quote::quote;
@@ -144,7 +145,7 @@ impl Surface<'_> {
     /// `Serialize` and `Deserialize` through the runtime's serde, bounded
     /// as the other impls are by what the tasks and subtrees have.
     fn serde_derives(&self) -> TokenStream {
-        let serde = quote!(::bt::__private_0_1_0::serde);
+        let serde = quote!(#PRIVATE::serde);
         let krate = serde.to_string();
         quote! {
             #[derive(#serde::Serialize, #serde::Deserialize)]
@@ -160,7 +161,7 @@ impl Surface<'_> {
         if !cfg!(feature = "serde") || kind == FieldKind::Runtime {
             return TokenStream::new();
         }
-        let serde = quote!(::bt::__private_0_1_0::serde);
+        let serde = quote!(#PRIVATE::serde);
         let span = crate::lower::first_span(ty);
         let lit = |tr: TokenStream| {
             let mut l = proc_macro2::Literal::string(&quote!(for<'__bt> #ty: #tr).to_string());
@@ -311,7 +312,7 @@ impl Surface<'_> {
                 #[allow(unused_mut)]
                 fn fmt(&self, f: &mut ::core::fmt::Formatter<'_>) -> ::core::fmt::Result {
                     #[allow(unused_imports)]
-                    use ::bt::__private_0_1_0::show as __bt_show;
+                    use #PRIVATE::show as __bt_show;
                     let mut s = f.debug_struct(::core::stringify!(#name));
                     #(#shown)*
                     s.finish_non_exhaustive()

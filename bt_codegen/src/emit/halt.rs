@@ -18,7 +18,7 @@ impl Emitter<'_> {
             .iter()
             .filter(|n| n.runs != Runs::Never && !self.halted_inline(n.id))
             .map(|node| {
-                let name = format_ident!("__bt_halt_{}", node.id);
+                let name = halt_method(node.id);
                 let body = self.kind_halt(node.id);
                 let guard = (node.hooks.has_guards()).then(|| {
                     Self::set_slot(
@@ -179,7 +179,12 @@ impl Emitter<'_> {
                 None => quote!(__bt_obs.on_halt(#n)),
             });
         }
-        let (ctx, f) = (self.ctx(), format_ident!("__bt_halt_{}", c));
+        let (ctx, f) = (self.ctx(), halt_method(c));
         Some(quote!(self.#f(#ctx, __bt_obs)))
     }
+}
+
+/// The name of node `id`'s halt method.
+pub(super) fn halt_method(id: usize) -> proc_macro2::Ident {
+    format_ident!("__bt_halt_{}", id)
 }

@@ -454,29 +454,31 @@ impl Emitter<'_> {
     /// own cursor where it has one, else from a flag the pass records.
     /// Returns what the pass records and what `halt` does.
     fn root_running(&self) -> (TokenStream, TokenStream) {
-        let ctx = self.ctx();
+        let (ctx, halt_root) = (self.ctx(), halt::halt_method(0));
         match (self.root_runs(), self.root_state()) {
             (true, Some(running)) => (
                 TokenStream::new(),
                 quote! {
                     if #running {
-                        self.__bt_halt_0(#ctx, __bt_obs);
+                        self.#halt_root(#ctx, __bt_obs);
                     }
                 },
             ),
-            (true, None) => (
-                Self::set_slot(
-                    &format_ident!("running"),
-                    &quote!(bool),
-                    quote!(::core::matches!(__bt_s, ::bt::Status::Running)),
-                ),
-                quote! {
-                    if __bt::get_bool(&self.running) {
-                        self.__bt_halt_0(#ctx, __bt_obs);
-                        __bt::set_bool(&mut self.running, false);
+            (true, None) => {
+                let running = format_ident!("{}", state::ROOT_RUNNING);
+                let flag = quote!(bool);
+                let running_now = quote!(::core::matches!(__bt_s, ::bt::Status::Running));
+                let record = Self::set_slot(&running, &flag, running_now);
+                let was = Self::get_slot(&running, &flag);
+                let clear = Self::set_slot(&running, &flag, quote!(false));
+                let halt = quote! {
+                    if #was {
+                        self.#halt_root(#ctx, __bt_obs);
+                        #clear
                     }
-                },
-            ),
+                };
+                (record, halt)
+            }
             (false, _) => (
                 TokenStream::new(),
                 quote!(let _ = (&mut *#ctx, &mut *__bt_obs);),
@@ -696,9 +698,10 @@ impl Emitter<'_> {
 /// kinds, the runtime's helpers), imported in the anonymous const that
 /// holds them so that they do not reach the user's module.
 fn prelude() -> TokenStream {
+    let module = crate::crate_path::private_module();
     quote! {
         #[allow(unused_imports)]
-        use ::bt::{NodeKind as __BtKind, __private_0_1_0 as __bt};
+        use ::bt::{NodeKind as __BtKind, #module as __bt};
         #[allow(unused_imports)]
         use ::core::option::Option::Some as __BtSome;
         #[allow(unused_imports)]

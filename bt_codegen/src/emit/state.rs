@@ -2,6 +2,7 @@
 //! ticks, each slot compiled out (zero-sized) when its node cannot run.
 
 use super::Emitter;
+use crate::crate_path::PRIVATE;
 use crate::lower::Runs;
 
 use proc_macro2::{Ident, TokenStream};
@@ -11,6 +12,10 @@ use quote::{format_ident, quote};
 /// own state cannot say (a `sequence_with_memory` that yields, `repeat`,
 /// `retry`, `keep_running_until_failure`).
 pub(super) const CHILD_RUNNING: &str = "child_running";
+
+/// The field that says the root is running, for a root whose own state
+/// cannot say.
+pub(super) const ROOT_RUNNING: &str = "running";
 
 /// The suffix of a guarded node's flag saying it is running under its
 /// guards (GUARD-2 re-checks only `while_` then).
@@ -51,8 +56,8 @@ impl Field {
         };
         Field {
             name,
-            ty: quote!(::bt::__private_0_1_0::Slot<#int, #gate>),
-            init: quote!(::bt::__private_0_1_0::idle()),
+            ty: quote!(#PRIVATE::Slot<#int, #gate>),
+            init: quote!(#PRIVATE::idle()),
             held_while_idle: false,
             kind: FieldKind::Runtime,
         }
@@ -127,7 +132,7 @@ impl Emitter<'_> {
         let mut out = Vec::new();
         if self.root_runs() && self.root_state().is_none() {
             out.push(Field::slot(
-                format_ident!("running"),
+                format_ident!("{ROOT_RUNNING}"),
                 quote!(bool),
                 self.gate(0),
             ));

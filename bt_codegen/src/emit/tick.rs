@@ -158,7 +158,7 @@ impl Emitter<'_> {
         let was = Self::get_slot(&flag, &quote!(bool));
         // GUARD-2: while running only `while_` is re-checked; false halts the node.
         let while_running = h.while_.as_ref().map(|e| {
-            let halt = format_ident!("__bt_halt_{}", id);
+            let halt = super::halt::halt_method(id);
             let ctx = self.ctx();
             quote! {
                 else if !#e {

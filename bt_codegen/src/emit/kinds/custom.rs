@@ -3,6 +3,7 @@
 //! its tick through a children handle, and the `Kids` impl that handle
 //! reaches the children through (a `match` on the index per method).
 
+use crate::crate_path::PRIVATE;
 use crate::emit::state::{Field, FieldKind, mask_type};
 use crate::emit::{Emitter, type_name};
 use crate::lower::{Kind, Runs};
@@ -22,8 +23,8 @@ impl Emitter<'_> {
         let span = crate::lower::first_span(expr);
         let slot = Field::plain(
             self.field(id),
-            quote!(::bt::__private_0_1_0::NodeSlot<#ty>),
-            quote_spanned!(span=> ::bt::__private_0_1_0::NodeSlot::<#ty>::new(#expr)),
+            quote!(#PRIVATE::NodeSlot<#ty>),
+            quote_spanned!(span=> #PRIVATE::NodeSlot::<#ty>::new(#expr)),
         )
         .of_kind(FieldKind::Task);
         let mask = Field::slot(

@@ -1,5 +1,6 @@
 //! Decorators: INV, FORCE, REP, RETRY, KRUF, ONCE, DELAY, TIMEOUT.
 
+use crate::crate_path::PRIVATE;
 use crate::emit::state::{CHILD_RUNNING, Field, count_type};
 use crate::emit::{Emitter, block_label, status};
 use bt_grammar::{Count, Decorator};
@@ -36,8 +37,8 @@ impl Emitter<'_> {
             Decorator::RunOnce { .. } => out.push(Field::plain(field, quote!(u8), quote!(0))),
             Decorator::Delay(_) => out.push(Field::plain(
                 field,
-                quote!(::bt::__private_0_1_0::DelayState),
-                quote!(::bt::__private_0_1_0::DelayState {
+                quote!(#PRIVATE::DelayState),
+                quote!(#PRIVATE::DelayState {
                     start: ::core::option::Option::None,
                     child_running: false
                 }),

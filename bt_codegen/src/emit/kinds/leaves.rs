@@ -1,6 +1,7 @@
 //! Leaves (LEAF-1 to LEAF-4: conditions, actions, tasks, the built-in
 //! leaves) and subtrees: their state, tick and halt.
 
+use crate::crate_path::PRIVATE;
 use crate::emit::Emitter;
 use crate::emit::state::{Field, FieldKind};
 use crate::lower::Kind;
@@ -23,8 +24,8 @@ impl Emitter<'_> {
                 let span = crate::lower::first_span(expr);
                 Field::plain(
                     field,
-                    quote!(::bt::__private_0_1_0::TaskSlot<#ty>),
-                    quote_spanned!(span=> ::bt::__private_0_1_0::TaskSlot::<#ty>::new(#expr)),
+                    quote!(#PRIVATE::TaskSlot<#ty>),
+                    quote_spanned!(span=> #PRIVATE::TaskSlot::<#ty>::new(#expr)),
                 )
                 .of_kind(FieldKind::Task)
             }

@@ -4,6 +4,7 @@
 //! (the runtime's `Masks`) record each child and decide; the generated code
 //! only ticks the children and halts the running ones once, at the end.
 
+use crate::crate_path::PRIVATE;
 use crate::emit::Emitter;
 use crate::emit::state::{Field, mask_type};
 use crate::emit::tick::Body;
@@ -15,7 +16,7 @@ impl Emitter<'_> {
     /// The masks, where the node can run.
     pub(super) fn parallel_fields(&self, id: usize) -> Vec<Field> {
         let masks = mask_type(self.node(id).children.len());
-        let ty = quote!(::bt::__private_0_1_0::Masks<#masks>);
+        let ty = quote!(#PRIVATE::Masks<#masks>);
         vec![Field::slot(self.field(id), ty, self.gate(id))]
     }
 
