@@ -342,11 +342,23 @@ pub fn invert(status: Status) -> Status {
 /// FORCE-1: a completed child gives `forced`; running and skipped pass
 /// through.
 #[inline]
-pub fn force(status: Status, forced: Status) -> Status {
+fn force(status: Status, forced: Status) -> Status {
     match status {
         Status::Success | Status::Failure => forced,
         other => other,
     }
+}
+
+/// FORCE-1 for `force_success`.
+#[inline]
+pub fn force_success(status: Status) -> Status {
+    force(status, Status::Success)
+}
+
+/// FORCE-1 for `force_failure`.
+#[inline]
+pub fn force_failure(status: Status) -> Status {
+    force(status, Status::Failure)
 }
 
 /// A leaf being evaluated. From [`enter`], its `on_enter` has been reported
@@ -868,6 +880,20 @@ macro_rules! typed_slots {
 }
 typed_slots!(get_bool set_bool bool, get_u8 set_u8 u8, get_u16 set_u16 u16);
 
+/// Reads a parallel node's masks (`get_masks::<u8>(..)`): [`Cell::get`]
+/// with only the masks' width to write.
+#[inline]
+pub fn get_masks<B>(slot: &impl Cell<Masks<B>>) -> Masks<B> {
+    slot.get()
+}
+
+/// Writes a parallel node's masks: [`Cell::set`] with only their width to
+/// write.
+#[inline]
+pub fn set_masks<B>(slot: &mut impl Cell<Masks<B>>, masks: Masks<B>) {
+    slot.set(masks);
+}
+
 /// A state slot's idle value, whether the slot holds its value or is
 /// compiled out: `new` names no type.
 pub trait Idle {
@@ -908,6 +934,16 @@ pub const fn node(
         line,
         tree: "",
     }
+}
+
+/// A node whose label is its kind's keyword (`sequence`), as an unlabelled
+/// node without parameters writes itself.
+pub const fn keyword_node(
+    kind: crate::NodeKind,
+    parent: usize,
+    line: u32,
+) -> crate::NodeInfo<'static> {
+    node(kind, kind.keyword(), parent, line)
 }
 
 /// The node with a label the user wrote.

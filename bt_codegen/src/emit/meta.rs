@@ -15,7 +15,13 @@ impl Emitter<'_> {
             let kind = format_ident!("{}", kind_of(&n.kind).name());
             let parent = Literal::usize_unsuffixed(n.parent.unwrap_or(0));
             let (label, line) = (&n.label, Literal::u32_unsuffixed(n.line));
-            let mut info = quote!(__bt::node(__BtKind::#kind, #label, #parent, #line));
+            // Most control nodes are labelled with their keyword, which the
+            // runtime reads from the catalogue instead of its copy here.
+            let mut info = if !n.labelled && *label == kind_of(&n.kind).keyword() {
+                quote!(__bt::keyword_node(__BtKind::#kind, #parent, #line))
+            } else {
+                quote!(__bt::node(__BtKind::#kind, #label, #parent, #line))
+            };
             if n.labelled {
                 info = quote!(__bt::labelled(#info));
             }

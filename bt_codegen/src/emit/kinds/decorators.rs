@@ -95,10 +95,13 @@ impl Emitter<'_> {
                 let c = self.tick(child);
                 quote!(__bt::invert(#c))
             }
-            Decorator::ForceSuccess | Decorator::ForceFailure => {
+            Decorator::ForceSuccess => {
                 let c = self.tick(child);
-                let forced = status(d == Decorator::ForceSuccess);
-                quote!(__bt::force(#c, #forced))
+                quote!(__bt::force_success(#c))
+            }
+            Decorator::ForceFailure => {
+                let c = self.tick(child);
+                quote!(__bt::force_failure(#c))
             }
             Decorator::Repeat(Count::Times(0)) => quote!(__BtSuccess),
             Decorator::Retry(Count::Times(0)) => quote!(__BtFailure),

@@ -24,20 +24,14 @@ impl Emitter<'_> {
     pub(super) fn halt_parallel(&self, id: usize) -> TokenStream {
         let f = self.field(id);
         let bits = mask_type(self.node(id).children.len());
-        let ty = quote!(__bt::Masks<#bits>);
-        let get = Self::get_slot(&f, &ty);
+        let get = quote!(__bt::get_masks::<#bits>(&self.#f));
         let halt = self.halt_masked(id);
-        let clear = Self::set_slot(&f, &ty, quote!(__bt::Zero::ZERO));
+        let clear = quote!(__bt::set_masks::<#bits>(&mut self.#f, __bt::Zero::ZERO););
         quote! {
             let __bt_m = #get;
             #halt
             #clear
         }
-    }
-
-    fn masks_type(&self, id: usize) -> TokenStream {
-        let bits = mask_type(self.node(id).children.len());
-        quote!(__bt::Masks<#bits>)
     }
 
     /// Halts every child whose bit is set in `__bt_m.running`.
@@ -82,8 +76,9 @@ impl Emitter<'_> {
             .enumerate()
             .filter(|(_, c)| self.node(**c).runs != Runs::Never)
             .map(|(i, &c)| self.halt_if(i, c, quote!(halts)));
-        let (f, ty) = (self.field(id), self.masks_type(id));
-        let get = Self::get_slot(&f, &ty);
+        let (f, bits) = (self.field(id), mask_type(node.children.len()));
+        // The width written, as a slot compiled out has no type to infer.
+        let get = quote!(__bt::get_masks::<#bits>(&self.#f));
         Body {
             stmts: quote! {
                 let mut __bt_m = #get.#init(#init_args);
