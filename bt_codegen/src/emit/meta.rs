@@ -12,12 +12,13 @@ impl Emitter<'_> {
     fn own_table(&self) -> TokenStream {
         let tree_name = self.tree.name.to_string();
         let infos = self.tree.nodes.iter().map(|n| {
-            let kind = format_ident!("{}", kind_of(&n.kind).name());
+            let catalogued = kind_of(&n.kind);
+            let kind = format_ident!("{}", catalogued.name());
             let parent = Literal::usize_unsuffixed(n.parent.unwrap_or(0));
             let (label, line) = (&n.label, Literal::u32_unsuffixed(n.line));
             // Most control nodes are labelled with their keyword, which the
             // runtime reads from the catalogue instead of its copy here.
-            let mut info = if !n.labelled && *label == kind_of(&n.kind).keyword() {
+            let mut info = if !n.labelled && *label == catalogued.keyword() {
                 quote!(__bt::keyword_node(__BtKind::#kind, #parent, #line))
             } else {
                 quote!(__bt::node(__BtKind::#kind, #label, #parent, #line))

@@ -465,7 +465,7 @@ impl Emitter<'_> {
                 },
             ),
             (true, None) => {
-                let running = format_ident!("{}", state::ROOT_RUNNING);
+                let running = state::root_running();
                 let flag = quote!(bool);
                 let running_now = quote!(::core::matches!(__bt_s, ::bt::Status::Running));
                 let record = Self::set_slot(&running, &flag, running_now);

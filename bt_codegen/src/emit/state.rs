@@ -15,7 +15,9 @@ pub(super) const CHILD_RUNNING: &str = "child_running";
 
 /// The field that says the root is running, for a root whose own state
 /// cannot say.
-pub(super) const ROOT_RUNNING: &str = "running";
+pub(super) fn root_running() -> Ident {
+    format_ident!("running")
+}
 
 /// The suffix of a guarded node's flag saying it is running under its
 /// guards (GUARD-2 re-checks only `while_` then).
@@ -131,11 +133,7 @@ impl Emitter<'_> {
     fn compute_fields(&self) -> Vec<Field> {
         let mut out = Vec::new();
         if self.root_runs() && self.root_state().is_none() {
-            out.push(Field::slot(
-                format_ident!("{ROOT_RUNNING}"),
-                quote!(bool),
-                self.gate(0),
-            ));
+            out.push(Field::slot(root_running(), quote!(bool), self.gate(0)));
         }
         for node in &self.tree.nodes {
             let id = node.id;

@@ -163,7 +163,7 @@ impl Emitter<'_> {
         let len = Literal::usize_unsuffixed(self.node(id).children.len());
         let n = Literal::usize_unsuffixed(id);
         let label = type_name(&self.node(id).kind).unwrap_or_default();
-        let (m, get) = self.kids_mask_read(id);
+        let (_, m, get) = self.kids_mask_read(id);
         let tick = self.tick_kid(id);
         let halt = self.halt_kids(id);
         let allowed = crate::emit::allowed_lints();
@@ -187,24 +187,25 @@ impl Emitter<'_> {
         }
     }
 
-    /// The type of custom node `id`'s mask of running children, and its read.
-    fn kids_mask_read(&self, id: usize) -> (TokenStream, TokenStream) {
-        let m = self.kids_mask(id);
-        let get = Self::get_slot(&self.field_of(id, KIDS_RUNNING), &m);
-        (m, get)
+    /// Custom node `id`'s mask of running children: its field, its type
+    /// and its read.
+    fn kids_mask_read(&self, id: usize) -> (proc_macro2::Ident, TokenStream, TokenStream) {
+        let (mask, m) = (self.field_of(id, KIDS_RUNNING), self.kids_mask(id));
+        let get = Self::get_slot(&mask, &m);
+        (mask, m, get)
     }
 
     /// `Kids::tick_kid`: child `i`'s code, its running bit recorded.
     fn tick_kid(&self, id: usize) -> TokenStream {
         let (ctx, ty) = (self.ctx(), &self.tree.context);
-        let (m, get) = self.kids_mask_read(id);
+        let (mask, m, get) = self.kids_mask_read(id);
         let ticks = self.node(id).children.iter().enumerate().map(|(i, &c)| {
             let i = Literal::usize_unsuffixed(i);
             let code = self.tick(c);
             quote!(#i => #code,)
         });
         let record = Self::set_slot(
-            &self.field_of(id, KIDS_RUNNING),
+            &mask,
             &m,
             quote!(if __bt_s == __BtRunning {
                 __bt_m | __bt_bit
@@ -237,8 +238,7 @@ impl Emitter<'_> {
     /// next tick starts afresh.
     fn halt_kids(&self, id: usize) -> TokenStream {
         let (ctx, ty) = (self.ctx(), &self.tree.context);
-        let mask = self.field_of(id, KIDS_RUNNING);
-        let (m, get) = self.kids_mask_read(id);
+        let (mask, m, get) = self.kids_mask_read(id);
         let runs: Vec<(usize, usize)> = (self.node(id).children.iter().copied().enumerate())
             .filter(|&(_, c)| self.node(c).runs != Runs::Never)
             .collect();

@@ -24,7 +24,7 @@ impl Emitter<'_> {
     pub(super) fn halt_parallel(&self, id: usize) -> TokenStream {
         let f = self.field(id);
         let bits = mask_type(self.node(id).children.len());
-        let get = quote!(__bt::get_masks::<#bits>(&self.#f));
+        let get = self.get_masks(id);
         let halt = self.halt_masked(id);
         let clear = quote!(__bt::set_masks::<#bits>(&mut self.#f, __bt::Zero::ZERO););
         quote! {
@@ -32,6 +32,13 @@ impl Emitter<'_> {
             #halt
             #clear
         }
+    }
+
+    /// Reads the masks of parallel node `id`, their width written, as a slot
+    /// compiled out has no type to infer it from.
+    fn get_masks(&self, id: usize) -> TokenStream {
+        let (f, bits) = (self.field(id), mask_type(self.node(id).children.len()));
+        quote!(__bt::get_masks::<#bits>(&self.#f))
     }
 
     /// Halts every child whose bit is set in `__bt_m.running`.
@@ -76,9 +83,7 @@ impl Emitter<'_> {
             .enumerate()
             .filter(|(_, c)| self.node(**c).runs != Runs::Never)
             .map(|(i, &c)| self.halt_if(i, c, quote!(halts)));
-        let (f, bits) = (self.field(id), mask_type(node.children.len()));
-        // The width written, as a slot compiled out has no type to infer.
-        let get = quote!(__bt::get_masks::<#bits>(&self.#f));
+        let (f, get) = (self.field(id), self.get_masks(id));
         Body {
             stmts: quote! {
                 let mut __bt_m = #get.#init(#init_args);
